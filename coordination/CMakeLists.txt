@@ -1,0 +1,8 @@
+# coordination: conflicts, Strategies 1 and 2, partial coordination, decision rounds, the run loop and its report.
+add_library(multinav_coordination
+  interval_planner.cpp
+  partial_coordination.cpp
+  run.cpp
+  report.cpp)
+target_include_directories(multinav_coordination PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(multinav_coordination PUBLIC multinav_planners)

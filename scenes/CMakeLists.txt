@@ -1,0 +1,10 @@
+# scenes: the scene format (parse, validate, write), parameters and presets, random and built-in scenes.
+add_library(multinav_scenes
+  params.cpp
+  scene_io.cpp
+  scene_validate.cpp
+  random_scene.cpp
+  builtin_scenes.cpp
+  file_io.cpp)
+target_include_directories(multinav_scenes PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(multinav_scenes PUBLIC multinav_options Eigen3::Eigen nlohmann_json::nlohmann_json)

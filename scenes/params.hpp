@@ -1,0 +1,127 @@
+// Every mechanic's parameter, with its default, unit and limits (SPEC sections 0-7).
+// A preset only sets defaults; a scene's "params" override the preset; the command line overrides
+// both. Values are validated once, where they enter (apply_param), against the table below.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace multinav {
+
+enum class Preset { safe, paper };
+enum class PartialCoordination { tangent, sampled };
+enum class OnViolation { stop, turn_in_place };
+
+struct Params {
+  // --- time (SPEC 2) ---
+  /// Planning interval dT [s], in [0.1, 120]. safe: 2, paper: 16.
+  double dt_s = 2.0;
+  /// Look-ahead of the critical test and of path checks [s], in [0.1, 240]. safe: 8, paper: = dT.
+  double horizon_s = 8.0;
+  /// Simulated time after which robots not yet arrived have failed [s], in [1, 1e6].
+  double time_limit_s = 640.0;
+  /// Box2D sub-step rate [Hz], in [10, 1000].
+  double physics_hz = 60.0;
+  /// Box2D velocity iterations per sub-step, in [1, 100].
+  int velocity_iterations = 8;
+  /// Box2D position iterations per sub-step, in [1, 100].
+  int position_iterations = 3;
+
+  // --- robots (SPEC 1) ---
+  /// Robot disk radius [m], in [0.01, 10].
+  double radius_m = 0.5;
+  /// Critical distance, centre to centre [m], in [0.02, 100]; must exceed 2 * radius_m.
+  double d_min_m = 3.2;
+  /// Smallest planner acceleration [m/s^2], in [0, a_max].
+  double a_min = 0.005;
+  /// Largest planner acceleration [m/s^2], in (0, 10].
+  double a_max = 0.05;
+  /// Top speed [m/s], in (0, 50]; speed saturates there (not a violation).
+  double v_max = 0.3;
+  /// Largest deviation from the goal line [deg], in (0, 180].
+  double theta_max_deg = 90.0;
+  /// Turn rate [deg/s], in (0, 3600].
+  double omega_max_deg_s = 45.0;
+  /// Largest braking deceleration (final stop, slowing down in sampled coordination) [m/s^2],
+  /// in (0, 100].
+  double b_max = 0.2;
+  /// Below this speed a robot in final approach first accelerates at a_max before braking, instead
+  /// of the paper's pure uniform braking, which would take 2 d / v: unbounded as v -> 0 [m/s],
+  /// in [0, v_max]. [ours]
+  double approach_min_speed = 0.1;
+
+  // --- coordination (SPEC 0, 3, 4, 7) ---
+  /// Partial coordination of the yielding robot in Strategy 2: tangent (paper) or sampled (safe).
+  PartialCoordination partial_coordination = PartialCoordination::sampled;
+  /// Decision rounds per interval, in [1, 10]. safe: 3, paper: 1.
+  int rounds = 3;
+  /// Reaction to a violating plan: stop for the interval (paper) or saturate/clip/turn (safe).
+  OnViolation on_violation = OnViolation::turn_in_place;
+  /// Clearance kept from parked robots, centre to centre [m], in [0, 100]; safe and paper: 2.
+  double parked_clearance_m = 2.0;
+  /// Whether robots in final approach keep watching for critical robots (safe) or drive in
+  /// blindly (paper).
+  bool approach_sees_others = true;
+  /// Whether a robot whose most critical robot is parked or in final approach always yields to it.
+  bool yield_to_parked = true;
+  /// Heading grid step of sampled partial coordination [deg], in [0.5, 45].
+  double sample_step_deg = 5.0;
+  /// Time step of path-clearance checks over the look-ahead [s], in [0.01, 10].
+  double check_step_s = 0.25;
+
+  // --- potential field (SPEC 6) ---
+  /// Attraction gain xi [1/s^2-ish, force units], in (0, 1e3].
+  double pfm_xi = 1.0;
+  /// Repulsion range rho0 [m], in (0, 1e3].
+  double pfm_rho0_m = 6.4;
+  /// Repulsion gain eta, in [0, 1e6].
+  double pfm_eta = 5.2;
+  /// Acceleration per unit force k, in [0, 10].
+  double pfm_k = 0.005;
+  /// Half-width of the "dead ahead" cone in which the robot keeps to the right [deg], in [0, 45].
+  double pfm_dead_ahead_deg = 5.0;
+
+  double theta_max_rad() const;
+  double omega_max_rad_s() const;
+  /// Sub-steps per interval: dt_s * physics_hz rounded up, so that each step is <= 1/physics_hz.
+  int substeps_per_interval() const;
+};
+
+/// The defaults of a preset (SPEC section 0).
+Params preset_params(Preset preset);
+
+std::optional<Preset> parse_preset(std::string_view name);
+std::string_view preset_name(Preset preset);
+std::string_view partial_coordination_name(PartialCoordination p);
+std::string_view on_violation_name(OnViolation v);
+
+/// A parameter's declaration: its name in files and on the command line, unit, limits and meaning.
+struct ParamInfo {
+  std::string_view name;
+  std::string_view unit;
+  std::string_view allowed;  ///< human-readable allowed values, e.g. "[0.1, 120]" or "tangent|sampled"
+  std::string_view doc;
+};
+
+/// Every parameter, in report order.
+std::span<const ParamInfo> param_table();
+
+/// Sets one parameter from a JSON value. On a wrong name, type or range returns the message
+/// (without the file name: the caller knows where the value came from); on success an empty string.
+std::string apply_param(Params& params, std::string_view name, const nlohmann::json& value);
+
+/// Checks the relations between parameters (a_min <= a_max, d_min > 2 r, ...) once all overrides
+/// are in. Empty when consistent, else the first problem.
+std::string check_params(const Params& params);
+
+/// Every parameter as a JSON object (the report's "params").
+nlohmann::json params_to_json(const Params& params);
+
+
+}  // namespace multinav

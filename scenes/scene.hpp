@@ -1,0 +1,85 @@
+// A scene: the arena, the robots' starts and goals, and parameter overrides (docs/scene-format.md).
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenes/geometry.hpp"
+#include "scenes/params.hpp"
+
+namespace multinav {
+
+struct RobotSpec {
+  /// Robot number, unique in the scene, in [0, 2^31).
+  int id = 0;
+  /// Start position [m], inside the arena and at least 2 radii from every wall.
+  Vec2 start = Vec2::Zero();
+  /// Goal position [m], same limits as the start.
+  Vec2 goal = Vec2::Zero();
+  /// Initial heading [deg], counter-clockwise from +x, any finite value (wrapped).
+  double heading_deg = 0.0;
+  /// Initial speed [m/s], in [0, v_max].
+  double speed = 0.0;
+};
+
+struct Scene {
+  std::string name = "unnamed";
+  /// Arena width and height [m], each in (0, 1e6]; origin at the lower-left corner.
+  double arena_w = 19.95;
+  double arena_h = 19.95;
+  /// Parameter overrides as given in the file ("params" object), applied over the preset.
+  nlohmann::json params = nlohmann::json::object();
+  std::vector<RobotSpec> robots;
+};
+
+/// Bad input: the message names the file (or source), the robot or field, and the problem.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Largest scene accepted (robots) and largest scene file [bytes]; documented in the README.
+inline constexpr std::size_t kMaxRobots = 200000;
+inline constexpr std::size_t kMaxSceneFileBytes = 64u << 20;
+
+/// Parses a scene from JSON text. `source` names the file in messages. Checks syntax, keys, types
+/// and finiteness; throws SceneError. Geometry is checked by validate_scene.
+Scene parse_scene(const std::string& text, const std::string& source);
+
+/// Reads and parses a scene file, then validates it with its own params over `preset`.
+Scene load_scene(const std::string& path, Preset preset = Preset::safe);
+
+/// Checks geometry against the parameters in force (radius, clearances); throws SceneError naming
+/// `source`, the robot id and the problem.
+void validate_scene(const Scene& scene, const Params& params, const std::string& source);
+
+/// Resolves the parameters in force: preset defaults, then the scene's overrides. Throws SceneError.
+Params resolve_params(const Scene& scene, Preset preset, const std::string& source);
+
+nlohmann::json scene_to_json(const Scene& scene);
+
+/// Random scene of the paper's setting (SPEC 1): random starts, goals and headings, starts at least
+/// d_min apart, goals at least parked_clearance_m apart (and 2 radii), all 2 radii from the walls.
+/// Deterministic in `seed`. Throws SceneError if the robots cannot be placed.
+struct RandomSceneDef {
+  /// Number of robots, in [1, kMaxRobots].
+  int robots = 8;
+  std::uint64_t seed = 1;
+  /// Arena size [m]; <= 0 picks the paper's density (8 robots on 19.95 x 19.95 m).
+  double arena_w = 19.95;
+  double arena_h = 19.95;
+  /// Initial speed of every robot [m/s].
+  double speed = 0.0;
+};
+Scene random_scene(const RandomSceneDef& def, const Params& params);
+
+/// Built-in scenes by name: "default", "paper-1".."paper-5", "head-on", "crossing", "circle-8".
+/// Throws SceneError for an unknown name.
+Scene builtin_scene(const std::string& name);
+std::vector<std::string> builtin_scene_names();
+
+}  // namespace multinav

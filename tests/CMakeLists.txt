@@ -1,0 +1,20 @@
+# tests: GoogleTest suites mirroring the modules (tests/engine, tests/planners, ...), run by ctest.
+find_package(GTest REQUIRED)
+
+# multinav_add_test(NAME source... LIBS lib...): one test executable = one ctest entry.
+function(multinav_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main multinav_options)
+  target_compile_definitions(${name} PRIVATE MULTINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             MULTINAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(scenes)
+add_subdirectory(engine)
+add_subdirectory(planners)
+add_subdirectory(coordination)
+add_subdirectory(render)
+add_subdirectory(tools)

@@ -1,0 +1,1 @@
+# tests for scenes (filled in by the scenes work)

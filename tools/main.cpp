@@ -1,0 +1,45 @@
+// multinav: the command-line entry point. Thin: subcommands live in cmd_*.cpp.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "scenes/file_io.hpp"
+#include "scenes/scene.hpp"
+#include "tools/cli_common.hpp"
+#include "tools/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"multinav: coordinated motion planning of many wheeled robots, verified in Box2D"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  multinav::cli::register_run(app, exit_code);
+  multinav::cli::register_scene(app, exit_code);
+  multinav::cli::register_render(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const multinav::cli::UsageError& e) {
+    std::fprintf(stderr, "multinav: error: %s\n", e.what());
+    return 2;
+  } catch (const multinav::SceneError& e) {
+    std::fprintf(stderr, "multinav: error: %s\n", e.what());
+    return 2;
+  } catch (const multinav::FileError& e) {
+    std::fprintf(stderr, "multinav: error: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "multinav: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "multinav: internal error: %s\n", e.what());
+    return 3;
+  }
+  return exit_code;
+}
