@@ -1,0 +1,430 @@
+#include "scenes/params.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "scenes/geometry.hpp"
+
+namespace multinav {
+namespace {
+
+// The parameter table is the single place that knows each field: its name, unit, limits and doc.
+// apply_param, check_params, params_to_json and param_table() all walk it, so adding a parameter
+// means adding one row here (and the field in params.hpp).
+
+/// Numeric limits of a double field; an open end excludes the bound itself.
+struct DoubleField {
+  double Params::*member;
+  double lo;
+  double hi;
+  bool lo_open;
+  bool hi_open;
+};
+
+struct IntField {
+  int Params::*member;
+  int lo;
+  int hi;
+};
+
+struct BoolField {
+  bool Params::*member;
+};
+
+template <typename Enum>
+struct EnumField {
+  Enum Params::*member;
+};
+
+using Field = std::variant<DoubleField, IntField, BoolField, EnumField<PartialCoordination>,
+                           EnumField<OnViolation>>;
+
+struct ParamDescriptor {
+  ParamInfo info;
+  Field field;
+};
+
+constexpr DoubleField closed(double Params::*member, double lo, double hi) {
+  return {member, lo, hi, false, false};
+}
+constexpr DoubleField open_closed(double Params::*member, double lo, double hi) {
+  return {member, lo, hi, true, false};
+}
+
+// Where a limit refers to another field (a_min <= a_max, approach_min_speed <= v_max), the row
+// holds the widest value the other field allows; check_params tests the relation itself.
+constexpr std::array kDescriptors{
+    ParamDescriptor{{"dt_s", "s", "[0.1, 120]", "Planning interval dT. safe: 2, paper: 16."},
+                    closed(&Params::dt_s, 0.1, 120)},
+    ParamDescriptor{{"horizon_s", "s", "[0.1, 240]",
+                     "Look-ahead of the critical test and of path checks. safe: 8, paper: = dT."},
+                    closed(&Params::horizon_s, 0.1, 240)},
+    ParamDescriptor{{"time_limit_s", "s", "[1, 1e6]",
+                     "Simulated time after which robots not yet arrived have failed."},
+                    closed(&Params::time_limit_s, 1, 1e6)},
+    ParamDescriptor{{"physics_hz", "Hz", "[10, 1000]", "Box2D sub-step rate."},
+                    closed(&Params::physics_hz, 10, 1000)},
+    ParamDescriptor{
+        {"velocity_iterations", "", "[1, 100]", "Box2D velocity iterations per sub-step."},
+        IntField{&Params::velocity_iterations, 1, 100}},
+    ParamDescriptor{
+        {"position_iterations", "", "[1, 100]", "Box2D position iterations per sub-step."},
+        IntField{&Params::position_iterations, 1, 100}},
+    ParamDescriptor{{"radius_m", "m", "[0.01, 10]", "Robot disk radius."},
+                    closed(&Params::radius_m, 0.01, 10)},
+    ParamDescriptor{{"d_min_m", "m", "[0.02, 100]",
+                     "Critical distance, centre to centre; must exceed 2 * radius_m."},
+                    closed(&Params::d_min_m, 0.02, 100)},
+    ParamDescriptor{{"a_min", "m/s^2", "[0, a_max]", "Smallest planner acceleration."},
+                    closed(&Params::a_min, 0, 10)},
+    ParamDescriptor{{"a_max", "m/s^2", "(0, 10]", "Largest planner acceleration."},
+                    open_closed(&Params::a_max, 0, 10)},
+    ParamDescriptor{
+        {"v_max", "m/s", "(0, 50]", "Top speed; speed saturates there (not a violation)."},
+        open_closed(&Params::v_max, 0, 50)},
+    ParamDescriptor{{"theta_max_deg", "deg", "(0, 180]", "Largest deviation from the goal line."},
+                    open_closed(&Params::theta_max_deg, 0, 180)},
+    ParamDescriptor{{"omega_max_deg_s", "deg/s", "(0, 3600]", "Turn rate."},
+                    open_closed(&Params::omega_max_deg_s, 0, 3600)},
+    ParamDescriptor{
+        {"b_max", "m/s^2", "(0, 100]",
+         "Largest braking deceleration (final stop, slowing down in sampled coordination)."},
+        open_closed(&Params::b_max, 0, 100)},
+    ParamDescriptor{{"approach_min_speed", "m/s", "[0, v_max]",
+                     "Below this speed a robot in final approach first accelerates at a_max "
+                     "before braking (the paper's pure braking is unbounded as v -> 0)."},
+                    closed(&Params::approach_min_speed, 0, 50)},
+    ParamDescriptor{{"partial_coordination", "", "tangent|sampled",
+                     "Partial coordination of the yielding robot in Strategy 2: tangent (paper) "
+                     "or sampled (safe)."},
+                    EnumField<PartialCoordination>{&Params::partial_coordination}},
+    ParamDescriptor{{"rounds", "", "[1, 10]", "Decision rounds per interval. safe: 3, paper: 1."},
+                    IntField{&Params::rounds, 1, 10}},
+    ParamDescriptor{{"on_violation", "", "stop|turn_in_place",
+                     "Reaction to a violating plan: stop for the interval (paper) or "
+                     "saturate/clip/turn (safe)."},
+                    EnumField<OnViolation>{&Params::on_violation}},
+    ParamDescriptor{{"parked_clearance_m", "m", "[0, 100]",
+                     "Clearance kept from parked robots, centre to centre; safe and paper: 2."},
+                    closed(&Params::parked_clearance_m, 0, 100)},
+    ParamDescriptor{{"approach_sees_others", "", "true|false",
+                     "Whether robots in final approach keep watching for critical robots (safe) "
+                     "or drive in blindly (paper)."},
+                    BoolField{&Params::approach_sees_others}},
+    ParamDescriptor{{"yield_to_parked", "", "true|false",
+                     "Whether a robot whose most critical robot is parked or in final approach "
+                     "always yields to it."},
+                    BoolField{&Params::yield_to_parked}},
+    ParamDescriptor{{"sample_step_deg", "deg", "[0.5, 45]",
+                     "Heading grid step of sampled partial coordination."},
+                    closed(&Params::sample_step_deg, 0.5, 45)},
+    ParamDescriptor{{"check_step_s", "s", "[0.01, 10]",
+                     "Time step of path-clearance checks over the look-ahead."},
+                    closed(&Params::check_step_s, 0.01, 10)},
+    ParamDescriptor{{"pfm_xi", "", "(0, 1e3]", "Potential field attraction gain xi."},
+                    open_closed(&Params::pfm_xi, 0, 1e3)},
+    ParamDescriptor{{"pfm_rho0_m", "m", "(0, 1e3]", "Potential field repulsion range rho0."},
+                    open_closed(&Params::pfm_rho0_m, 0, 1e3)},
+    ParamDescriptor{{"pfm_eta", "", "[0, 1e6]", "Potential field repulsion gain eta."},
+                    closed(&Params::pfm_eta, 0, 1e6)},
+    ParamDescriptor{{"pfm_k", "", "[0, 10]", "Potential field acceleration per unit force k."},
+                    closed(&Params::pfm_k, 0, 10)},
+    ParamDescriptor{{"pfm_dead_ahead_deg", "deg", "[0, 45]",
+                     "Half-width of the dead-ahead cone in which the robot keeps to the right."},
+                    closed(&Params::pfm_dead_ahead_deg, 0, 45)},
+};
+
+constexpr auto kInfos = [] {
+  std::array<ParamInfo, kDescriptors.size()> infos{};
+  for (std::size_t i = 0; i < kDescriptors.size(); ++i) infos[i] = kDescriptors[i].info;
+  return infos;
+}();
+
+constexpr std::array<std::pair<PartialCoordination, std::string_view>, 2> kPartialNames{{
+    {PartialCoordination::tangent, "tangent"},
+    {PartialCoordination::sampled, "sampled"},
+}};
+constexpr std::array<std::pair<OnViolation, std::string_view>, 2> kViolationNames{{
+    {OnViolation::stop, "stop"},
+    {OnViolation::turn_in_place, "turn_in_place"},
+}};
+
+constexpr const auto& enum_names(PartialCoordination) {
+  return kPartialNames;
+}
+constexpr const auto& enum_names(OnViolation) {
+  return kViolationNames;
+}
+
+template <typename Enum>
+std::string_view enum_name(Enum value) {
+  for (const auto& [e, name] : enum_names(value)) {
+    if (e == value) return name;
+  }
+  return "?";
+}
+
+template <typename Enum>
+std::string enum_choices() {
+  std::string out;
+  for (const auto& [e, name] : enum_names(Enum{})) {
+    if (!out.empty()) out += ", ";
+    out += '"' + std::string(name) + '"';
+  }
+  return out;
+}
+
+/// Shortest text that reads back as the same double (nlohmann's number output).
+std::string number_text(double v) {
+  return nlohmann::json(v).dump();
+}
+
+std::string range_text(const DoubleField& f) {
+  return std::string(f.lo_open ? "(" : "[") + number_text(f.lo) + ", " + number_text(f.hi) +
+         (f.hi_open ? ")" : "]");
+}
+
+std::string int_range_text(const IntField& f) {
+  // Appended piece by piece: gcc 12 reports a false -Wrestrict on "[" + std::to_string(...).
+  std::string out = "[";
+  out += std::to_string(f.lo);
+  out += ", ";
+  out += std::to_string(f.hi);
+  out += "]";
+  return out;
+}
+
+bool in_range(const DoubleField& f, double v) {
+  if (!std::isfinite(v)) return false;
+  if (f.lo_open ? !(v > f.lo) : !(v >= f.lo)) return false;
+  if (f.hi_open ? !(v < f.hi) : !(v <= f.hi)) return false;
+  return true;
+}
+
+std::string json_type_name(const nlohmann::json& value) {
+  if (value.is_number_float()) return "a non-integer number";
+  if (value.is_number()) return "an integer";
+  if (value.is_string()) return "a string";
+  if (value.is_boolean()) return "a boolean";
+  if (value.is_null()) return "null";
+  if (value.is_array()) return "an array";
+  if (value.is_object()) return "an object";
+  return value.type_name();
+}
+
+/// Levenshtein distance, for "did you mean" suggestions; names are short.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string unknown_name_message(std::string_view name) {
+  std::string message = "unknown parameter \"" + std::string(name) + "\"";
+  std::string_view best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const ParamInfo& info : kInfos) {
+    const std::size_t d = edit_distance(name, info.name);
+    if (d < best_distance) {
+      best_distance = d;
+      best = info.name;
+    }
+  }
+  // Only suggest what looks like a typo, not an unrelated name.
+  const bool close = best_distance <= std::max<std::size_t>(2, best.size() / 3);
+  const bool prefix = !name.empty() && best.size() > name.size() && best.starts_with(name);
+  if (close || prefix) message += "; did you mean \"" + std::string(best) + "\"?";
+  return message;
+}
+
+// --- per-kind operations, used through std::visit ---
+
+std::string set_field(Params& params, const DoubleField& f, const nlohmann::json& value) {
+  if (!value.is_number()) return "expected a number, got " + json_type_name(value);
+  const double v = value.get<double>();
+  if (!std::isfinite(v)) return "value is not a finite number";
+  if (!in_range(f, v)) return number_text(v) + " is out of range: allowed " + range_text(f);
+  params.*f.member = v;
+  return {};
+}
+
+std::string set_field(Params& params, const IntField& f, const nlohmann::json& value) {
+  if (!value.is_number_integer() && !value.is_number_unsigned()) {
+    return "expected an integer, got " + json_type_name(value);
+  }
+  const std::string range = int_range_text(f);
+  if (value.is_number_unsigned()) {
+    const auto v = value.get<std::uint64_t>();
+    if (v > static_cast<std::uint64_t>(f.hi)) {
+      return std::to_string(v) + " is out of range: allowed " + range;
+    }
+    params.*f.member = static_cast<int>(v);
+    return {};
+  }
+  const auto v = value.get<std::int64_t>();
+  if (v < f.lo || v > f.hi) return std::to_string(v) + " is out of range: allowed " + range;
+  params.*f.member = static_cast<int>(v);
+  return {};
+}
+
+std::string set_field(Params& params, const BoolField& f, const nlohmann::json& value) {
+  if (!value.is_boolean()) return "expected true or false, got " + json_type_name(value);
+  params.*f.member = value.get<bool>();
+  return {};
+}
+
+template <typename Enum>
+std::string set_field(Params& params, const EnumField<Enum>& f, const nlohmann::json& value) {
+  if (value.is_string()) {
+    const auto& text = value.get_ref<const std::string&>();
+    for (const auto& [e, name] : enum_names(Enum{})) {
+      if (text == name) {
+        params.*f.member = e;
+        return {};
+      }
+    }
+    return "\"" + text + "\" is not allowed: expected one of " + enum_choices<Enum>();
+  }
+  return "expected a string (one of " + enum_choices<Enum>() + "), got " + json_type_name(value);
+}
+
+nlohmann::json get_field(const Params& params, const DoubleField& f) {
+  return params.*f.member;
+}
+nlohmann::json get_field(const Params& params, const IntField& f) {
+  return params.*f.member;
+}
+nlohmann::json get_field(const Params& params, const BoolField& f) {
+  return params.*f.member;
+}
+template <typename Enum>
+nlohmann::json get_field(const Params& params, const EnumField<Enum>& f) {
+  return std::string(enum_name(params.*f.member));
+}
+
+/// Range check of a value already in a Params (which code may have set directly).
+std::string check_field(const Params& params, const DoubleField& f) {
+  const double v = params.*f.member;
+  if (!in_range(f, v)) return number_text(v) + " is out of range: allowed " + range_text(f);
+  return {};
+}
+std::string check_field(const Params& params, const IntField& f) {
+  const int v = params.*f.member;
+  if (v < f.lo || v > f.hi)
+    return std::to_string(v) + " is out of range: allowed " + int_range_text(f);
+  return {};
+}
+std::string check_field(const Params&, const BoolField&) {
+  return {};
+}
+template <typename Enum>
+std::string check_field(const Params& params, const EnumField<Enum>& f) {
+  if (enum_name(params.*f.member) == "?") return "invalid enum value";
+  return {};
+}
+
+}  // namespace
+
+double Params::theta_max_rad() const {
+  return deg_to_rad(theta_max_deg);
+}
+
+double Params::omega_max_rad_s() const {
+  return deg_to_rad(omega_max_deg_s);
+}
+
+int Params::substeps_per_interval() const {
+  // The epsilon keeps 2 s * 60 Hz at 120 steps although the product may come out as 120.0000001.
+  return static_cast<int>(std::ceil(dt_s * physics_hz - 1e-9));
+}
+
+Params preset_params(Preset preset) {
+  Params params;
+  if (preset == Preset::paper) {
+    params.dt_s = 16.0;
+    params.horizon_s = 16.0;
+    params.partial_coordination = PartialCoordination::tangent;
+    params.rounds = 1;
+    params.on_violation = OnViolation::stop;
+    params.approach_sees_others = false;
+    params.yield_to_parked = false;
+  }
+  return params;
+}
+
+std::optional<Preset> parse_preset(std::string_view name) {
+  if (name == "safe") return Preset::safe;
+  if (name == "paper") return Preset::paper;
+  return std::nullopt;
+}
+
+std::string_view preset_name(Preset preset) {
+  return preset == Preset::paper ? "paper" : "safe";
+}
+
+std::string_view partial_coordination_name(PartialCoordination p) {
+  return enum_name(p);
+}
+
+std::string_view on_violation_name(OnViolation v) {
+  return enum_name(v);
+}
+
+std::span<const ParamInfo> param_table() {
+  return kInfos;
+}
+
+std::string apply_param(Params& params, std::string_view name, const nlohmann::json& value) {
+  for (const ParamDescriptor& d : kDescriptors) {
+    if (d.info.name == name) {
+      return std::visit([&](const auto& field) { return set_field(params, field, value); },
+                        d.field);
+    }
+  }
+  return unknown_name_message(name);
+}
+
+std::string check_params(const Params& params) {
+  for (const ParamDescriptor& d : kDescriptors) {
+    const std::string problem =
+        std::visit([&](const auto& field) { return check_field(params, field); }, d.field);
+    if (!problem.empty()) return std::string(d.info.name) + ": " + problem;
+  }
+  if (!(params.a_min <= params.a_max)) {
+    return "a_min (" + number_text(params.a_min) + ") must not exceed a_max (" +
+           number_text(params.a_max) + ")";
+  }
+  if (!(params.approach_min_speed <= params.v_max)) {
+    return "approach_min_speed (" + number_text(params.approach_min_speed) +
+           ") must not exceed v_max (" + number_text(params.v_max) + ")";
+  }
+  if (!(params.d_min_m > 2.0 * params.radius_m)) {
+    return "d_min_m (" + number_text(params.d_min_m) + ") must exceed 2 * radius_m (" +
+           number_text(2.0 * params.radius_m) + ")";
+  }
+  return {};
+}
+
+nlohmann::json params_to_json(const Params& params) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const ParamDescriptor& d : kDescriptors) {
+    out[std::string(d.info.name)] =
+        std::visit([&](const auto& field) { return get_field(params, field); }, d.field);
+  }
+  return out;
+}
+
+}  // namespace multinav
