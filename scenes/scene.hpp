@@ -45,6 +45,8 @@ class SceneError : public std::runtime_error {
 /// Largest scene accepted (robots) and largest scene file [bytes]; documented in the README.
 inline constexpr std::size_t kMaxRobots = 200000;
 inline constexpr std::size_t kMaxSceneFileBytes = 64u << 20;
+/// Largest arena side [m] accepted.
+inline constexpr double kMaxArenaSideM = 1e6;
 
 /// Parses a scene from JSON text. `source` names the file in messages. Checks syntax, keys, types
 /// and finiteness; throws SceneError. Geometry is checked by validate_scene.
@@ -62,6 +64,10 @@ Params resolve_params(const Scene& scene, Preset preset, const std::string& sour
 
 nlohmann::json scene_to_json(const Scene& scene);
 
+/// The same JSON as scene_to_json, laid out for people: keys in the documented order, one robot per
+/// line. parse_scene(format_scene(s)) reproduces s exactly.
+std::string format_scene(const Scene& scene);
+
 /// Random scene of the paper's setting (SPEC 1): random starts, goals and headings, starts at least
 /// d_min apart, goals at least parked_clearance_m apart (and 2 radii), all 2 radii from the walls.
 /// Deterministic in `seed`. Throws SceneError if the robots cannot be placed.
@@ -76,6 +82,15 @@ struct RandomSceneDef {
   double speed = 0.0;
 };
 Scene random_scene(const RandomSceneDef& def, const Params& params);
+
+/// Antipodal circle: `robots` evenly spaced on a circle around the arena centre, heading to the
+/// centre, each with its goal at the opposite point. `circle_radius_m` <= 0 picks the smallest radius
+/// that keeps neighbouring starts d_min apart with 10 % to spare, and at least 7 m;
+/// `arena_side_m` <= 0 picks a square arena leaving 2 radii + 1 m between the circle and the walls.
+/// Robot ids 1..N, robot k at angle 360 (k - 1) / N deg; name "circle-<N>". Throws SceneError if
+/// the result is invalid (robots too close, circle outside the arena).
+Scene circle_scene(int robots, double circle_radius_m, const Params& params,
+                   double arena_side_m = 0.0);
 
 /// Built-in scenes by name: "default", "paper-1".."paper-5", "head-on", "crossing", "circle-8".
 /// Throws SceneError for an unknown name.

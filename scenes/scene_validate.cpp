@@ -1,0 +1,119 @@
+// Scene geometry against the parameters in force: arena, wall clearance, overlaps, speeds.
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+#include "scenes/point_grid.hpp"
+#include "scenes/scene.hpp"
+
+namespace multinav {
+namespace {
+
+std::string number_text(double v) {
+  return nlohmann::json(v).dump();
+}
+
+std::string point_text(const Vec2& p) {
+  // Appended piece by piece: gcc 12 reports a false -Wrestrict on "(" + std::string(...).
+  std::string out = "(";
+  out += number_text(p.x());
+  out += ", ";
+  out += number_text(p.y());
+  out += ")";
+  return out;
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& where,
+                       const std::string& problem) {
+  throw SceneError(source + ": " + where + ": " + problem);
+}
+
+/// A start or goal must lie in the arena with its centre at least 2 radii from every wall: the disk
+/// then fits with a radius to spare, so no robot begins or parks in contact with a wall.
+void check_position(const Vec2& p, const char* what, const Scene& scene, const Params& params,
+                    const std::string& source, const std::string& where) {
+  const std::string field = where + ": " + what;
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y())) fail(source, field, "not a finite point");
+  const std::string arena =
+      number_text(scene.arena_w) + " x " + number_text(scene.arena_h) + " m arena";
+  if (p.x() < 0.0 || p.x() > scene.arena_w || p.y() < 0.0 || p.y() > scene.arena_h) {
+    fail(source, field, point_text(p) + " is outside the " + arena);
+  }
+  const double margin = 2.0 * params.radius_m;
+  if (p.x() < margin || p.x() > scene.arena_w - margin || p.y() < margin ||
+      p.y() > scene.arena_h - margin) {
+    fail(source, field,
+         point_text(p) + " is closer than 2 * radius_m = " + number_text(margin) +
+             " m to a wall of the " + arena);
+  }
+}
+
+}  // namespace
+
+void validate_scene(const Scene& scene, const Params& params, const std::string& source) {
+  if (const std::string problem = check_params(params); !problem.empty()) {
+    fail(source, "params", problem);
+  }
+  for (const double side : {scene.arena_w, scene.arena_h}) {
+    if (!(side > 0.0 && side <= kMaxArenaSideM)) {
+      fail(source, "arena", "side " + number_text(side) + " m is out of range (0, 1e6]");
+    }
+  }
+  if (scene.robots.empty()) fail(source, "robots", "empty: a scene needs at least one robot");
+  if (scene.robots.size() > kMaxRobots) {
+    fail(source, "robots",
+         std::to_string(scene.robots.size()) + " robots, more than the limit of " +
+             std::to_string(kMaxRobots));
+  }
+
+  std::unordered_map<int, std::size_t> index_of_id;
+  index_of_id.reserve(scene.robots.size());
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    const RobotSpec& r = scene.robots[i];
+    if (r.id < 0) {
+      fail(source, "robot at index " + std::to_string(i),
+           "id " + std::to_string(r.id) + " is out of range [0, 2^31)");
+    }
+    const std::string where = "robot " + std::to_string(r.id);
+    if (const auto [it, inserted] = index_of_id.emplace(r.id, i); !inserted) {
+      fail(source, where + " (index " + std::to_string(i) + ")",
+           "duplicate id, also used by the robot at index " + std::to_string(it->second));
+    }
+    check_position(r.start, "start", scene, params, source, where);
+    check_position(r.goal, "goal", scene, params, source, where);
+    if (!std::isfinite(r.heading_deg)) fail(source, where + ": heading_deg", "not a finite number");
+    if (!(r.speed >= 0.0 && r.speed <= params.v_max)) {
+      fail(source, where + ": speed",
+           number_text(r.speed) + " m/s is out of range [0, v_max = " + number_text(params.v_max) +
+               "]");
+    }
+  }
+
+  // Overlaps, with a hash grid (never all pairs: scenes reach kMaxRobots). Every robot is checked
+  // against the ones before it, so the message names the later robot of the first bad pair.
+  const double contact = 2.0 * params.radius_m;
+  detail::PointGrid starts(contact, scene.robots.size());
+  detail::PointGrid goals(contact, scene.robots.size());
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    const RobotSpec& r = scene.robots[i];
+    const std::string where = "robot " + std::to_string(r.id);
+    if (const int j = starts.find_closer_than(r.start, contact); j >= 0) {
+      const RobotSpec& other = scene.robots[static_cast<std::size_t>(j)];
+      fail(source, where + ": start",
+           "overlaps the start of robot " + std::to_string(other.id) + " (centres " +
+               number_text((r.start - other.start).norm()) +
+               " m apart, less than 2 * radius_m = " + number_text(contact) + " m)");
+    }
+    if (const int j = goals.find_closer_than(r.goal, contact); j >= 0) {
+      const RobotSpec& other = scene.robots[static_cast<std::size_t>(j)];
+      fail(source, where + ": goal",
+           "too close to the goal of robot " + std::to_string(other.id) + " (centres " +
+               number_text((r.goal - other.goal).norm()) + " m apart, less than 2 * radius_m = " +
+               number_text(contact) + " m): both robots could not be parked");
+    }
+    starts.insert(static_cast<int>(i), r.start);
+    goals.insert(static_cast<int>(i), r.goal);
+  }
+}
+
+}  // namespace multinav
