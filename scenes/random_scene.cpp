@@ -1,0 +1,165 @@
+// Generated scenes: random scenes of the paper's setting and antipodal circles.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "scenes/point_grid.hpp"
+#include "scenes/rng.hpp"
+#include "scenes/scene.hpp"
+
+namespace multinav {
+namespace {
+
+/// The paper's density: 8 robots on a 19.95 m square.
+constexpr double kPaperArenaSideM = 19.95;
+constexpr int kPaperRobots = 8;
+
+/// Tries per start or goal before the density is declared impossible. Random sequential placement
+/// at the paper's density accepts a point in a few tries; 10000 failures in a row mean the arena
+/// is (nearly) full, and bound the time spent finding that out.
+constexpr int kMaxAttemptsPerPoint = 10000;
+
+std::string number_text(double v) {
+  return nlohmann::json(v).dump();
+}
+
+/// Files show coordinates to the centimetre and headings to a tenth of a degree; rounding here
+/// (and checking the constraints after it) makes the written file the scene that was checked.
+double round_to_cm(double v) {
+  return std::round(v * 100.0) / 100.0;
+}
+
+double round_heading_deg(double deg) {
+  double h = std::round(deg * 10.0) / 10.0;
+  if (h >= 180.0) h -= 360.0;
+  if (h < -180.0) h += 360.0;
+  return h + 0.0;  // turns -0 into +0, so files never show "-0.0"
+}
+
+void check_count(int robots, const std::string& name) {
+  if (robots < 1 || static_cast<std::size_t>(robots) > kMaxRobots) {
+    throw SceneError(name + ": robots: " + std::to_string(robots) + " is out of range [1, " +
+                     std::to_string(kMaxRobots) + "]");
+  }
+}
+
+void check_params_or_throw(const Params& params, const std::string& name) {
+  if (const std::string problem = check_params(params); !problem.empty()) {
+    throw SceneError(name + ": params: " + problem);
+  }
+}
+
+/// `count` points uniform in [lo, hi_x] x [lo, hi_y], rounded to the centimetre, pairwise at least
+/// `min_distance` apart. Expected O(count) with the hash grid.
+std::vector<Vec2> place_points(Rng& rng, int count, double lo, double hi_x, double hi_y,
+                               double min_distance, const char* what, const Scene& scene) {
+  detail::PointGrid grid(min_distance, static_cast<std::size_t>(count));
+  std::vector<Vec2> points;
+  points.reserve(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    bool placed = false;
+    for (int attempt = 0; attempt < kMaxAttemptsPerPoint && !placed; ++attempt) {
+      const Vec2 p(round_to_cm(rng.uniform(lo, hi_x)), round_to_cm(rng.uniform(lo, hi_y)));
+      if (p.x() < lo || p.x() > hi_x || p.y() < lo || p.y() > hi_y) continue;
+      if (grid.find_closer_than(p, min_distance) >= 0) continue;
+      grid.insert(i, p);
+      points.push_back(p);
+      placed = true;
+    }
+    if (!placed) {
+      throw SceneError(
+          scene.name + ": could not place the " + what + " of robot " + std::to_string(i + 1) +
+          " after " + std::to_string(kMaxAttemptsPerPoint) + " attempts: " + std::to_string(count) +
+          " robots " + number_text(min_distance) + " m apart do not fit in the " +
+          number_text(scene.arena_w) + " x " + number_text(scene.arena_h) + " m arena (too dense)");
+    }
+  }
+  return points;
+}
+
+}  // namespace
+
+Scene random_scene(const RandomSceneDef& def, const Params& params) {
+  Scene scene;
+  scene.name = "random-s" + std::to_string(def.seed) + "-n" + std::to_string(def.robots);
+  check_count(def.robots, scene.name);
+  check_params_or_throw(params, scene.name);
+  if (def.arena_w <= 0.0 || def.arena_h <= 0.0) {
+    const double side =
+        kPaperArenaSideM * std::sqrt(static_cast<double>(def.robots) / kPaperRobots);
+    scene.arena_w = scene.arena_h = round_to_cm(side);
+  } else {
+    scene.arena_w = def.arena_w;
+    scene.arena_h = def.arena_h;
+  }
+  for (const double side : {scene.arena_w, scene.arena_h}) {
+    if (!(side <= kMaxArenaSideM)) {
+      throw SceneError(scene.name + ": arena: side " + number_text(side) +
+                       " m is out of range (0, 1e6]");
+    }
+  }
+  const double lo = 2.0 * params.radius_m;
+  const double hi_x = scene.arena_w - lo;
+  const double hi_y = scene.arena_h - lo;
+  if (hi_x < lo || hi_y < lo) {
+    throw SceneError(scene.name + ": arena: " + number_text(scene.arena_w) + " x " +
+                     number_text(scene.arena_h) +
+                     " m leaves no room 2 * radius_m = " + number_text(lo) + " m from the walls");
+  }
+
+  Rng rng(def.seed);
+  const std::vector<Vec2> starts =
+      place_points(rng, def.robots, lo, hi_x, hi_y, params.d_min_m, "start", scene);
+  const double goal_spacing = std::max(params.parked_clearance_m, 2.0 * params.radius_m);
+  const std::vector<Vec2> goals =
+      place_points(rng, def.robots, lo, hi_x, hi_y, goal_spacing, "goal", scene);
+
+  scene.robots.resize(static_cast<std::size_t>(def.robots));
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    RobotSpec& r = scene.robots[i];
+    r.id = static_cast<int>(i) + 1;
+    r.start = starts[i];
+    r.goal = goals[i];
+    r.heading_deg = round_heading_deg(rng.uniform(-180.0, 180.0));
+    r.speed = def.speed;
+  }
+  // The construction should already guarantee this; checking is O(n) and catches a bad def.speed.
+  validate_scene(scene, params, scene.name);
+  return scene;
+}
+
+Scene circle_scene(int robots, double circle_radius_m, const Params& params, double arena_side_m) {
+  Scene scene;
+  scene.name = "circle-" + std::to_string(robots);
+  check_count(robots, scene.name);
+  check_params_or_throw(params, scene.name);
+  const int n = robots;
+  double radius = circle_radius_m;
+  if (!(radius > 0.0)) {
+    // Neighbouring starts are a chord 2 R sin(pi / n) apart; keep it 10 % above d_min.
+    constexpr double kMinCircleRadiusM = 7.0;
+    radius = kMinCircleRadiusM;
+    if (n >= 2) radius = std::max(radius, 1.1 * params.d_min_m / (2.0 * std::sin(kPi / n)));
+    radius = std::ceil(radius * 100.0) / 100.0;
+  }
+  double side = arena_side_m;
+  if (!(side > 0.0)) {
+    side = std::ceil(2.0 * (radius + 2.0 * params.radius_m + 1.0) * 100.0) / 100.0;
+  }
+  scene.arena_w = scene.arena_h = side;
+  const Vec2 centre(side / 2.0, side / 2.0);
+  scene.robots.resize(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const double angle_deg = 360.0 * k / n;
+    const Vec2 offset = radius * unit_vector(deg_to_rad(angle_deg));
+    RobotSpec& r = scene.robots[static_cast<std::size_t>(k)];
+    r.id = k + 1;
+    r.start = Vec2(round_to_cm(centre.x() + offset.x()), round_to_cm(centre.y() + offset.y()));
+    r.goal = Vec2(round_to_cm(centre.x() - offset.x()), round_to_cm(centre.y() - offset.y()));
+    r.heading_deg = round_heading_deg(angle_deg + 180.0);
+  }
+  validate_scene(scene, params, scene.name);
+  return scene;
+}
+
+}  // namespace multinav
