@@ -183,21 +183,6 @@ std::string number_text(double v) {
   return nlohmann::json(v).dump();
 }
 
-std::string range_text(const DoubleField& f) {
-  return std::string(f.lo_open ? "(" : "[") + number_text(f.lo) + ", " + number_text(f.hi) +
-         (f.hi_open ? ")" : "]");
-}
-
-std::string int_range_text(const IntField& f) {
-  // Appended piece by piece: gcc 12 reports a false -Wrestrict on "[" + std::to_string(...).
-  std::string out = "[";
-  out += std::to_string(f.lo);
-  out += ", ";
-  out += std::to_string(f.hi);
-  out += "]";
-  return out;
-}
-
 bool in_range(const DoubleField& f, double v) {
   if (!std::isfinite(v)) return false;
   if (f.lo_open ? !(v > f.lo) : !(v >= f.lo)) return false;
@@ -252,20 +237,22 @@ std::string unknown_name_message(std::string_view name) {
 
 // --- per-kind operations, used through std::visit ---
 
-std::string set_field(Params& params, const DoubleField& f, const nlohmann::json& value) {
+std::string set_field(Params& params, const DoubleField& f, std::string_view allowed,
+                      const nlohmann::json& value) {
   if (!value.is_number()) return "expected a number, got " + json_type_name(value);
   const double v = value.get<double>();
   if (!std::isfinite(v)) return "value is not a finite number";
-  if (!in_range(f, v)) return number_text(v) + " is out of range: allowed " + range_text(f);
+  if (!in_range(f, v)) return number_text(v) + " is out of range: allowed " + std::string(allowed);
   params.*f.member = v;
   return {};
 }
 
-std::string set_field(Params& params, const IntField& f, const nlohmann::json& value) {
+std::string set_field(Params& params, const IntField& f, std::string_view allowed,
+                      const nlohmann::json& value) {
   if (!value.is_number_integer() && !value.is_number_unsigned()) {
     return "expected an integer, got " + json_type_name(value);
   }
-  const std::string range = int_range_text(f);
+  const std::string range(allowed);
   if (value.is_number_unsigned()) {
     const auto v = value.get<std::uint64_t>();
     if (v > static_cast<std::uint64_t>(f.hi)) {
@@ -280,14 +267,16 @@ std::string set_field(Params& params, const IntField& f, const nlohmann::json& v
   return {};
 }
 
-std::string set_field(Params& params, const BoolField& f, const nlohmann::json& value) {
+std::string set_field(Params& params, const BoolField& f, std::string_view,
+                      const nlohmann::json& value) {
   if (!value.is_boolean()) return "expected true or false, got " + json_type_name(value);
   params.*f.member = value.get<bool>();
   return {};
 }
 
 template <typename Enum>
-std::string set_field(Params& params, const EnumField<Enum>& f, const nlohmann::json& value) {
+std::string set_field(Params& params, const EnumField<Enum>& f, std::string_view,
+                      const nlohmann::json& value) {
   if (value.is_string()) {
     const auto& text = value.get_ref<const std::string&>();
     for (const auto& [e, name] : enum_names(Enum{})) {
@@ -316,22 +305,23 @@ nlohmann::json get_field(const Params& params, const EnumField<Enum>& f) {
 }
 
 /// Range check of a value already in a Params (which code may have set directly).
-std::string check_field(const Params& params, const DoubleField& f) {
+std::string check_field(const Params& params, const DoubleField& f, std::string_view allowed) {
   const double v = params.*f.member;
-  if (!in_range(f, v)) return number_text(v) + " is out of range: allowed " + range_text(f);
+  if (!in_range(f, v)) return number_text(v) + " is out of range: allowed " + std::string(allowed);
   return {};
 }
-std::string check_field(const Params& params, const IntField& f) {
+std::string check_field(const Params& params, const IntField& f, std::string_view allowed) {
   const int v = params.*f.member;
-  if (v < f.lo || v > f.hi)
-    return std::to_string(v) + " is out of range: allowed " + int_range_text(f);
+  if (v < f.lo || v > f.hi) {
+    return std::to_string(v) + " is out of range: allowed " + std::string(allowed);
+  }
   return {};
 }
-std::string check_field(const Params&, const BoolField&) {
+std::string check_field(const Params&, const BoolField&, std::string_view) {
   return {};
 }
 template <typename Enum>
-std::string check_field(const Params& params, const EnumField<Enum>& f) {
+std::string check_field(const Params& params, const EnumField<Enum>& f, std::string_view) {
   if (enum_name(params.*f.member) == "?") return "invalid enum value";
   return {};
 }
@@ -390,8 +380,9 @@ std::span<const ParamInfo> param_table() {
 std::string apply_param(Params& params, std::string_view name, const nlohmann::json& value) {
   for (const ParamDescriptor& d : kDescriptors) {
     if (d.info.name == name) {
-      return std::visit([&](const auto& field) { return set_field(params, field, value); },
-                        d.field);
+      return std::visit(
+          [&](const auto& field) { return set_field(params, field, d.info.allowed, value); },
+          d.field);
     }
   }
   return unknown_name_message(name);
@@ -399,8 +390,8 @@ std::string apply_param(Params& params, std::string_view name, const nlohmann::j
 
 std::string check_params(const Params& params) {
   for (const ParamDescriptor& d : kDescriptors) {
-    const std::string problem =
-        std::visit([&](const auto& field) { return check_field(params, field); }, d.field);
+    const std::string problem = std::visit(
+        [&](const auto& field) { return check_field(params, field, d.info.allowed); }, d.field);
     if (!problem.empty()) return std::string(d.info.name) + ": " + problem;
   }
   if (!(params.a_min <= params.a_max)) {

@@ -29,6 +29,10 @@ double round_to_cm(double v) {
   return std::round(v * 100.0) / 100.0;
 }
 
+double round_to_mm(double v) {
+  return std::round(v * 1000.0) / 1000.0;
+}
+
 double round_heading_deg(double deg) {
   double h = std::round(deg * 10.0) / 10.0;
   if (h >= 180.0) h -= 360.0;
@@ -154,8 +158,12 @@ Scene circle_scene(int robots, double circle_radius_m, const Params& params, dou
     const Vec2 offset = radius * unit_vector(deg_to_rad(angle_deg));
     RobotSpec& r = scene.robots[static_cast<std::size_t>(k)];
     r.id = k + 1;
-    r.start = Vec2(round_to_cm(centre.x() + offset.x()), round_to_cm(centre.y() + offset.y()));
-    r.goal = Vec2(round_to_cm(centre.x() - offset.x()), round_to_cm(centre.y() - offset.y()));
+    // Rounding the offset, not the points, keeps start and goal exactly antipodal even when the
+    // centre lies on a rounding tie (19.95 / 2 = 9.975); the millimetre rounding then only removes
+    // floating-point noise from the sums.
+    const Vec2 rounded(round_to_cm(offset.x()), round_to_cm(offset.y()));
+    r.start = Vec2(round_to_mm(centre.x() + rounded.x()), round_to_mm(centre.y() + rounded.y()));
+    r.goal = Vec2(round_to_mm(centre.x() - rounded.x()), round_to_mm(centre.y() - rounded.y()));
     r.heading_deg = round_heading_deg(angle_deg + 180.0);
   }
   validate_scene(scene, params, scene.name);
