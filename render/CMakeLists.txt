@@ -1,2 +1,33 @@
 # render: off-screen OSMesa drawing of saved reports (path plots, frames, training curves); the core never includes it.
-add_library(multinav_render INTERFACE)
+# Link libOSMesa alone: it carries its own GL entry points, and adding libGL would make
+# glGetString and friends dispatch through GLX and silently return NULL.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+# libstb-dev: headers in <stb/...>, implementations (stb_truetype, stb_image) in libstb.
+find_path(STB_INCLUDE_DIR stb/stb_truetype.h REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED)
+add_library(multinav_stb INTERFACE)
+target_include_directories(multinav_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
+target_link_libraries(multinav_stb INTERFACE ${STB_LIBRARY})
+
+add_library(multinav_render
+  report_view.cpp
+  display_list.cpp
+  font.cpp
+  rasterizer.cpp
+  png.cpp
+  plot_common.cpp
+  path_plot.cpp
+  frames.cpp
+  training_plot.cpp
+  outputs.cpp)
+target_include_directories(multinav_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(multinav_render
+  PUBLIC multinav_scenes nlohmann_json::nlohmann_json
+  PRIVATE multinav_options PkgConfig::OSMESA ZLIB::ZLIB multinav_stb Threads::Threads)
+
+# Timing table for the speed targets; not a test (run it by hand on a quiet machine).
+add_executable(render_bench bench.cpp)
+target_link_libraries(render_bench PRIVATE multinav_render multinav_options nlohmann_json::nlohmann_json)

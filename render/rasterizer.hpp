@@ -1,0 +1,53 @@
+// Off-screen rasterization of a DisplayList with OSMesa (Mesa's llvmpipe), and PNG encoding.
+// The whole list is tessellated into one triangle array (untextured shapes sample a white texel
+// of the glyph atlas) and drawn with a single glDrawArrays, because llvmpipe is slow with many
+// small draw calls. Antialiasing is analytic (one-pixel alpha ramps along every edge, see the
+// Tessellator), optionally on top of supersampling (render k times larger, then box-filter down).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/display_list.hpp"
+#include "render/font.hpp"
+
+namespace multinav::render {
+
+/// An 8-bit RGB image, top row first.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+
+  Rgba at(int x, int y) const {
+    const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                           static_cast<std::size_t>(x)) *
+                          3;
+    return {rgb[i], rgb[i + 1], rgb[i + 2], 255};
+  }
+};
+
+/// Owns one OSMesa context, its framebuffers and the glyph atlas; reuse it across frames (context
+/// creation and atlas baking are the expensive parts). Not thread-safe; one per thread.
+class Rasterizer {
+ public:
+  /// Throws std::runtime_error when OSMesa cannot create a context.
+  Rasterizer();
+  ~Rasterizer();
+  Rasterizer(const Rasterizer&) = delete;
+  Rasterizer& operator=(const Rasterizer&) = delete;
+
+  /// Draws `list` at its size. `supersample` in [1, 4]: render that many times larger and
+  /// box-filter down (lowered automatically for very large images to bound memory).
+  Image draw(const DisplayList& list, const Font& font, int supersample = 1);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// PNG bytes of `image` (stb_image_write's filters, zlib at a fast fixed level: deterministic).
+std::string encode_png(const Image& image);
+
+}  // namespace multinav::render
