@@ -1,0 +1,54 @@
+// Building the display lists of the three drawings (path plot, frame, training curve), separate
+// from writing files so tests can check layout and pixels directly.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "render/display_list.hpp"
+#include "render/font.hpp"
+#include "render/render.hpp"
+
+namespace multinav::render {
+
+/// Maps arena metres (y up) to image pixels (y down).
+struct Viewport {
+  float left = 0.0f;    // pixel x of arena x = 0
+  float bottom = 0.0f;  // pixel y of arena y = 0
+  float scale = 1.0f;   // pixels per metre
+  Point to_px(const Vec2& p) const {
+    return {left + static_cast<float>(p.x()) * scale, bottom - static_cast<float>(p.y()) * scale};
+  }
+};
+
+/// The colour of the i-th robot of a report (Okabe-Ito, without yellow, which vanishes on white),
+/// and its line style: the palette repeats with dashes, then dots, so 21 robots stay distinct.
+Rgba robot_colour(std::size_t index);
+Dash robot_dash(std::size_t index);
+/// Contacts are the only pure red in any drawing.
+inline constexpr Rgba kContactRed{220, 0, 0, 255};
+
+/// A "nice" step (1, 2 or 5 times a power of ten) giving at most `max_ticks` ticks over `range`.
+double nice_step(double range, int max_ticks);
+/// A tick value as text with just enough decimals for `step` (locale-independent).
+std::string tick_label(double value, double step);
+/// Fixed-point text with `digits` decimals (locale-independent).
+std::string fixed_text(double value, int digits);
+
+Viewport path_plot_viewport(const ReportView& report, int size);
+/// Grid spacing of the path plot [m]: 1 m unless that would put lines closer than 6 px.
+double path_plot_grid_step(const ReportView& report, int size);
+DisplayList build_path_plot(const ReportView& report, int size, const Font& font);
+
+Viewport frame_viewport(const ReportView& report, int size);
+/// Half-width [s] of the time window around a contact in which frames show it: at least one
+/// second, and wide enough that every contact falls into at least one frame.
+double contact_window(double fps);
+/// The frame at simulated time t_s; contacts within `contact_window_s` of t_s flash red.
+DisplayList build_frame(const ReportView& report, int size, const Font& font, double t_s,
+                        double contact_window_s = 1.0);
+
+DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font& font);
+
+}  // namespace multinav::render

@@ -1,0 +1,184 @@
+// Public interface of the render library: read a run's report (format "multinav-report/1") and
+// draw it as a path plot (PNG and SVG), as a sequence of frames (PNG, optionally an ffmpeg video),
+// or draw a training curve. Everything here works from the saved report alone, so any report can
+// be drawn again later; the core libraries never include this header (only render/ uses OSMesa).
+//
+// Errors: bad input (report, CSV, options) throws RenderError (an std::invalid_argument, exit 2 in
+// the CLI); file problems throw multinav::FileError. Nothing is written when an error is detected
+// before rendering starts: every output path is checked first and every file is written atomically.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "scenes/geometry.hpp"
+
+namespace multinav::render {
+
+/// Bad input to the renderer (options, CSV, missing tool); the message says what and where.
+class RenderError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// A report that does not follow "multinav-report/1"; the message names the source and the field.
+class ReportError : public RenderError {
+ public:
+  using RenderError::RenderError;
+};
+
+inline constexpr const char* kReportFormat = "multinav-report/1";
+/// Image side limits [px] and frame-rate limits [frames per simulated second].
+inline constexpr int kMinSize = 64;
+inline constexpr int kMaxSize = 8192;
+inline constexpr double kMaxFps = 240.0;
+/// Frame sequences longer than this are refused (ask for a lower --fps instead).
+inline constexpr long kMaxFrames = 100000;
+/// Largest report or CSV file read [bytes].
+inline constexpr std::size_t kMaxInputBytes = 512u << 20;
+
+// ---------------------------------------------------------------------------------------------
+// The report, validated.
+
+struct PathSample {
+  double t_s = 0.0;
+  Vec2 pos = Vec2::Zero();
+  double heading_deg = 0.0;
+};
+
+struct RobotView {
+  int id = 0;
+  Vec2 start = Vec2::Zero();
+  Vec2 goal = Vec2::Zero();
+  bool reached = false;
+  std::optional<double> travel_time_s;
+  /// Sorted by strictly increasing t; at least one sample.
+  std::vector<PathSample> path;
+};
+
+struct ContactView {
+  double t_s = 0.0;
+  int a = 0;
+  /// The other robot's id, or nullopt for the arena wall.
+  std::optional<int> b;
+  Vec2 point = Vec2::Zero();
+};
+
+enum class Role { free, zero, partial };
+
+struct DecisionView {
+  int interval = 0;
+  int round = 0;
+  int robot = 0;
+  /// The robot's most critical robot, if any.
+  std::optional<int> critical;
+  Role role = Role::free;
+};
+
+struct ReportView {
+  /// Where the report came from (file name), used in messages.
+  std::string source;
+  std::string scene, planner, preset;
+  int strategy = 0;
+  double arena_w = 0.0, arena_h = 0.0;
+  double dt_s = 0.0, d_min_m = 0.0, radius_m = 0.0;
+  bool collision_free = false, all_reached = false;
+  std::optional<double> total_travel_time_s, min_clearance_m;
+  /// The report's end time, or the last path sample's time when the report gives null.
+  double end_time_s = 0.0;
+  std::vector<RobotView> robots;
+  std::vector<ContactView> contacts;
+  std::vector<DecisionView> decisions;
+
+  /// Index into `robots` of the robot with this id, or -1.
+  int index_of(int id) const;
+};
+
+/// Validates a parsed report. Throws ReportError naming `source` and the offending field (missing
+/// key, wrong type, non-finite number, unknown robot id in contacts or decisions, ...).
+ReportView parse_report(const nlohmann::json& report, const std::string& source);
+
+/// Reads a report file (FileError when unreadable) and parses it (ReportError for invalid JSON or
+/// a report of the wrong format).
+ReportView load_report(const std::string& path);
+
+/// A robot's interpolated state at time t (before the first sample: the first sample; after the
+/// last: the last position, where it stays).
+PathSample sample_at(const RobotView& robot, double t_s);
+
+// ---------------------------------------------------------------------------------------------
+// Outputs.
+
+struct PlotOptions {
+  /// Image width and height [px], in [kMinSize, kMaxSize].
+  int size = 1600;
+  /// TrueType font; empty = DejaVu Sans in the usual system locations.
+  std::string font_path;
+};
+
+struct FrameOptions {
+  int size = 1024;
+  /// Frames per simulated second, in (0, kMaxFps].
+  double fps = 10.0;
+  std::string font_path;
+  /// The ffmpeg program (a name looked up in PATH, or a path) used for video output.
+  std::string ffmpeg = "ffmpeg";
+};
+
+/// Throws RenderError unless the size / fps is in range. Called by the write_* functions too.
+void check_size(int size);
+void check_fps(double fps);
+
+/// Draws the path plot (Figure 2 of the paper): arena with a 1 m grid, every robot's path, start
+/// and goal markers, footprints at interval boundaries, contacts, legend, title. Writes a PNG to
+/// `png_path` and/or an SVG of the same drawing to `svg_path` (either may be empty, not both).
+void write_path_plot(const ReportView& report, const PlotOptions& options,
+                     const std::string& png_path, const std::string& svg_path);
+
+/// Renders one frame per 1/fps simulated seconds from t = 0 to the report's end time. Writes each
+/// frame as `frames_dir`/frame_NNNNN.png (if `frames_dir` is not empty) and/or pipes them to ffmpeg
+/// to make `video_path` (if not empty). ffmpeg's presence, the folders and the frame count are
+/// checked before anything is drawn. Returns the number of frames.
+long write_frames(const ReportView& report, const FrameOptions& options,
+                  const std::string& frames_dir, const std::string& video_path);
+
+/// The path of a frame in a frame folder (frame_00042.png, more digits beyond 99999 frames).
+std::string frame_path(const std::string& frames_dir, long index, long frame_count);
+
+/// Number of frames write_frames renders for this report and rate.
+long frame_count(const ReportView& report, double fps);
+
+/// Where `program` is found (itself if it contains a '/', else searched in PATH); empty if absent.
+std::string find_program(const std::string& program);
+
+// ---------------------------------------------------------------------------------------------
+// Training curves.
+
+struct TrainingRow {
+  long generation = 0;
+  double best_fitness = 0.0;
+  double mean_fitness = 0.0;
+};
+
+struct TrainingCurve {
+  std::string source;
+  std::vector<TrainingRow> rows;
+};
+
+/// Parses "generation,best_fitness,mean_fitness" CSV text strictly (exact header, three fields per
+/// row, integer increasing generations, finite numbers). Throws RenderError "source:line: ...".
+TrainingCurve parse_training_csv(std::string_view text, const std::string& source);
+
+/// Reads and parses a training CSV file.
+TrainingCurve load_training_csv(const std::string& path);
+
+/// Draws best and mean fitness per generation (log y when the values span more than two decades).
+void write_training_plot(const TrainingCurve& curve, const PlotOptions& options,
+                         const std::string& png_path, const std::string& svg_path);
+
+}  // namespace multinav::render

@@ -1,0 +1,264 @@
+// Validation of "multinav-report/1" reports: every field the renderer reads is checked once here
+// (presence, type, finiteness, cross references), so drawing code can trust the ReportView.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "render/render.hpp"
+#include "scenes/file_io.hpp"
+
+namespace multinav::render {
+namespace {
+
+using nlohmann::json;
+
+class Checker {
+ public:
+  explicit Checker(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw ReportError(source_ + ": " + (field.empty() ? "" : field + ": ") + what);
+  }
+
+  static std::string type_name(const json& v) {
+    if (v.is_null()) return "null";
+    if (v.is_boolean()) return "a boolean";
+    if (v.is_number()) return "a number";
+    if (v.is_string()) return "a string";
+    if (v.is_array()) return "an array";
+    return "an object";
+  }
+
+  const json& key(const json& obj, const std::string& where, const char* name) const {
+    const auto it = obj.find(name);
+    if (it == obj.end()) fail(where, std::string("missing key \"") + name + "\"");
+    return *it;
+  }
+  static std::string sub(const std::string& where, const char* name) {
+    return where.empty() ? std::string(name) : where + "." + name;
+  }
+  static std::string idx(const std::string& where, std::size_t i) {
+    return where + "[" + std::to_string(i) + "]";
+  }
+
+  const json& object(const json& v, const std::string& field) const {
+    if (!v.is_object()) fail(field, "expected an object, got " + type_name(v));
+    return v;
+  }
+  const json& array(const json& v, const std::string& field) const {
+    if (!v.is_array()) fail(field, "expected an array, got " + type_name(v));
+    return v;
+  }
+  double number(const json& v, const std::string& field) const {
+    if (!v.is_number()) fail(field, "expected a number, got " + type_name(v));
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(field, "expected a finite number");
+    return d;
+  }
+  std::optional<double> number_or_null(const json& v, const std::string& field) const {
+    if (v.is_null()) return std::nullopt;
+    return number(v, field);
+  }
+  int integer(const json& v, const std::string& field) const {
+    if (!v.is_number_integer()) fail(field, "expected an integer, got " + type_name(v));
+    const auto i = v.get<std::int64_t>();
+    if (i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max()) {
+      fail(field, "integer out of range");
+    }
+    return static_cast<int>(i);
+  }
+  std::string string(const json& v, const std::string& field) const {
+    if (!v.is_string()) fail(field, "expected a string, got " + type_name(v));
+    return v.get<std::string>();
+  }
+  bool boolean(const json& v, const std::string& field) const {
+    if (!v.is_boolean()) fail(field, "expected true or false, got " + type_name(v));
+    return v.get<bool>();
+  }
+  Vec2 vec2(const json& v, const std::string& field) const {
+    if (!v.is_array() || v.size() != 2) fail(field, "expected [x, y]");
+    return {number(v[0], field + "[0]"), number(v[1], field + "[1]")};
+  }
+
+ private:
+  const std::string& source_;
+};
+
+Role parse_role(const Checker& c, const std::string& s, const std::string& field) {
+  if (s == "free") return Role::free;
+  if (s == "zero") return Role::zero;
+  if (s == "partial") return Role::partial;
+  c.fail(field, "\"" + s + "\" is not a role (free, zero or partial)");
+}
+
+}  // namespace
+
+int ReportView::index_of(int id) const {
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i].id == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+ReportView parse_report(const json& r, const std::string& source) {
+  const Checker c(source);
+  if (!r.is_object()) c.fail("", "a report must be a JSON object, got " + Checker::type_name(r));
+  ReportView v;
+  v.source = source;
+  const std::string format = c.string(c.key(r, "", "format"), "format");
+  if (format != kReportFormat) {
+    c.fail("format", "\"" + format + "\" is not a report format this version reads (expected \"" +
+                         kReportFormat + "\")");
+  }
+  v.scene = c.string(c.key(r, "", "scene"), "scene");
+  v.planner = c.string(c.key(r, "", "planner"), "planner");
+  v.strategy = c.integer(c.key(r, "", "strategy"), "strategy");
+  if (const auto it = r.find("preset"); it != r.end() && !it->is_null()) {
+    v.preset = c.string(*it, "preset");
+  }
+  const Vec2 arena = c.vec2(c.key(r, "", "arena"), "arena");
+  if (arena.x() <= 0 || arena.y() <= 0 || arena.x() > 1e6 || arena.y() > 1e6) {
+    c.fail("arena", "sides must be in (0, 1e6] m");
+  }
+  v.arena_w = arena.x();
+  v.arena_h = arena.y();
+
+  const json& params = c.object(c.key(r, "", "params"), "params");
+  v.dt_s = c.number(c.key(params, "params", "dt_s"), "params.dt_s");
+  v.d_min_m = c.number(c.key(params, "params", "d_min_m"), "params.d_min_m");
+  v.radius_m = c.number(c.key(params, "params", "radius_m"), "params.radius_m");
+  if (v.dt_s <= 0) c.fail("params.dt_s", "must be positive");
+  if (v.d_min_m <= 0) c.fail("params.d_min_m", "must be positive");
+  if (v.radius_m <= 0) c.fail("params.radius_m", "must be positive");
+
+  v.collision_free = c.boolean(c.key(r, "", "collision_free"), "collision_free");
+  v.all_reached = c.boolean(c.key(r, "", "all_reached"), "all_reached");
+  for (const char* name :
+       {"total_travel_time_s", "min_clearance_m", "planning_cpu_s", "physics_cpu_s"}) {
+    if (const auto it = r.find(name); it != r.end()) {
+      const auto value = c.number_or_null(*it, name);
+      if (std::string(name) == "total_travel_time_s") v.total_travel_time_s = value;
+      if (std::string(name) == "min_clearance_m") v.min_clearance_m = value;
+    }
+  }
+  const auto end_time = c.number_or_null(c.key(r, "", "end_time_s"), "end_time_s");
+  if (end_time && *end_time < 0) c.fail("end_time_s", "must not be negative");
+
+  const json& robots = c.array(c.key(r, "", "robots"), "robots");
+  std::set<int> ids;
+  double last_sample = 0.0;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const std::string w = Checker::idx("robots", i);
+    const json& jr = c.object(robots[i], w);
+    RobotView rb;
+    rb.id = c.integer(c.key(jr, w, "id"), w + ".id");
+    if (!ids.insert(rb.id).second)
+      c.fail(w + ".id", "robot id " + std::to_string(rb.id) + " repeats");
+    rb.start = c.vec2(c.key(jr, w, "start"), w + ".start");
+    rb.goal = c.vec2(c.key(jr, w, "goal"), w + ".goal");
+    rb.reached = c.boolean(c.key(jr, w, "reached"), w + ".reached");
+    rb.travel_time_s = c.number_or_null(c.key(jr, w, "travel_time_s"), w + ".travel_time_s");
+    const std::string pw = w + ".path";
+    const json& path = c.array(c.key(jr, w, "path"), pw);
+    if (path.empty()) c.fail(pw, "needs at least one sample");
+    rb.path.reserve(path.size());
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const std::string sw = Checker::idx(pw, k);
+      const json& s = path[k];
+      if (!s.is_array() || s.size() != 4) c.fail(sw, "expected [t_s, x_m, y_m, heading_deg]");
+      PathSample ps;
+      ps.t_s = c.number(s[0], sw + "[0]");
+      ps.pos = {c.number(s[1], sw + "[1]"), c.number(s[2], sw + "[2]")};
+      ps.heading_deg = c.number(s[3], sw + "[3]");
+      if (!rb.path.empty() && ps.t_s <= rb.path.back().t_s) {
+        c.fail(sw + "[0]", "sample times must increase (" + std::to_string(ps.t_s) + " after " +
+                               std::to_string(rb.path.back().t_s) + ")");
+      }
+      rb.path.push_back(ps);
+    }
+    last_sample = std::max(last_sample, rb.path.back().t_s);
+    v.robots.push_back(std::move(rb));
+  }
+  v.end_time_s = end_time ? *end_time : last_sample;
+
+  auto robot_ref = [&](const json& j, const std::string& field) {
+    const int id = c.integer(j, field);
+    if (!ids.count(id)) c.fail(field, "robot " + std::to_string(id) + " is not in the report");
+    return id;
+  };
+
+  const json& contacts = c.array(c.key(r, "", "contacts"), "contacts");
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const std::string w = Checker::idx("contacts", i);
+    const json& jc = c.object(contacts[i], w);
+    ContactView ct;
+    ct.t_s = c.number(c.key(jc, w, "t"), w + ".t");
+    ct.a = robot_ref(c.key(jc, w, "a"), w + ".a");
+    const json& b = c.key(jc, w, "b");
+    if (b.is_string()) {
+      if (b.get<std::string>() != "wall") {
+        c.fail(w + ".b", "expected a robot id or \"wall\", got \"" + b.get<std::string>() + "\"");
+      }
+    } else {
+      ct.b = robot_ref(b, w + ".b");
+    }
+    ct.point = c.vec2(c.key(jc, w, "point"), w + ".point");
+    v.contacts.push_back(ct);
+  }
+
+  const json& decisions = c.array(c.key(r, "", "decisions"), "decisions");
+  for (std::size_t i = 0; i < decisions.size(); ++i) {
+    const std::string w = Checker::idx("decisions", i);
+    const json& jd = c.object(decisions[i], w);
+    DecisionView d;
+    d.interval = c.integer(c.key(jd, w, "interval"), w + ".interval");
+    d.round = c.integer(c.key(jd, w, "round"), w + ".round");
+    if (d.interval < 0) c.fail(w + ".interval", "must not be negative");
+    if (d.round < 0) c.fail(w + ".round", "must not be negative");
+    d.robot = robot_ref(c.key(jd, w, "robot"), w + ".robot");
+    const json& crit = c.key(jd, w, "critical");
+    if (!crit.is_null()) d.critical = robot_ref(crit, w + ".critical");
+    d.role = parse_role(c, c.string(c.key(jd, w, "role"), w + ".role"), w + ".role");
+    for (const char* name : {"distance_m", "angle_deg", "deviation_deg", "accel"}) {
+      if (const auto it = jd.find(name); it != jd.end())
+        c.number_or_null(*it, Checker::sub(w, name));
+    }
+    v.decisions.push_back(d);
+  }
+  return v;
+}
+
+ReportView load_report(const std::string& path) {
+  const std::string text = read_text_file(path, kMaxInputBytes);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann's message carries the line and column.
+    throw ReportError(path + ": invalid JSON: " + e.what());
+  }
+  return parse_report(j, path);
+}
+
+PathSample sample_at(const RobotView& robot, double t_s) {
+  const auto& p = robot.path;
+  if (t_s <= p.front().t_s) return p.front();
+  if (t_s >= p.back().t_s) return p.back();
+  const auto it = std::upper_bound(p.begin(), p.end(), t_s,
+                                   [](double t, const PathSample& s) { return t < s.t_s; });
+  const PathSample& b = *it;
+  const PathSample& a = *(it - 1);
+  const double f = (t_s - a.t_s) / (b.t_s - a.t_s);
+  PathSample s;
+  s.t_s = t_s;
+  s.pos = a.pos + f * (b.pos - a.pos);
+  // Interpolate the heading the short way round.
+  const double dh = std::remainder(b.heading_deg - a.heading_deg, 360.0);
+  s.heading_deg = a.heading_deg + f * dh;
+  return s;
+}
+
+}  // namespace multinav::render

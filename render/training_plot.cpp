@@ -1,0 +1,244 @@
+// Training curves: strict CSV parsing and the convergence plot (best and mean fitness per
+// generation, log y when the values span more than two decades).
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+
+#include "render/drawings.hpp"
+#include "render/marks.hpp"
+#include "render/rasterizer.hpp"
+#include "scenes/file_io.hpp"
+
+namespace multinav::render {
+namespace {
+
+constexpr const char* kHeader = "generation,best_fitness,mean_fitness";
+constexpr Rgba kInk{30, 30, 30, 255};
+constexpr Rgba kGrey{90, 90, 90, 255};
+constexpr Rgba kGridGrey{225, 225, 225, 255};
+
+[[noreturn]] void csv_fail(const std::string& source, std::size_t line, const std::string& what) {
+  throw RenderError(source + ":" + std::to_string(line) + ": " + what);
+}
+
+double parse_double(std::string_view f, const std::string& source, std::size_t line,
+                    const char* name) {
+  double v = 0;
+  const auto res = std::from_chars(f.data(), f.data() + f.size(), v);
+  if (f.empty() || res.ec != std::errc() || res.ptr != f.data() + f.size()) {
+    csv_fail(source, line, std::string(name) + " \"" + std::string(f) + "\" is not a number");
+  }
+  if (!std::isfinite(v)) csv_fail(source, line, std::string(name) + " is not finite");
+  return v;
+}
+
+/// Plot-area mapping for one axis, linear or log10.
+struct Axis {
+  double lo = 0, hi = 1;
+  bool log = false;
+  float p0 = 0, p1 = 1;  // pixel positions of lo and hi
+  float map(double v) const {
+    const double a = log ? std::log10(lo) : lo, b = log ? std::log10(hi) : hi;
+    const double x = log ? std::log10(v) : v;
+    return p0 + static_cast<float>((x - a) / (b - a)) * (p1 - p0);
+  }
+};
+
+}  // namespace
+
+TrainingCurve parse_training_csv(std::string_view text, const std::string& source) {
+  TrainingCurve curve;
+  curve.source = source;
+  std::size_t line_no = 0, pos = 0;
+  bool header = false;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF files
+    if (!header) {
+      if (line != kHeader) {
+        csv_fail(source, line_no,
+                 "expected the header \"" + std::string(kHeader) + "\", got \"" +
+                     std::string(line.substr(0, 80)) + "\"");
+      }
+      header = true;
+      continue;
+    }
+    if (line.empty()) {
+      if (pos >= text.size()) break;  // the final newline
+      csv_fail(source, line_no, "empty line");
+    }
+    std::string_view f[3];
+    std::size_t start = 0;
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t comma = line.find(',', start);
+      if (k < 2 && comma == std::string_view::npos) {
+        csv_fail(source, line_no, "expected 3 comma-separated fields");
+      }
+      f[k] = line.substr(start, k < 2 ? comma - start : std::string_view::npos);
+      start = comma + 1;
+    }
+    if (f[2].find(',') != std::string_view::npos) {
+      csv_fail(source, line_no, "expected 3 comma-separated fields, got more");
+    }
+    TrainingRow row;
+    const auto res = std::from_chars(f[0].data(), f[0].data() + f[0].size(), row.generation);
+    if (f[0].empty() || res.ec != std::errc() || res.ptr != f[0].data() + f[0].size() ||
+        row.generation < 0) {
+      csv_fail(source, line_no,
+               "generation \"" + std::string(f[0]) + "\" is not a non-negative integer");
+    }
+    if (!curve.rows.empty() && row.generation <= curve.rows.back().generation) {
+      csv_fail(source, line_no,
+               "generations must increase (" + std::to_string(row.generation) + " after " +
+                   std::to_string(curve.rows.back().generation) + ")");
+    }
+    row.best_fitness = parse_double(f[1], source, line_no, "best_fitness");
+    row.mean_fitness = parse_double(f[2], source, line_no, "mean_fitness");
+    curve.rows.push_back(row);
+  }
+  if (!header)
+    csv_fail(source, 1, "empty file, expected the header \"" + std::string(kHeader) + "\"");
+  if (curve.rows.empty()) csv_fail(source, line_no, "no generations after the header");
+  return curve;
+}
+
+TrainingCurve load_training_csv(const std::string& path) {
+  return parse_training_csv(read_text_file(path, kMaxInputBytes), path);
+}
+
+DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font& font) {
+  const float S = static_cast<float>(size);
+  const float u = std::max(0.5f, S / 1600.0f);
+  DisplayList dl;
+  dl.width = dl.height = size;
+  const float px0 = 0.12f * S, px1 = 0.96f * S, py0 = 0.09f * S, py1 = 0.88f * S;
+
+  double lo = curve.rows.front().best_fitness, hi = lo;
+  for (const auto& r : curve.rows) {
+    lo = std::min({lo, r.best_fitness, r.mean_fitness});
+    hi = std::max({hi, r.best_fitness, r.mean_fitness});
+  }
+  Axis x{static_cast<double>(curve.rows.front().generation),
+         static_cast<double>(curve.rows.back().generation), false, px0, px1};
+  if (x.hi <= x.lo) x.lo -= 0.5, x.hi += 0.5;
+  Axis y;
+  y.p0 = py1;
+  y.p1 = py0;
+  y.log = lo > 0 && hi / lo > 100.0;
+  double ystep = 1;
+  if (y.log) {
+    y.lo = std::pow(10.0, std::floor(std::log10(lo)));
+    y.hi = std::pow(10.0, std::ceil(std::log10(hi)));
+  } else {
+    const double span = hi > lo ? hi - lo : std::max(1.0, std::abs(hi));
+    ystep = nice_step(span * 1.1, 8);
+    y.lo = std::floor((lo - (hi > lo ? 0.0 : span / 2)) / ystep) * ystep;
+    y.hi = std::ceil((hi + (hi > lo ? 0.0 : span / 2)) / ystep) * ystep;
+    if (y.hi <= y.lo) y.hi = y.lo + ystep;
+  }
+
+  const float fs_tick = 0.0125f * S, fs_axis = 0.0145f * S;
+  const Stroke grid{kGridGrey, std::max(1.0f, u)};
+  // Vertical grid and generation ticks.
+  const double xstep = std::max(1.0, nice_step(x.hi - x.lo, 10));
+  for (double g = std::ceil(x.lo / xstep) * xstep; g <= x.hi + 1e-9; g += xstep) {
+    const float p = x.map(g);
+    dl.line({p, py0}, {p, py1}, grid);
+    dl.text(tick_label(g, xstep), {p, py1 + 0.006f * S + 1.15f * fs_tick}, fs_tick, kInk,
+            Anchor::centre);
+  }
+  // Horizontal grid and fitness ticks.
+  auto ytick = [&](double v, const std::string& label, bool major) {
+    const float p = y.map(v);
+    dl.line({px0, p}, {px1, p}, major ? grid : Stroke{Rgba{240, 240, 240, 255}, grid.width});
+    if (major) {
+      dl.text(label, {px0 - 0.008f * S, p + font.cap_height(fs_tick) / 2}, fs_tick, kInk,
+              Anchor::right);
+    }
+  };
+  if (y.log) {
+    const int e0 = static_cast<int>(std::lround(std::log10(y.lo)));
+    const int e1 = static_cast<int>(std::lround(std::log10(y.hi)));
+    const int every = std::max(1, (e1 - e0 + 9) / 10);
+    for (int e = e0; e <= e1; ++e) {
+      const double v = std::pow(10.0, e);
+      if ((e - e0) % every == 0) {
+        ytick(v, std::abs(e) <= 4 ? tick_label(v, std::min(1.0, v)) : "1e" + std::to_string(e),
+              true);
+      }
+      if (every == 1 && e < e1) {
+        for (int m = 2; m <= 9; ++m) ytick(v * m, "", false);
+      }
+    }
+  } else {
+    for (double v = y.lo; v <= y.hi + ystep * 1e-6; v += ystep)
+      ytick(v, tick_label(v, ystep), true);
+  }
+  dl.rect(px0, py0, px1, py1, std::nullopt, Stroke{kGrey, 2.0f * u});
+  dl.text("generation", {(px0 + px1) / 2, py1 + 0.006f * S + 1.15f * fs_tick + 1.7f * fs_axis},
+          fs_axis, kInk, Anchor::centre);
+  dl.text(y.log ? "fitness (log scale)" : "fitness", {0.035f * S, (py0 + py1) / 2}, fs_axis, kInk,
+          Anchor::centre, true);
+  const std::string title = "Training convergence \u00b7 " +
+                            std::filesystem::path(curve.source).filename().string() + " \u00b7 " +
+                            std::to_string(curve.rows.size()) + " generations";
+  dl.text(title, {S / 2, 0.055f * S}, fit(font, title, 0.019f * S, 0.94f * S), kInk,
+          Anchor::centre);
+
+  // Curves (points at non-positive values cannot be drawn on a log axis; there are none, since
+  // log scale is only chosen when every value is positive).
+  const Rgba best_c = robot_colour(0), mean_c = robot_colour(1);
+  std::vector<Point> best, mean;
+  for (const auto& r : curve.rows) {
+    const float px = x.map(static_cast<double>(r.generation));
+    best.push_back({px, y.map(r.best_fitness)});
+    mean.push_back({px, y.map(r.mean_fitness)});
+  }
+  const Stroke best_s{best_c, 3.0f * u}, mean_s{mean_c, 3.0f * u, Dash::dashed};
+  if (best.size() == 1) {
+    dl.circle(best[0], 5 * u, best_c, std::nullopt);
+    dl.circle(mean[0], 5 * u, mean_c, std::nullopt);
+  } else {
+    dl.polyline(mean, mean_s);
+    dl.polyline(best, best_s);
+  }
+  // Legend, top right inside the plot.
+  const float fs = 0.013f * S, row = 0.026f * S;
+  const float lw =
+      0.05f * S +
+      std::max(font.text_width("best fitness", fs), font.text_width("mean fitness", fs)) +
+      0.03f * S;
+  const float lx1 = px1 - 0.015f * S, lx0 = lx1 - lw, ly0 = py0 + 0.015f * S;
+  dl.rect(lx0, ly0, lx1, ly0 + 2.6f * row, Rgba{255, 255, 255, 235}, Stroke{kGridGrey, 1.5f * u});
+  const float base_off = row / 2 + font.cap_height(fs) / 2;
+  for (int k = 0; k < 2; ++k) {
+    const float ry = ly0 + 0.3f * row + k * row;
+    dl.line({lx0 + 0.012f * S, ry + row / 2}, {lx0 + 0.05f * S, ry + row / 2},
+            k == 0 ? best_s : mean_s);
+    dl.text(k == 0 ? "best fitness" : "mean fitness", {lx0 + 0.062f * S, ry + base_off}, fs, kInk);
+  }
+  return dl;
+}
+
+void write_training_plot(const TrainingCurve& curve, const PlotOptions& options,
+                         const std::string& png_path, const std::string& svg_path) {
+  check_size(options.size);
+  if (png_path.empty() && svg_path.empty())
+    throw RenderError("training plot: no output file given");
+  if (!png_path.empty()) check_writable(png_path);
+  if (!svg_path.empty()) check_writable(svg_path);
+  const Font font(options.font_path);
+  const DisplayList dl = build_training_plot(curve, options.size, font);
+  if (!png_path.empty()) {
+    Rasterizer raster;
+    write_file_atomic(png_path, encode_png(raster.draw(dl, font)));
+  }
+  if (!svg_path.empty()) write_file_atomic(svg_path, to_svg(dl));
+}
+
+}  // namespace multinav::render
