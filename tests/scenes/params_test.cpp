@@ -283,7 +283,8 @@ TEST(ApplyParam, DocumentedRangesAreTheCheckedRanges) {
     }
     ++checked;
   }
-  EXPECT_EQ(checked, 24);  // every parameter but the 2 enums and the 2 booleans
+  // Every parameter but the 2 enums and the 2 booleans.
+  EXPECT_EQ(checked, static_cast<int>(param_table().size()) - 4);
 }
 
 TEST(CheckParams, Relations) {
