@@ -103,7 +103,7 @@ DisplayList build_path_plot(const ReportView& report, int size, const Font& font
   for (std::size_t i = 0; i < report.robots.size(); ++i) {
     const RobotView& r = report.robots[i];
     Rgba c = robot_colour(i);
-    c.a = 120;
+    c.a = 100;
     const double t_end = r.path.back().t_s;
     // Keep pathological reports (tiny dT, long runs) bounded: at most 4000 footprints per robot.
     const long n = static_cast<long>(std::floor(t_end / report.dt_s + 1e-9)) + 1;

@@ -23,6 +23,29 @@ struct Vertex {
   std::uint8_t r, g, b, a;
 };
 
+/// Segments of a circle of `radius` px. Chords of about 4 px: the sagitta (about 2 / r px) is
+/// under 0.1 px from r = 20 px up, and the triangle count is what drives llvmpipe's time.
+int segments(float radius) {
+  return std::clamp(static_cast<int>(std::ceil(2.0f * std::numbers::pi_v<float> * radius / 4.0f)),
+                    16, 720);
+}
+
+/// An upper bound of the vertices a command tessellates into at scale k: reserving it up front
+/// avoids growing a multi-megabyte array step by step (first-touch page faults dominate otherwise).
+std::size_t vertex_estimate(const Command& c, float k) {
+  constexpr std::size_t kPerSegment = 18;  // core + two feather quads
+  if (const auto* p = std::get_if<PolylineCmd>(&c)) return (p->points.size() + 2) * kPerSegment;
+  if (const auto* ci = std::get_if<CircleCmd>(&c)) {
+    const auto n = static_cast<std::size_t>(
+        segments(k * (ci->radius + (ci->stroke ? ci->stroke->width : 0.0f))));
+    return n * ((ci->fill ? 9 : 0) + (ci->stroke ? kPerSegment + 2 : 0));
+  }
+  if (const auto* po = std::get_if<PolygonCmd>(&c))
+    return (po->points.size() + 2) * (9 + kPerSegment);
+  if (const auto* t = std::get_if<TextCmd>(&c)) return t->text.size() * 6;
+  return 0;
+}
+
 /// Collects triangles; every shape is in (already scaled) pixel coordinates, y down.
 ///
 /// Antialiasing is analytic: every edge gets a `feather`-wide band (one output pixel) whose alpha
@@ -236,12 +259,6 @@ class Tessellator {
     }
   }
 
-  static int segments(float radius) {
-    // Chords of about 4 px: the sagitta (about 2 / r px) is under 0.1 px from r = 20 px up, and
-    // the triangle count is what drives llvmpipe's time.
-    return std::clamp(static_cast<int>(std::ceil(2.0f * std::numbers::pi_v<float> * radius / 4.0f)),
-                      16, 720);
-  }
   static float angle(int i, int n) { return 2.0f * std::numbers::pi_v<float> * i / n; }
   static Point on_circle(Point c, float r, float a) {
     return {c.x + r * std::cos(a), c.y + r * std::sin(a)};
@@ -471,6 +488,9 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
 
   // Tessellate in display-list order (painter's algorithm) into one triangle array.
   m.vertices.clear();
+  std::size_t estimate = 0;
+  for (const Command& c : list.commands) estimate += vertex_estimate(c, static_cast<float>(k));
+  m.vertices.reserve(estimate);
   Tessellator tess(m.vertices, m.white_u, m.white_v, static_cast<float>(k));
   const float kf = static_cast<float>(k);
   auto sc = [kf](Point p) { return Point{p.x * kf, p.y * kf}; };
@@ -504,9 +524,9 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
   glViewport(0, 0, w, h);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  // Display-list y runs down; flip here so that pixel (x, y) of the list is pixel (x, y) of the
-  // image once rows are read back top first.
-  glOrtho(0.0, w, h, 0.0, -1.0, 1.0);
+  // Display-list y runs down. Mapping y = 0 to GL's first (bottom) row makes glReadPixels return
+  // the rows top first, so the image needs no flip.
+  glOrtho(0.0, w, 0.0, h, -1.0, 1.0);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glDisable(GL_DEPTH_TEST);
@@ -533,36 +553,31 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
     glDisableClientState(GL_COLOR_ARRAY);
   }
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  m.readback.resize(static_cast<std::size_t>(w) * h * 4);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
-  if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
-    throw std::runtime_error("OpenGL error " + std::to_string(err) + " while rendering");
-  }
-
-  // GL rows are bottom first: flip, drop alpha, and box-filter k x k blocks.
   Image img;
   img.width = list.width;
   img.height = list.height;
   img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
-  if (k == 1) {
-    for (int y = 0; y < h; ++y) {
-      const std::uint8_t* src = m.readback.data() + static_cast<std::size_t>(h - 1 - y) * w * 4;
-      std::uint8_t* dst = img.rgb.data() + static_cast<std::size_t>(y) * w * 3;
-      for (int x = 0; x < w; ++x, src += 4, dst += 3) {
-        dst[0] = src[0];
-        dst[1] = src[1];
-        dst[2] = src[2];
-      }
+  auto check = [] {
+    if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+      throw std::runtime_error("OpenGL error " + std::to_string(err) + " while rendering");
     }
+  };
+  if (k == 1) {
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, img.rgb.data());
+    check();
     return img;
   }
+  m.readback.resize(static_cast<std::size_t>(w) * h * 4);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
+  check();
+  // Box-filter k x k blocks.
   const int kk = k * k;
   for (int y = 0; y < img.height; ++y) {
     std::uint8_t* dst = img.rgb.data() + static_cast<std::size_t>(y) * img.width * 3;
     for (int x = 0; x < img.width; ++x) {
       int sum[3] = {0, 0, 0};
       for (int dy = 0; dy < k; ++dy) {
-        const int gl_row = h - 1 - (y * k + dy);
+        const int gl_row = y * k + dy;
         const std::uint8_t* src =
             m.readback.data() + (static_cast<std::size_t>(gl_row) * w + x * k) * 4;
         for (int dx = 0; dx < k; ++dx) {
