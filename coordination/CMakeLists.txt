@@ -6,3 +6,5 @@ add_library(multinav_coordination
   report.cpp)
 target_include_directories(multinav_coordination PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(multinav_coordination PUBLIC multinav_planners)
+# Training of Approach 1's network (issue 3): fitness modes, GA driver, checkpoints.
+target_sources(multinav_coordination PRIVATE training.cpp)

@@ -9,3 +9,5 @@ target_link_libraries(multinav_cli PUBLIC multinav_coordination multinav_render 
 
 add_executable(multinav main.cpp)
 target_link_libraries(multinav PRIVATE multinav_cli)
+# multinav train (issue 3).
+target_sources(multinav_cli PRIVATE cmd_train.cpp)

@@ -1,1 +1,5 @@
 # tests for coordination
+# Approach 1 training (issue 3). training_bench times the pieces; it is not a test.
+add_executable(training_bench training_bench.cpp)
+target_link_libraries(training_bench PRIVATE multinav_coordination multinav_options)
+multinav_add_test(training_test training_test.cpp LIBS multinav_coordination)

@@ -1,1 +1,5 @@
 # tests for planners
+# Approach 1 (issue 3): network, genome, network files, nn planner, oracle, GA.
+multinav_add_test(nn_network_test nn_network_test.cpp LIBS multinav_planners)
+multinav_add_test(oracle_planner_test oracle_planner_test.cpp LIBS multinav_planners)
+multinav_add_test(ga_test ga_test.cpp LIBS multinav_planners)

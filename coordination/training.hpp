@@ -1,0 +1,190 @@
+// Training of Approach 1's network (SPEC 5): training scenes, the two fitness functions, the GA
+// driver and its checkpoints. It lives in coordination because both fitness modes run the
+// coordination loop: `imitation` once, to collect the oracle's decisions (teacher forcing), and
+// `travel-time` for every genome.
+//
+// Imitation (the default) precomputes what does not depend on the genome: every training scene is
+// run once (analytic executor) with the oracle as the planner, and each planner call is recorded
+// with the oracle's answer as the target. A genome's fitness is then forward passes over those
+// fixed situations plus two cheap penalty checks: the situations are the oracle's, not the
+// network's (teacher forcing), so errors do not accumulate. The paper's batch mode, in which the
+// robots follow the network and errors accumulate, is what `travel-time` does.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planners/ga.hpp"
+#include "planners/nn_file.hpp"
+#include "planners/nn_network.hpp"
+#include "scenes/params.hpp"
+#include "scenes/scene.hpp"
+
+namespace multinav {
+
+enum class FitnessMode { imitation, travel_time };
+/// "imitation" / "travel-time".
+std::string_view fitness_mode_name(FitnessMode mode);
+std::optional<FitnessMode> parse_fitness_mode(std::string_view name);
+
+/// The paper's fixed penalties (SPEC 5), added to the fitness once per occurrence.
+struct FitnessPenalties {
+  /// Per decision whose motion would hit the most critical robot (imitation), or per robot-robot
+  /// contact (travel-time).
+  double hit = 200.0;
+  /// Per decision (imitation) or interval (travel-time) violating a constraint.
+  double violation = 2000.0;
+  /// Once, when the network has fewer than `min_neurons` hidden neurons.
+  double few_neurons = 2000.0;
+  int min_neurons = 3;
+};
+
+/// Everything that determines a training's result (and nothing that does not, such as threads).
+struct TrainingOptions {
+  FitnessMode fitness = FitnessMode::imitation;
+  /// Preset of the training scenes' parameters.
+  Preset preset = Preset::safe;
+  /// Training scenes, in [1, 100000]; paper 200.
+  int scenes = 200;
+  /// Robots per training scene, in [1, 1000]; paper 8.
+  int robots = 8;
+  /// Seed of the training scenes and of the GA.
+  std::uint64_t seed = 1;
+  WeightRange weights = WeightRange::unit;
+  /// GA settings; ga.seed is ignored (the GA's stream is derived from `seed`).
+  GaParams ga;
+};
+
+/// Empty when valid, else the first problem.
+std::string check_training_options(const TrainingOptions& options);
+
+/// The `multinav train` options that reproduce a training (without --out and other outputs).
+std::string training_command(const TrainingOptions& options);
+
+/// Seed of training scene k: derived from the training seed, with the top bit set so that it never
+/// equals a small seed such as 1..5, which the test scenes paper-1..paper-5 use.
+std::uint64_t training_scene_seed(std::uint64_t seed, int k);
+/// Seed of the GA's random stream.
+std::uint64_t training_ga_seed(std::uint64_t seed);
+/// Training scene k (random_scene of the paper's setting).
+Scene training_scene(const TrainingOptions& options, const Params& params, int k);
+
+/// One recorded planning situation with the oracle's target (SPEC 5), and what the penalty checks
+/// need: the robot's own state and goal line, the critical robot's constant-velocity motion.
+struct ImitationDecision {
+  /// Network inputs (encode_inputs) and the deviation's sign.
+  double closeness = 0.0, frontness = 0.0, turn_sign = -1.0;
+  /// The oracle's answer.
+  double target_deviation = 0.0, target_accel = 0.0;
+  RobotState self;
+  double goal_line = 0.0;
+  Vec2 other_p = Vec2::Zero(), other_v = Vec2::Zero();
+  double arena_w = 0.0, arena_h = 0.0;
+  /// Genome-independent prefilters: whether any action could come within 2 r of the critical
+  /// robot, or take the disk out of the arena, during the interval (reach bound at a_max).
+  bool may_hit = true, may_leave = true;
+};
+
+struct ImitationSet {
+  Params params;
+  std::vector<ImitationDecision> decisions;
+  /// Scene s's decisions are decisions[scene_begin[s] .. scene_begin[s + 1]).
+  std::vector<int> scene_begin;
+};
+
+/// Runs every training scene once with the oracle (analytic executor, in parallel over scenes)
+/// and records its decisions. Deterministic for any thread count.
+ImitationSet build_imitation_set(const TrainingOptions& options, int threads);
+
+/// The penalty checks of one imitation decision for a command.
+struct DecisionPenalty {
+  bool hit = false;
+  bool violation = false;
+};
+/// "Would hit": the robot's segment (make_segment over dT) and the critical robot's
+/// constant-velocity motion come closer than 2 radius_m at a check step of the interval (the
+/// sample times of coordination's leaves_arena). "Violates": at such a step the disk is further
+/// outside the arena than at the start (coordination's rule), or, when on_violation is stop (the
+/// paper preset; safe saturates the turn instead), the turn exceeds omega_max dT.
+DecisionPenalty decision_penalty(const ImitationDecision& d, const PlanCommand& cmd,
+                                 const Params& params);
+
+struct FitnessBreakdown {
+  /// Imitation: mean over scenes (with decisions) of the mean error; travel-time: mean over scenes
+  /// of the sum of travel times [s].
+  double base = 0.0;
+  long long decisions = 0;
+  long long hits = 0;
+  long long violations = 0;
+  bool few_neurons = false;
+  /// base + penalties: the minimised value.
+  double fitness = 0.0;
+};
+
+/// Paper eq. 2 against the oracle's targets, plus penalties (decision_penalty): the mean over
+/// scenes with decisions of the mean over their decisions of
+/// |theta_t - theta| / 90deg + |a_t - a| / (a_max - a_min), plus 200 per hit and 2000 per
+/// violating decision (summed over all decisions, not averaged), plus 2000 once for fewer than 3
+/// hidden neurons. Allocation-free.
+FitnessBreakdown imitation_fitness(const Network& net, const ImitationSet& set,
+                                   const FitnessPenalties& penalties = {});
+
+/// Paper eq. 1 over the scenes with the network planning (analytic executor): mean over scenes of
+/// the total travel time, plus 200 per robot-robot contact, 2000 per violation, 2000 for too few
+/// neurons.
+FitnessBreakdown travel_time_fitness(const Network& net, std::span<const Scene> scenes,
+                                     const Params& params, const FitnessPenalties& penalties = {});
+
+/// The GA over genomes with the chosen fitness. Construction does the precomputation.
+class Trainer {
+ public:
+  Trainer(const TrainingOptions& options, int threads);
+  // The GA's fitness function refers to this object.
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  GaState initial() { return ga_.initial(); }
+  void step(GaState& state) { ga_.step(state); }
+  bool done(const GaState& state) const { return ga_.done(state); }
+  /// The fitness of one genome (pure).
+  FitnessBreakdown evaluate(const BitString& genome) const;
+  const TrainingOptions& options() const { return options_; }
+  const Params& params() const { return params_; }
+  /// Decisions recorded for imitation (0 in travel-time mode).
+  std::size_t decision_count() const { return set_.decisions.size(); }
+  long long evaluations() const { return ga_.evaluations(); }
+
+ private:
+  TrainingOptions options_;
+  Params params_;
+  ImitationSet set_;
+  std::vector<Scene> scenes_;
+  GeneticAlgorithm ga_;
+};
+
+/// The network file of a training's best genome (with its training record).
+NetworkFile trained_network_file(const TrainingOptions& options, const GaState& state);
+
+/// CSV `generation,best_fitness,mean_fitness`, one row per generation.
+std::string format_curve_csv(const GaState& state);
+
+inline constexpr std::string_view kCheckpointFormat = "multinav-train-checkpoint/1";
+inline constexpr std::size_t kMaxCheckpointBytes = 256u << 20;
+
+struct Checkpoint {
+  TrainingOptions options;
+  GaState state;
+  /// Output paths of the interrupted training (defaults when resuming); may be empty.
+  std::string out_path, curve_path;
+};
+
+/// Checkpoint JSON text (format multinav-train-checkpoint/1).
+std::string format_checkpoint(const Checkpoint& checkpoint);
+/// Parses and validates a checkpoint; throws std::invalid_argument naming `source` and the field.
+Checkpoint parse_checkpoint(const std::string& text, const std::string& source);
+
+}  // namespace multinav

@@ -1,0 +1,316 @@
+#include "planners/ga.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+namespace multinav {
+
+std::string check_ga_params(const GaParams& p) {
+  if (p.population < 2 || p.population > 100000) return "population must be in [2, 100000]";
+  if (p.generations < 0 || p.generations > 1000000) return "generations must be in [0, 1000000]";
+  if (!(p.crossover >= 0.0 && p.crossover <= 1.0)) return "crossover must be in [0, 1]";
+  if (!(p.mutation >= 0.0 && p.mutation <= 1.0)) return "mutation must be in [0, 1]";
+  if (p.tournament < 1 || p.tournament > p.population) {
+    return "tournament must be in [1, population]";
+  }
+  if (p.elitism < 0 || p.elitism > p.population - 1)
+    return "elitism must be in [0, population - 1]";
+  return {};
+}
+
+int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+void parallel_for(int n, int threads, const std::function<void(int)>& fn) {
+  if (n <= 0) return;
+  const int workers = std::min(n, std::max(1, threads));
+  std::atomic<int> next{0};
+  std::mutex error_mutex;
+  int error_index = n;
+  std::exception_ptr error;
+  auto work = [&] {
+    for (int i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
+      try {
+        fn(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (i < error_index) {
+          error_index = i;
+          error = std::current_exception();
+        }
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(workers - 1));
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+GeneticAlgorithm::GeneticAlgorithm(const GaParams& params, int bits, FitnessFunction fitness,
+                                   CanonicalFunction canonical, int threads)
+    : params_(params),
+      bits_(bits),
+      fitness_(std::move(fitness)),
+      canonical_(std::move(canonical)),
+      threads_(resolve_threads(threads)) {
+  const std::string problem = check_ga_params(params);
+  if (!problem.empty()) throw std::invalid_argument("GA: " + problem);
+  if (bits <= 0) throw std::invalid_argument("GA: genome length must be positive");
+  if (!fitness_) throw std::invalid_argument("GA: no fitness function");
+}
+
+GaState GeneticAlgorithm::initial() {
+  Rng rng(params_.seed);
+  GaState state;
+  state.generation = 0;
+  state.population.assign(static_cast<std::size_t>(params_.population), BitString(bits_, 0));
+  for (BitString& g : state.population) {
+    std::uint64_t word = 0;
+    for (int b = 0; b < bits_; ++b) {
+      if (b % 64 == 0) word = rng.next_u64();
+      g[b] = static_cast<std::uint8_t>((word >> (b % 64)) & 1u);
+    }
+  }
+  state.rng_state = rng.state();
+  cache_.clear();
+  evaluate(state);
+  return state;
+}
+
+int GeneticAlgorithm::tournament(const std::vector<double>& fitness, Rng& rng) const {
+  int winner = static_cast<int>(rng.below(fitness.size()));
+  for (int k = 1; k < params_.tournament; ++k) {
+    const int c = static_cast<int>(rng.below(fitness.size()));
+    if (fitness[c] < fitness[winner] || (fitness[c] == fitness[winner] && c < winner)) winner = c;
+  }
+  return winner;
+}
+
+void GeneticAlgorithm::step(GaState& state) {
+  if (state.population.size() != static_cast<std::size_t>(params_.population)) {
+    throw std::invalid_argument("GA: state population size does not match the parameters");
+  }
+  Rng rng(0);
+  rng.set_state(state.rng_state);
+  const int pop = params_.population;
+
+  // Elites: the best by fitness, lower index first on ties.
+  std::vector<int> rank(pop);
+  for (int i = 0; i < pop; ++i) rank[i] = i;
+  std::stable_sort(rank.begin(), rank.end(),
+                   [&](int a, int b) { return state.fitness[a] < state.fitness[b]; });
+  std::vector<BitString> next;
+  next.reserve(pop);
+  for (int e = 0; e < params_.elitism; ++e) next.push_back(state.population[rank[e]]);
+
+  auto mutate = [&](BitString& g) {
+    if (params_.mutation <= 0.0) return;
+    for (int b = 0; b < bits_; ++b) {
+      if (rng.bernoulli(params_.mutation)) g[b] ^= 1u;
+    }
+  };
+  while (static_cast<int>(next.size()) < pop) {
+    BitString a = state.population[tournament(state.fitness, rng)];
+    BitString b = state.population[tournament(state.fitness, rng)];
+    if (rng.bernoulli(params_.crossover)) {
+      std::uint64_t word = 0;
+      for (int k = 0; k < bits_; ++k) {
+        if (k % 64 == 0) word = rng.next_u64();
+        if ((word >> (k % 64)) & 1u) std::swap(a[k], b[k]);
+      }
+    }
+    mutate(a);
+    next.push_back(std::move(a));
+    if (static_cast<int>(next.size()) < pop) {
+      mutate(b);
+      next.push_back(std::move(b));
+    }
+  }
+  state.population = std::move(next);
+  state.generation += 1;
+  state.rng_state = rng.state();
+  evaluate(state);
+}
+
+namespace {
+
+// Packs a bit string 8 bits per byte: the cache key.
+std::string pack(const BitString& bits) {
+  std::string key((bits.size() + 7) / 8, '\0');
+  for (std::size_t i = 0; i < bits.size(); ++i) {
+    if (bits[i]) key[i / 8] = static_cast<char>(key[i / 8] | (1 << (i % 8)));
+  }
+  return key;
+}
+
+}  // namespace
+
+void GeneticAlgorithm::evaluate(GaState& state) {
+  const int pop = static_cast<int>(state.population.size());
+  state.fitness.assign(pop, 0.0);
+  std::vector<std::string> keys(pop);
+  std::unordered_map<std::string, double> fresh;
+  std::unordered_map<std::string, int>
+      first_of;  // canonical form -> first individual needing evaluation
+  std::vector<int> todo;
+  std::vector<int> source(pop, -1);  // individual whose evaluation this one reuses
+  for (int i = 0; i < pop; ++i) {
+    keys[i] = pack(canonical_ ? canonical_(state.population[i]) : state.population[i]);
+    auto hit = cache_.find(keys[i]);
+    if (hit != cache_.end()) {
+      state.fitness[i] = hit->second;
+      continue;
+    }
+    auto [it, inserted] = first_of.emplace(keys[i], i);
+    if (inserted) {
+      todo.push_back(i);
+    } else {
+      source[i] = it->second;
+    }
+  }
+  parallel_for(static_cast<int>(todo.size()), threads_, [&](int t) {
+    const int i = todo[t];
+    state.fitness[i] = fitness_(state.population[i]);
+  });
+  evaluations_ += static_cast<long long>(todo.size());
+  for (int i = 0; i < pop; ++i) {
+    if (source[i] >= 0) state.fitness[i] = state.fitness[source[i]];
+    if (!std::isfinite(state.fitness[i])) {
+      throw std::logic_error("GA: the fitness function returned a non-finite value");
+    }
+    fresh.emplace(keys[i], state.fitness[i]);
+  }
+  cache_ = std::move(fresh);
+
+  double sum = 0.0;
+  int best = 0;
+  for (int i = 0; i < pop; ++i) {
+    sum += state.fitness[i];
+    if (state.fitness[i] < state.fitness[best]) best = i;
+  }
+  if (state.best.empty() || state.fitness[best] < state.best_fitness) {
+    state.best = state.population[best];
+    state.best_fitness = state.fitness[best];
+  }
+  state.curve.push_back({state.generation, state.fitness[best], sum / pop});
+}
+
+nlohmann::json ga_state_to_json(const GaState& state) {
+  nlohmann::json j;
+  char hex[32];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(state.rng_state));
+  j["generation"] = state.generation;
+  j["rng_state"] = hex;
+  j["best_fitness"] = state.best_fitness;
+  j["best"] = bits_to_string(state.best);
+  nlohmann::json curve = nlohmann::json::array();
+  for (const GaCurvePoint& c : state.curve) curve.push_back({c.generation, c.best, c.mean});
+  j["curve"] = curve;
+  j["fitness"] = state.fitness;
+  nlohmann::json pop = nlohmann::json::array();
+  for (const BitString& g : state.population) pop.push_back(bits_to_string(g));
+  j["population"] = pop;
+  return j;
+}
+
+namespace {
+
+[[noreturn]] void bad(const std::string& source, const std::string& field,
+                      const std::string& problem) {
+  throw std::invalid_argument(source + ": " + field + ": " + problem);
+}
+
+const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& source,
+                            const std::string& prefix) {
+  auto it = j.find(key);
+  if (it == j.end()) bad(source, prefix + key, "missing");
+  return *it;
+}
+
+double finite_number(const nlohmann::json& v, const std::string& source, const std::string& name) {
+  if (!v.is_number()) bad(source, name, "expected a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) bad(source, name, "not finite");
+  return x;
+}
+
+BitString bit_field(const nlohmann::json& v, int bits, const std::string& source,
+                    const std::string& name) {
+  if (!v.is_string()) bad(source, name, "expected a bit string");
+  const std::string s = v.get<std::string>();
+  if (s.size() != static_cast<std::size_t>(bits)) {
+    bad(source, name,
+        "has " + std::to_string(s.size()) + " bits, expected " + std::to_string(bits));
+  }
+  return bits_from_string(s, source + ": " + name);
+}
+
+}  // namespace
+
+GaState ga_state_from_json(const nlohmann::json& j, int bits, int population,
+                           const std::string& source) {
+  const std::string p = "ga.";
+  if (!j.is_object()) bad(source, "ga", "expected an object");
+  GaState s;
+  const auto& gen = field(j, "generation", source, p);
+  if (!gen.is_number_integer() || gen.get<long long>() < 0 || gen.get<long long>() > 1000000) {
+    bad(source, p + "generation", "expected an integer in [0, 1000000]");
+  }
+  s.generation = gen.get<int>();
+  const auto& rs = field(j, "rng_state", source, p);
+  if (!rs.is_string() || rs.get<std::string>().size() != 16 ||
+      rs.get<std::string>().find_first_not_of("0123456789abcdef") != std::string::npos) {
+    bad(source, p + "rng_state", "expected 16 lowercase hexadecimal digits");
+  }
+  s.rng_state = std::stoull(rs.get<std::string>(), nullptr, 16);
+  s.best_fitness = finite_number(field(j, "best_fitness", source, p), source, p + "best_fitness");
+  s.best = bit_field(field(j, "best", source, p), bits, source, p + "best");
+
+  const auto& curve = field(j, "curve", source, p);
+  if (!curve.is_array() || curve.size() != static_cast<std::size_t>(s.generation) + 1) {
+    bad(source, p + "curve", "expected an array of generation + 1 rows");
+  }
+  for (std::size_t r = 0; r < curve.size(); ++r) {
+    const std::string name = p + "curve[" + std::to_string(r) + "]";
+    const auto& row = curve[r];
+    if (!row.is_array() || row.size() != 3 || !row[0].is_number_integer() ||
+        row[0].get<long long>() != static_cast<long long>(r)) {
+      bad(source, name, "expected [generation, best, mean] with generation " + std::to_string(r));
+    }
+    s.curve.push_back({static_cast<int>(r), finite_number(row[1], source, name + "[1]"),
+                       finite_number(row[2], source, name + "[2]")});
+  }
+
+  const auto& fit = field(j, "fitness", source, p);
+  if (!fit.is_array() || fit.size() != static_cast<std::size_t>(population)) {
+    bad(source, p + "fitness", "expected an array of " + std::to_string(population) + " numbers");
+  }
+  for (std::size_t i = 0; i < fit.size(); ++i) {
+    s.fitness.push_back(finite_number(fit[i], source, p + "fitness[" + std::to_string(i) + "]"));
+  }
+  const auto& pop = field(j, "population", source, p);
+  if (!pop.is_array() || pop.size() != static_cast<std::size_t>(population)) {
+    bad(source, p + "population",
+        "expected an array of " + std::to_string(population) + " bit strings");
+  }
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    s.population.push_back(
+        bit_field(pop[i], bits, source, p + "population[" + std::to_string(i) + "]"));
+  }
+  return s;
+}
+
+}  // namespace multinav

@@ -1,0 +1,109 @@
+// A binary genetic algorithm (SPEC 5): tournament selection, uniform crossover, bit-wise mutation,
+// elitism. Deterministic: all randomness is drawn from one multinav::Rng on the calling thread in
+// a fixed order, and fitness is a pure function of a genome evaluated in parallel, so the result
+// is the same for any thread count and after a checkpoint/resume.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "planners/genome.hpp"
+#include "scenes/rng.hpp"
+
+namespace multinav {
+
+struct GaParams {
+  /// Individuals per generation, in [2, 100000]; paper 120.
+  int population = 120;
+  /// Generations after the initial population (generation 0), in [0, 1000000]; paper 170.
+  int generations = 170;
+  /// Probability that a selected pair is recombined by uniform crossover (each bit swapped with
+  /// probability 1/2), in [0, 1]; paper 0.5.
+  double crossover = 0.5;
+  /// Probability that each bit of a child flips, in [0, 1]; paper 0.003.
+  double mutation = 0.003;
+  /// Tournament size (individuals drawn with replacement; the fittest wins), in [1, population].
+  int tournament = 2;
+  /// Best individuals copied unchanged into the next generation, in [0, population - 1].
+  int elitism = 1;
+  /// Seed of the GA's random stream.
+  std::uint64_t seed = 1;
+};
+
+/// Empty when valid, else the first problem (naming the field).
+std::string check_ga_params(const GaParams& params);
+
+/// One row of the training curve.
+struct GaCurvePoint {
+  int generation = 0;
+  double best = 0.0;
+  double mean = 0.0;
+};
+
+/// Everything needed to continue a run exactly: a checkpoint is this state (plus the options).
+struct GaState {
+  /// Generation of `population` (0 = initial).
+  int generation = 0;
+  /// The Rng's state after producing `population`.
+  std::uint64_t rng_state = 0;
+  std::vector<BitString> population;
+  std::vector<double> fitness;
+  /// Best individual seen so far (earliest on ties) and its fitness.
+  BitString best;
+  double best_fitness = 0.0;
+  std::vector<GaCurvePoint> curve;
+};
+
+/// Minimised; must be a pure, thread-safe function of the genome.
+using FitnessFunction = std::function<double(const BitString&)>;
+/// Optional: a canonical form such that equal forms have equal fitness (evaluations are reused).
+using CanonicalFunction = std::function<BitString(const BitString&)>;
+
+/// Runs fn(0..n-1) on up to `threads` std::threads (the calling thread included), handing out
+/// indices dynamically. Rethrows the first exception (lowest index) after all have finished.
+void parallel_for(int n, int threads, const std::function<void(int)>& fn);
+/// `requested` > 0, else the hardware's thread count (at least 1).
+int resolve_threads(int requested);
+
+class GeneticAlgorithm {
+ public:
+  /// `bits`: genome length (> 0). Throws std::invalid_argument for bad params.
+  GeneticAlgorithm(const GaParams& params, int bits, FitnessFunction fitness,
+                   CanonicalFunction canonical = {}, int threads = 0);
+
+  /// Random initial population, evaluated: generation 0.
+  GaState initial();
+  /// Breeds and evaluates the next generation.
+  void step(GaState& state);
+  bool done(const GaState& state) const { return state.generation >= params_.generations; }
+  const GaParams& params() const { return params_; }
+  /// Fitness evaluations actually computed (not reused) so far.
+  long long evaluations() const { return evaluations_; }
+
+ private:
+  void evaluate(GaState& state);
+  int tournament(const std::vector<double>& fitness, Rng& rng) const;
+
+  GaParams params_;
+  int bits_;
+  FitnessFunction fitness_;
+  CanonicalFunction canonical_;
+  int threads_;
+  long long evaluations_ = 0;
+  // Fitness of the canonical forms of the previous generation: a pure cache, it never changes a
+  // result, only skips work (elites and unchanged children recur every generation).
+  std::unordered_map<std::string, double> cache_;
+};
+
+/// GA state as JSON (checkpoints) and back. from_json validates every field against `bits` and
+/// `population`, throwing std::invalid_argument naming `source` and the field.
+nlohmann::json ga_state_to_json(const GaState& state);
+GaState ga_state_from_json(const nlohmann::json& j, int bits, int population,
+                           const std::string& source);
+
+}  // namespace multinav

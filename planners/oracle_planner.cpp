@@ -1,0 +1,176 @@
+#include "planners/oracle_planner.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "engine/trajectory.hpp"
+#include "planners/nn_path.hpp"
+
+namespace multinav {
+
+namespace {
+
+struct Candidate {
+  int path = 0;  // index into the paths
+  int k = 0;     // deviation index: deviation = k * step
+  int m = 0;     // acceleration index: larger m = larger acceleration
+  double bound = 0.0;
+  int violates = -1;  // -1 not yet known, else 0 / 1
+};
+
+// The tie-breaking order of SPEC 5 as documented in the header: bound, |deviation|, clockwise
+// first, larger acceleration.
+bool before(const Candidate& x, const Candidate& y) {
+  if (x.bound != y.bound) return x.bound < y.bound;
+  if (std::abs(x.k) != std::abs(y.k)) return std::abs(x.k) < std::abs(y.k);
+  if (x.k != y.k) return x.k < y.k;
+  return x.m > y.m;
+}
+
+// How far the disk is beyond the walls (the rule of coordination's leaves_arena: a path leaves the
+// arena when it gets further outside than it started).
+double outside_amount(const Vec2& p, double r, const OracleOptions& o) {
+  return std::max({0.0, r - p.x(), r - p.y(), p.x() - (o.arena_w - r), p.y() - (o.arena_h - r)});
+}
+
+}  // namespace
+
+OracleResult oracle_decision(const RobotView& self, const RobotView& other, const Params& params,
+                             const OracleOptions& options) {
+  const double step = deg_to_rad(options.deviation_step_deg);
+  const int kmax = static_cast<int>(std::floor(params.theta_max_rad() / step + 1e-9));
+  const int msteps = std::max(1, options.accel_steps);
+  const double dt = params.dt_s, horizon = params.horizon_s;
+  const double length = std::max(horizon, dt);
+  const double goal_line = self.goal_heading();
+  const bool walls = options.arena_w > 0.0 && options.arena_h > 0.0;
+  const double turn_limit = params.omega_max_rad_s() * dt;
+  const int wall_steps = std::max(1, static_cast<int>(std::ceil(dt / params.check_step_s)));
+  const double start_out = walls ? outside_amount(self.state.p, params.radius_m, options) : 0.0;
+
+  // Clearance sample times over the look-ahead, visited coarse to fine (1/2, 1/4, ... of the
+  // horizon first) so that a failing action is usually rejected after a few samples. t = 0 is
+  // left out: its distance d0 never decides (feasibility asks for min(d_min, d0)).
+  const int n = std::max(1, static_cast<int>(std::ceil(horizon / params.check_step_s - 1e-9)));
+  std::vector<double> times;
+  std::vector<Vec2> other_at;
+  {
+    std::vector<char> seen(n + 1, 0);
+    std::vector<int> order{n};
+    seen[n] = 1;
+    seen[0] = 1;
+    for (int stride = 1 << 20; stride >= 1; stride >>= 1) {
+      for (int s = stride; s < n; s += stride) {
+        if (!seen[s]) {
+          seen[s] = 1;
+          order.push_back(s);
+        }
+      }
+    }
+    const Vec2 ov = other.velocity();
+    for (int s : order) {
+      const double t = std::min(horizon, s * params.check_step_s);
+      times.push_back(t);
+      other_at.push_back(other.state.p + ov * t);
+    }
+  }
+  const double d0 = (other.state.p - self.state.p).norm();
+  const double need = std::min(params.d_min_m, d0);
+
+  auto accel_of = [&](int m) {
+    return msteps == 1 ? params.a_max
+                       : params.a_min + (params.a_max - params.a_min) * m / (msteps - 1.0);
+  };
+  auto path_of = [&](const Candidate& c) {
+    return make_segment(self.state, goal_line + c.k * step, accel_of(c.m), length, params);
+  };
+
+  std::vector<Candidate> cands;
+  std::vector<Trajectory> paths;
+  cands.reserve(static_cast<std::size_t>(2 * kmax + 1) * msteps);
+  paths.reserve(cands.capacity());
+  for (int k = -kmax; k <= kmax; ++k) {
+    const double heading = goal_line + k * step;
+    const bool turn_violation =
+        params.on_violation == OnViolation::stop &&
+        std::abs(wrap_angle(heading - self.state.heading)) > turn_limit + 1e-9;
+    for (int m = 0; m < msteps; ++m) {
+      Candidate c;
+      c.k = k;
+      c.m = m;
+      c.path = static_cast<int>(paths.size());
+      paths.push_back(path_of(c));
+      const RobotState end = paths.back().state_at(dt);
+      c.bound = dt + straight_line_time((self.goal - end.p).norm(), end.v, params);
+      if (turn_violation || !walls) c.violates = turn_violation ? 1 : 0;
+      cands.push_back(c);
+    }
+  }
+  std::sort(cands.begin(), cands.end(), before);
+
+  auto violates = [&](Candidate& c, const FastPath& path) {
+    if (c.violates < 0) {
+      c.violates = 0;
+      for (int s = 1; s <= wall_steps && !c.violates; ++s) {
+        c.violates = outside_amount(path.position(dt * s / wall_steps), params.radius_m, options) >
+                     start_out + 1e-9;
+      }
+    }
+    return c.violates == 1;
+  };
+  // Smallest distance over the samples, or some value <= stop_at as soon as one is reached.
+  auto clearance = [&](const FastPath& path, double stop_at) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < times.size(); ++s) {
+      best = std::min(best, (path.position(times[s]) - other_at[s]).norm());
+      if (best <= stop_at) break;
+    }
+    return best;
+  };
+  auto result_of = [&](const Candidate& c, bool feasible, double clear) {
+    OracleResult r;
+    r.command.deviation_rad = c.k * step;
+    r.command.accel = accel_of(c.m);
+    r.feasible = feasible;
+    r.clearance_m = clear;
+    r.time_bound_s = c.bound;
+    return r;
+  };
+
+  // Candidates are in preference order: the first feasible one is the answer.
+  for (Candidate& c : cands) {
+    if (c.violates == 1) continue;
+    const FastPath path(paths[c.path]);
+    const double clear = clearance(path, std::nextafter(need, -1.0));
+    if (clear >= need && !violates(c, path)) return result_of(c, true, clear);
+  }
+  // No feasible action: the largest clearance (earliest in order on ties), among actions without
+  // violations if there are any. Branch and bound: a candidate is abandoned as soon as one sample
+  // shows it cannot beat the best so far.
+  for (bool allow_violations : {false, true}) {
+    const Candidate* pick = nullptr;
+    double pick_clear = -1.0;
+    for (Candidate& c : cands) {
+      if (!allow_violations && c.violates == 1) continue;
+      const FastPath path(paths[c.path]);
+      const double clear = clearance(path, pick_clear);
+      if (clear <= pick_clear) continue;
+      if (!allow_violations && violates(c, path)) continue;
+      pick = &c;
+      pick_clear = clear;
+    }
+    if (pick != nullptr) return result_of(*pick, false, pick_clear);
+  }
+  return result_of(cands.front(), false, 0.0);  // unreachable: the grid is never empty
+}
+
+PlanCommand OraclePlanner::plan(const PlanRequest& request) const {
+  return oracle_decision(request.robots[request.self], request.robots[request.critical],
+                         request.params, options_)
+      .command;
+}
+
+}  // namespace multinav

@@ -1,0 +1,291 @@
+// multinav train: tune Approach 1's network with the GA (docs/training.md). Progress on stderr, a
+// checkpoint after every generation, resumable after Ctrl-C or kill with the same final network.
+//
+// Exit status: 0 done; 2 bad options or input (nothing written); 130 / 143 stopped by SIGINT /
+// SIGTERM after the current generation (its checkpoint, if any, written).
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "coordination/training.hpp"
+#include "planners/genome.hpp"
+#include "scenes/file_io.hpp"
+#include "tools/cli_common.hpp"
+#include "tools/commands.hpp"
+
+namespace multinav::cli {
+namespace {
+
+// The one piece of global mutable state: the number of the signal that asked training to stop
+// (0: none). A signal handler can do nothing else safely; the loop polls it between generations.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) {
+  g_stop_signal = sig;
+}
+
+struct TrainArgs {
+  std::string fitness = "imitation";
+  std::string preset = "safe";
+  int population = 120;
+  int generations = 170;
+  int scenes = 200;
+  int robots = 8;
+  std::uint64_t seed = 1;
+  double crossover = 0.5;
+  double mutation = 0.003;
+  int tournament = 2;
+  int elitism = 1;
+  bool signed_weights = false;
+  int threads = 0;
+  std::string out;
+  std::string curve;
+  std::string checkpoint;
+  std::string resume;
+  bool quiet = false;
+  // Options given explicitly (they must agree with a resumed checkpoint).
+  std::vector<std::pair<std::string, CLI::Option*>> result_options;
+};
+
+std::string format_duration(double s) {
+  if (!(s >= 0.0)) return "?";
+  const long long total = static_cast<long long>(s + 0.5);
+  char buf[32];
+  if (total >= 3600) {
+    std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", total / 3600, total / 60 % 60, total % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%lld:%02lld", total / 60, total % 60);
+  }
+  return buf;
+}
+
+TrainingOptions options_from_args(const TrainArgs& a) {
+  TrainingOptions o;
+  const auto mode = parse_fitness_mode(a.fitness);
+  if (!mode)
+    throw UsageError("--fitness " + a.fitness + ": allowed values are imitation, travel-time");
+  o.fitness = *mode;
+  const auto preset = parse_preset(a.preset);
+  if (!preset) throw UsageError("--preset " + a.preset + ": allowed values are safe, paper");
+  o.preset = *preset;
+  o.scenes = a.scenes;
+  o.robots = a.robots;
+  o.seed = a.seed;
+  o.weights = a.signed_weights ? WeightRange::symmetric : WeightRange::unit;
+  o.ga.population = a.population;
+  o.ga.generations = a.generations;
+  o.ga.crossover = a.crossover;
+  o.ga.mutation = a.mutation;
+  o.ga.tournament = a.tournament;
+  o.ga.elitism = a.elitism;
+  const std::string problem = check_training_options(o);
+  if (!problem.empty()) throw UsageError(problem);
+  return o;
+}
+
+void progress(const GaState& state, const TrainingOptions& o, double elapsed_s, int done_here,
+              bool terminal, bool quiet) {
+  if (quiet) return;
+  const GaCurvePoint& c = state.curve.back();
+  const int hidden = decode_genome(state.best, o.weights).hidden_count();
+  const int left = o.ga.generations - state.generation;
+  const double eta = done_here > 0 ? elapsed_s / done_here * left : -1.0;
+  const std::string nums = "best " + fixed(c.best, 4) + "  mean " + fixed(c.mean, 4) + "  hidden " +
+                           std::to_string(hidden);
+  if (terminal) {
+    constexpr int kWidth = 24;
+    const int filled = o.ga.generations > 0 ? kWidth * state.generation / o.ga.generations : kWidth;
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(kWidth, '.');
+    std::fprintf(stderr, "\r\033[K[%s] gen %d/%d  %s  left %s", bar.c_str(), state.generation,
+                 o.ga.generations, nums.c_str(), format_duration(eta).c_str());
+    if (left == 0) std::fputc('\n', stderr);
+  } else {
+    std::fprintf(stderr, "generation %d/%d  %s  elapsed %s  left %s\n", state.generation,
+                 o.ga.generations, nums.c_str(), format_duration(elapsed_s).c_str(),
+                 format_duration(eta).c_str());
+  }
+  std::fflush(stderr);
+}
+
+int train_command(TrainArgs& args) {
+  if (args.threads < 0 || args.threads > 256) throw UsageError("--threads must be in [0, 256]");
+  TrainingOptions options;
+  GaState resumed;
+  bool resuming = false;
+  if (!args.resume.empty()) {
+    const Checkpoint cp =
+        parse_checkpoint(read_text_file(args.resume, kMaxCheckpointBytes), args.resume);
+    // Options that shape the result come from the checkpoint; a differing one is a mistake.
+    const TrainingOptions given = options_from_args(args);
+    const TrainingOptions& c = cp.options;
+    for (const auto& [name, opt] : args.result_options) {
+      if (opt->count() == 0) continue;
+      const bool same = name == "--fitness"          ? given.fitness == c.fitness
+                        : name == "--preset"         ? given.preset == c.preset
+                        : name == "--population"     ? given.ga.population == c.ga.population
+                        : name == "--generations"    ? given.ga.generations == c.ga.generations
+                        : name == "--scenes"         ? given.scenes == c.scenes
+                        : name == "--robots"         ? given.robots == c.robots
+                        : name == "--seed"           ? given.seed == c.seed
+                        : name == "--crossover"      ? given.ga.crossover == c.ga.crossover
+                        : name == "--mutation"       ? given.ga.mutation == c.ga.mutation
+                        : name == "--tournament"     ? given.ga.tournament == c.ga.tournament
+                        : name == "--elitism"        ? given.ga.elitism == c.ga.elitism
+                        : name == "--signed-weights" ? given.weights == c.weights
+                                                     : true;
+      if (!same) {
+        throw UsageError(name + " differs from the checkpoint " + args.resume +
+                         " (resume takes the training options from the checkpoint)");
+      }
+    }
+    options = c;
+    resumed = cp.state;
+    resuming = true;
+    if (args.out.empty()) args.out = cp.out_path;
+    if (args.curve.empty()) args.curve = cp.curve_path;
+    if (args.checkpoint.empty()) args.checkpoint = args.resume;
+  } else {
+    options = options_from_args(args);
+  }
+  if (args.out.empty()) args.out = "net.json";
+  if (args.out == args.checkpoint || (!args.curve.empty() && args.curve == args.out) ||
+      (!args.curve.empty() && args.curve == args.checkpoint)) {
+    throw UsageError("--out, --curve and --checkpoint must be different files");
+  }
+  // Every output is checked before the (long) training starts: a typo fails now, not in an hour.
+  check_writable(args.out);
+  if (!args.curve.empty()) check_writable(args.curve);
+  if (!args.checkpoint.empty()) check_writable(args.checkpoint);
+
+  const bool terminal = stderr_is_terminal();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  g_stop_signal = 0;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  struct RestoreSignals {
+    ~RestoreSignals() {
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+    }
+  } restore;
+
+  if (!args.quiet) {
+    std::fprintf(stderr, "%s: %s fitness, preset %s, %d scenes, population %d, %d generations\n",
+                 resuming ? "resuming" : "training",
+                 std::string(fitness_mode_name(options.fitness)).c_str(),
+                 std::string(preset_name(options.preset)).c_str(), options.scenes,
+                 options.ga.population, options.ga.generations);
+  }
+  Trainer trainer(options, args.threads);
+  if (!args.quiet && options.fitness == FitnessMode::imitation) {
+    std::fprintf(stderr, "oracle decisions recorded: %zu (%.1f s)\n", trainer.decision_count(),
+                 seconds_since(t0));
+  }
+
+  auto save = [&](const GaState& state) {
+    if (!args.checkpoint.empty()) {
+      write_file_atomic(args.checkpoint,
+                        format_checkpoint(Checkpoint{options, state, args.out, args.curve}));
+    }
+    if (!args.curve.empty()) write_file_atomic(args.curve, format_curve_csv(state));
+  };
+
+  const auto loop_start = std::chrono::steady_clock::now();
+  int done_here = 0;
+  GaState state;
+  if (resuming) {
+    state = std::move(resumed);
+  } else {
+    state = trainer.initial();
+    save(state);
+    progress(state, options, seconds_since(loop_start), ++done_here, terminal, args.quiet);
+  }
+  while (!trainer.done(state)) {
+    if (g_stop_signal != 0) break;
+    trainer.step(state);
+    save(state);
+    progress(state, options, seconds_since(loop_start), ++done_here, terminal, args.quiet);
+  }
+  if (g_stop_signal != 0 && !trainer.done(state)) {
+    const int sig = g_stop_signal;
+    if (terminal && !args.quiet) std::fputc('\n', stderr);
+    if (args.checkpoint.empty()) {
+      std::fprintf(stderr,
+                   "multinav: stopped by signal %d at generation %d; no --checkpoint was given, "
+                   "so this training cannot be resumed\n",
+                   sig, state.generation);
+    } else {
+      std::fprintf(stderr,
+                   "multinav: stopped by signal %d at generation %d; resume with: multinav train "
+                   "--resume %s\n",
+                   sig, state.generation, args.checkpoint.c_str());
+    }
+    return 128 + sig;
+  }
+  save(state);
+  write_file_atomic(args.out, format_network_file(trained_network_file(options, state)));
+  if (!args.quiet) {
+    std::fprintf(stderr,
+                 "wrote %s: best fitness %s, %d hidden neurons, %lld evaluations, %s wall\n",
+                 args.out.c_str(), fixed(state.best_fitness, 6).c_str(),
+                 decode_genome(state.best, options.weights).hidden_count(), trainer.evaluations(),
+                 format_duration(seconds_since(t0)).c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_train(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<TrainArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "train", "Tune the nn planner's network with the GA (see docs/training.md)");
+  auto result_opt = [&](const std::string& name, CLI::Option* opt) {
+    args->result_options.emplace_back(name, opt);
+  };
+  result_opt("--fitness", cmd->add_option("--fitness", args->fitness,
+                                          "imitation (default: oracle targets, paper eq. 2) or "
+                                          "travel-time (paper eq. 1, slow)"));
+  result_opt("--preset", cmd->add_option("--preset", args->preset,
+                                         "Parameter preset of the training scenes: safe (default) "
+                                         "or paper"));
+  result_opt("--population", cmd->add_option("--population", args->population,
+                                             "GA population, in [2, 100000] (default 120)"));
+  result_opt("--generations",
+             cmd->add_option("--generations", args->generations,
+                             "Generations after the initial one, in [0, 1000000] (default 170)"));
+  result_opt("--scenes", cmd->add_option("--scenes", args->scenes,
+                                         "Random training scenes, in [1, 100000] (default 200)"));
+  result_opt("--robots", cmd->add_option("--robots", args->robots,
+                                         "Robots per training scene, in [1, 1000] (default 8)"));
+  result_opt("--seed", cmd->add_option("--seed", args->seed,
+                                       "Seed of the training scenes and the GA (default 1)"));
+  result_opt("--crossover", cmd->add_option("--crossover", args->crossover,
+                                            "Uniform crossover probability, in [0, 1] (0.5)"));
+  result_opt("--mutation", cmd->add_option("--mutation", args->mutation,
+                                           "Bit-flip probability, in [0, 1] (0.003)"));
+  result_opt("--tournament", cmd->add_option("--tournament", args->tournament,
+                                             "Tournament size, in [1, population] (2)"));
+  result_opt("--elitism", cmd->add_option("--elitism", args->elitism,
+                                          "Elites kept, in [0, population - 1] (1)"));
+  result_opt("--signed-weights", cmd->add_flag("--signed-weights", args->signed_weights,
+                                               "Weights in [-1, 1] instead of the paper's [0, 1]"));
+  cmd->add_option("--threads", args->threads,
+                  "Fitness threads, in [0, 256] (0: all cores; results do not depend on it)");
+  cmd->add_option("--out", args->out, "Network file to write (default net.json)");
+  cmd->add_option("--curve", args->curve, "Write the CSV generation,best_fitness,mean_fitness");
+  cmd->add_option("--checkpoint", args->checkpoint,
+                  "Write the GA state here after every generation (for --resume)");
+  cmd->add_option("--resume", args->resume,
+                  "Continue an interrupted training from its checkpoint (same final network)");
+  cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->callback([args, &exit_code] { exit_code = train_command(*args); });
+}
+
+}  // namespace multinav::cli
