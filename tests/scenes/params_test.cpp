@@ -113,7 +113,9 @@ TEST(ParamTable, ListsEveryFieldInOrder) {
     EXPECT_FALSE(info.doc.empty()) << info.name;
     EXPECT_EQ(info.doc.find('\n'), std::string_view::npos) << info.name;
   }
-  EXPECT_EQ(names, expected);
+  EXPECT_EQ(names, expected)
+      << "a parameter was added, removed or moved: update this list, and regenerate the table in "
+         "docs/scene-format.md by running this test with MULTINAV_UPDATE_GENERATED_FILES=1";
 }
 
 TEST(ParamTable, UnitsMatchTheNames) {
