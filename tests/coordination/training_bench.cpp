@@ -41,6 +41,22 @@ int main(int argc, char** argv) {
         decision_penalty(d, PlanCommand{d.target_deviation, d.target_accel}, set.params);
     target_hits += pen.hit;
     target_violations += pen.violation;
+    if (pen.violation && std::getenv("NN_BENCH_DEBUG") && target_violations < 4) {
+      RobotView self, other;
+      self.state = d.self;
+      self.goal = d.self.p + 10.0 * unit_vector(d.goal_line);
+      other.state.p = d.other_p;
+      OracleOptions oo;
+      oo.arena_w = d.arena_w;
+      oo.arena_h = d.arena_h;
+      const OracleResult r = oracle_decision(self, other, set.params, oo);
+      std::printf(
+          "violating target: p (%.3f, %.3f) heading %.1f v %.3f goal line %.1f target %.1f "
+          "%.4f | oracle now %.1f feasible %d\n",
+          d.self.p.x(), d.self.p.y(), rad_to_deg(d.self.heading), d.self.v, rad_to_deg(d.goal_line),
+          rad_to_deg(d.target_deviation), d.target_accel, rad_to_deg(r.command.deviation_rad),
+          r.feasible);
+    }
   }
   std::printf("prefilters: may_hit %d, may_leave %d; oracle targets: %d hits, %d violations\n",
               may_hit, may_leave, target_hits, target_violations);
