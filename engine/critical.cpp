@@ -1,0 +1,87 @@
+#include "engine/critical.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/trajectory.hpp"
+
+namespace multinav {
+
+ClosestApproach closest_approach(const Vec2& r, const Vec2& w, double horizon) {
+  const double w2 = w.squaredNorm();
+  double t = 0.0;
+  if (w2 > 1e-18) t = std::clamp(-r.dot(w) / w2, 0.0, horizon);
+  return {t, (r + w * t).norm()};
+}
+
+double neighbor_radius(const Params& params) {
+  const double reach = std::max({params.d_min_m, params.pfm_rho0_m, params.parked_clearance_m});
+  return reach + 2.0 * params.v_max * params.horizon_s;
+}
+
+void find_neighbors(const Snapshot& robots, const Params& params, SpatialGrid& grid,
+                    NeighborLists& out) {
+  const int n = static_cast<int>(robots.size());
+  std::vector<Vec2> positions(n);
+  for (int i = 0; i < n; ++i) positions[i] = robots[i].state.p;
+  const double radius = neighbor_radius(params);
+  grid.build(positions, radius);
+  out.offsets.assign(n + 1, 0);
+  out.indices.clear();
+  for (int i = 0; i < n; ++i) {
+    const std::size_t first = out.indices.size();
+    grid.for_each_within(positions[i], radius, [&](int j) {
+      if (j != i) out.indices.push_back(j);
+    });
+    // Cells are visited row by row; sort so the list is in index order whatever the grid shape.
+    std::sort(out.indices.begin() + static_cast<std::ptrdiff_t>(first), out.indices.end());
+    out.offsets[i + 1] = static_cast<int>(out.indices.size());
+  }
+}
+
+bool in_end_game(const RobotView& robot, const Params& params) {
+  return robot.phase != RobotPhase::moving ||
+         in_approach_range(robot.goal_distance(), robot.state.v, params);
+}
+
+double pair_clearance(const RobotView& self, const RobotView& other, const Params& params) {
+  if (in_end_game(other, params) || in_end_game(self, params)) return params.parked_clearance_m;
+  return params.d_min_m;
+}
+
+bool is_critical(const RobotView& self, const RobotView& other, const Params& params,
+                 ClosestApproach* approach) {
+  const Vec2 r = other.state.p - self.state.p;
+  // Only robots ahead, within 90 deg of the goal direction, can be critical [ours].
+  const Vec2 goal_dir = unit_vector(self.goal_heading());
+  if (r.dot(goal_dir) < 0.0) return false;
+  const Vec2 w = other.velocity() - self.velocity();
+  const ClosestApproach cpa = closest_approach(r, w, params.horizon_s);
+  if (approach) *approach = cpa;
+  return cpa.distance < pair_clearance(self, other, params);
+}
+
+CriticalInfo most_critical(const Snapshot& robots, int i, std::span<const int> neighbors,
+                           const Params& params) {
+  CriticalInfo best;
+  double best_d2 = 0.0;
+  const RobotView& self = robots[i];
+  for (int j : neighbors) {
+    ClosestApproach cpa;
+    if (!is_critical(self, robots[j], params, &cpa)) continue;
+    const double d2 = (robots[j].state.p - self.state.p).squaredNorm();
+    if (best.critical < 0 || d2 < best_d2) {
+      best.critical = j;
+      best_d2 = d2;
+      best.approach = cpa;
+    }
+  }
+  if (best.critical >= 0) {
+    const Vec2 r = robots[best.critical].state.p - self.state.p;
+    best.distance_m = std::sqrt(best_d2);
+    best.angle_rad = wrap_angle(heading_of(r) - self.goal_heading());
+  }
+  return best;
+}
+
+}  // namespace multinav

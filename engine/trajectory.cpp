@@ -1,0 +1,216 @@
+#include "engine/trajectory.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace multinav {
+
+RobotState advance(const RobotState& s, const MotionPiece& piece, double t) {
+  const double a = piece.accel;
+  const double w = piece.omega_rad_s;
+  const double v1 = std::max(0.0, s.v + a * t);
+  RobotState out;
+  out.v = v1;
+  out.heading = s.heading + w * t;
+  if (w == 0.0) {
+    const double dist = s.v * t + 0.5 * a * t * t;
+    out.p = s.p + std::max(0.0, dist) * unit_vector(s.heading);
+  } else {
+    // x(t) = [(v0 + a t) sin(psi)/w + a cos(psi)/w^2], y(t) = [-(v0 + a t) cos(psi)/w +
+    // a sin(psi)/w^2], both evaluated between psi0 and psi0 + w t (integration by parts).
+    const double c0 = std::cos(s.heading), s0 = std::sin(s.heading);
+    const double c1 = std::cos(out.heading), s1 = std::sin(out.heading);
+    const double vt = s.v + a * t;
+    const double inv_w = 1.0 / w, inv_w2 = inv_w * inv_w;
+    const double dx = (vt * s1 - s.v * s0) * inv_w + a * (c1 - c0) * inv_w2;
+    const double dy = (-vt * c1 + s.v * c0) * inv_w + a * (s1 - s0) * inv_w2;
+    out.p = s.p + Vec2(dx, dy);
+  }
+  out.heading = wrap_angle(out.heading);
+  return out;
+}
+
+void Trajectory::append(const MotionPiece& piece) {
+  if (!(piece.duration_s > 0.0)) return;
+  assert(count_ < kMaxPieces);
+  if (count_ >= kMaxPieces) return;
+  pieces_[count_++] = piece;
+}
+
+void Trajectory::append_capped(double duration_s, double omega_rad_s, double accel, double v_cap) {
+  if (!(duration_s > 0.0)) return;
+  const double v0 = end().v;
+  double t_switch = duration_s;
+  double hold_speed_accel = 0.0;
+  if (accel > 0.0 && v0 < v_cap) {
+    t_switch = std::min(duration_s, (v_cap - v0) / accel);
+  } else if (accel > 0.0) {
+    t_switch = 0.0;  // already at the cap: cruise
+  } else if (accel < 0.0) {
+    t_switch = std::min(duration_s, v0 / -accel);
+  }
+  append({t_switch, omega_rad_s, accel});
+  append({duration_s - t_switch, omega_rad_s, hold_speed_accel});
+}
+
+double Trajectory::duration() const {
+  double d = 0.0;
+  for (int k = 0; k < count_; ++k) d += pieces_[k].duration_s;
+  return d;
+}
+
+RobotState Trajectory::state_at(double t) const {
+  RobotState s = start_;
+  double remaining = std::max(0.0, t);
+  for (int k = 0; k < count_; ++k) {
+    const MotionPiece& piece = pieces_[k];
+    if (remaining <= piece.duration_s) return advance(s, piece, remaining);
+    s = advance(s, piece, piece.duration_s);
+    remaining -= piece.duration_s;
+  }
+  return s;
+}
+
+Trajectory Trajectory::suffix(double t0) const {
+  Trajectory out(state_at(t0));
+  double elapsed = 0.0;
+  for (int k = 0; k < count_; ++k) {
+    const MotionPiece& piece = pieces_[k];
+    const double begin = elapsed, end = elapsed + piece.duration_s;
+    elapsed = end;
+    if (end <= t0) continue;
+    MotionPiece rest = piece;
+    rest.duration_s = end - std::max(begin, t0);
+    out.append(rest);
+  }
+  return out;
+}
+
+Trajectory Trajectory::truncated(double t1) const {
+  Trajectory out(start_);
+  double elapsed = 0.0;
+  for (int k = 0; k < count_ && elapsed < t1; ++k) {
+    MotionPiece piece = pieces_[k];
+    piece.duration_s = std::min(piece.duration_s, t1 - elapsed);
+    elapsed += pieces_[k].duration_s;
+    out.append(piece);
+  }
+  return out;
+}
+
+void Trajectory::append_all(const Trajectory& next) {
+  for (int k = 0; k < next.count_; ++k) append(next.pieces_[k]);
+}
+
+Trajectory make_segment(const RobotState& s, double target_heading, double accel, double duration_s,
+                        const Params& params) {
+  const double omega = params.omega_max_rad_s();
+  const double turn = wrap_angle(target_heading - s.heading);
+  const double t_arc = std::min(duration_s, std::abs(turn) / omega);
+  Trajectory traj(s);
+  const double signed_omega = turn >= 0.0 ? omega : -omega;
+  traj.append_capped(t_arc, signed_omega, accel, params.v_max);
+  // Land exactly on the target heading (the arc's closed form leaves rounding error).
+  traj.append_capped(duration_s - t_arc, 0.0, accel, params.v_max);
+  return traj;
+}
+
+Trajectory make_segment_to_speed(const RobotState& s, double target_heading, double target_speed,
+                                 double speed_rate, double duration_s, const Params& params) {
+  const double omega = params.omega_max_rad_s();
+  const double turn = wrap_angle(target_heading - s.heading);
+  const double t_arc = std::min(duration_s, std::abs(turn) / omega);
+  const double signed_omega = turn >= 0.0 ? omega : -omega;
+  const double dv = target_speed - s.v;
+  const double accel = dv >= 0.0 ? speed_rate : -speed_rate;
+  const double t_speed = std::min(duration_s, std::abs(dv) / speed_rate);
+  // Up to four pieces: split the arc/straight boundary and the speed-change boundary.
+  Trajectory traj(s);
+  const double cuts[] = {std::min(t_arc, t_speed), std::max(t_arc, t_speed)};
+  double t = 0.0;
+  for (double cut : {cuts[0], cuts[1], duration_s}) {
+    if (cut <= t) continue;
+    const double mid = 0.5 * (t + cut);
+    traj.append({cut - t, mid < t_arc ? signed_omega : 0.0, mid < t_speed ? accel : 0.0});
+    t = cut;
+  }
+  return traj;
+}
+
+Trajectory make_stop(const RobotState& s, double target_heading, double duration_s,
+                     const Params& params) {
+  Trajectory traj(s);
+  const double t_brake = std::min(duration_s, s.v / params.b_max);
+  traj.append({t_brake, 0.0, -params.b_max});
+  const double omega = params.omega_max_rad_s();
+  const double turn = wrap_angle(target_heading - traj.end().heading);
+  const double t_turn = std::min(duration_s - t_brake, std::abs(turn) / omega);
+  traj.append({t_turn, turn >= 0.0 ? omega : -omega, 0.0});
+  traj.append({duration_s - t_brake - t_turn, 0.0, 0.0});
+  return traj;
+}
+
+namespace {
+
+// Pieces of the time-optimal straight stop from speed v0 over `distance`: accelerate at a_max up to
+// v_max, cruise, brake at b_max. Returns {t_accel, t_cruise, t_brake, v_peak}.
+struct StraightProfile {
+  double t_accel, t_cruise, t_brake, v_peak;
+};
+
+StraightProfile fastest_profile(double distance, double v0, const Params& p) {
+  const double a = p.a_max, b = p.b_max;
+  v0 = std::min(v0, p.v_max);
+  // Braking from v0 alone may already overshoot: then brake harder is not allowed; brake at the
+  // rate that stops on the goal (only reachable with odd parameters).
+  if (v0 * v0 / (2.0 * b) >= distance) {
+    const double t = distance > 0.0 && v0 > 0.0 ? 2.0 * distance / v0 : 0.0;
+    return {0.0, 0.0, t, v0};
+  }
+  // Peak speed of the accelerate-then-brake triangle: (vp^2 - v0^2)/(2a) + vp^2/(2b) = d.
+  double vp = std::sqrt((2.0 * distance + v0 * v0 / a) / (1.0 / a + 1.0 / b));
+  double t_cruise = 0.0;
+  if (vp > p.v_max) {
+    vp = p.v_max;
+    const double d_acc = (vp * vp - v0 * v0) / (2.0 * a);
+    const double d_brk = vp * vp / (2.0 * b);
+    t_cruise = (distance - d_acc - d_brk) / vp;
+  }
+  return {(vp - v0) / a, t_cruise, vp / b, vp};
+}
+
+}  // namespace
+
+double straight_line_time(double distance, double v0, const Params& params) {
+  if (distance <= 0.0) return 0.0;
+  const StraightProfile prof = fastest_profile(distance, v0, params);
+  return prof.t_accel + prof.t_cruise + prof.t_brake;
+}
+
+Trajectory make_approach(const RobotState& s, const Vec2& goal, const Params& params) {
+  const Vec2 to_goal = goal - s.p;
+  const double d = to_goal.norm();
+  RobotState start = s;
+  if (d > 1e-12) start.heading = heading_of(to_goal);
+  Trajectory traj(start);
+  if (d <= 1e-12) return traj;
+  if (s.v >= params.approach_min_speed && s.v > 0.0) {
+    // Uniform braking: the paper's "starts decelerating and stops at the goal".
+    const double t = 2.0 * d / s.v;
+    traj.append({t, 0.0, -s.v / t});
+  } else {
+    const StraightProfile prof = fastest_profile(d, s.v, params);
+    traj.append({prof.t_accel, 0.0, params.a_max});
+    traj.append({prof.t_cruise, 0.0, 0.0});
+    traj.append({prof.t_brake, 0.0, -prof.v_peak / std::max(prof.t_brake, 1e-300)});
+  }
+  return traj;
+}
+
+bool in_approach_range(double goal_distance, double speed, const Params& params) {
+  return goal_distance <= std::max(params.d_min_m, speed * speed / (2.0 * params.b_max));
+}
+
+}  // namespace multinav

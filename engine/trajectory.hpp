@@ -1,0 +1,91 @@
+// Segment kinematics (SPEC section 2): a robot's motion over an interval is a chain of pieces, each
+// with a constant turn rate and a constant acceleration, integrated in closed form. The same model
+// drives Box2D (as the tracked reference), the planner-level simulation used in training, and the
+// path checks of coordination, so all three agree on where a plan goes.
+#pragma once
+
+#include <array>
+
+#include "engine/robot_state.hpp"
+#include "scenes/params.hpp"
+
+namespace multinav {
+
+/// One piece of motion: constant turn rate and acceleration for a duration.
+struct MotionPiece {
+  /// Duration [s], >= 0.
+  double duration_s = 0.0;
+  /// Turn rate [rad/s], + counter-clockwise.
+  double omega_rad_s = 0.0;
+  /// Acceleration along the heading [m/s^2]; the piece never takes the speed below 0.
+  double accel = 0.0;
+};
+
+class Trajectory {
+ public:
+  static constexpr int kMaxPieces = 8;
+
+  Trajectory() = default;
+  /// A trajectory that holds `start` (no pieces) until pieces are appended.
+  explicit Trajectory(const RobotState& start) : start_(start) {}
+
+  /// Appends a piece; pieces of zero duration are dropped. At most kMaxPieces.
+  void append(const MotionPiece& piece);
+  /// Appends motion at constant turn rate with acceleration `accel` for `duration_s`, split where
+  /// the speed reaches `v_cap` (accelerating) or 0 (braking), after which the speed stays there.
+  void append_capped(double duration_s, double omega_rad_s, double accel, double v_cap);
+
+  /// State at local time t (clamped to [0, duration()]); after the last piece the robot holds its
+  /// final position, heading and speed 0 if the last piece ended at rest, else its final speed.
+  RobotState state_at(double t) const;
+  const RobotState& start() const { return start_; }
+  RobotState end() const { return state_at(duration()); }
+  double duration() const;
+  int piece_count() const { return count_; }
+  const MotionPiece& piece(int k) const { return pieces_[k]; }
+
+  /// The same motion seen from local time t0 on: starts at state_at(t0).
+  Trajectory suffix(double t0) const;
+  /// The motion up to local time t1 only (then holding, as after any last piece).
+  Trajectory truncated(double t1) const;
+  /// Appends every piece of `next` (which should start where this one ends).
+  void append_all(const Trajectory& next);
+
+ private:
+  RobotState start_;
+  std::array<MotionPiece, kMaxPieces> pieces_{};
+  int count_ = 0;
+};
+
+/// Integrates one piece from `s` for time `t` (0 <= t <= piece.duration_s) in closed form.
+RobotState advance(const RobotState& s, const MotionPiece& piece, double t);
+
+/// The normal segment (SPEC 2): an arc turning at up to omega_max from the current heading to
+/// `target_heading`, then a straight line; speed v0 + a t capped at v_max; lasting `duration_s`.
+/// The turn is not limited here: callers decide what a too-large turn means (a violation).
+Trajectory make_segment(const RobotState& s, double target_heading, double accel, double duration_s,
+                        const Params& params);
+
+/// Like make_segment, but with the speed changing towards `target_speed` at rate `speed_rate`
+/// (> 0) and then held there (used for half-speed and stopping alternatives).
+Trajectory make_segment_to_speed(const RobotState& s, double target_heading, double target_speed,
+                                 double speed_rate, double duration_s, const Params& params);
+
+/// Brakes at b_max to rest and holds, turning in place towards `target_heading` once stopped.
+Trajectory make_stop(const RobotState& s, double target_heading, double duration_s,
+                     const Params& params);
+
+/// Final approach (SPEC 2): turn to the goal and brake uniformly to stop on it (T = 2 d / v). A
+/// robot slower than approach_min_speed instead accelerates at a_max (capped at v_max) and brakes
+/// at b_max, which is the from-rest rule of SPEC extended to slow robots [ours]. The trajectory
+/// ends exactly on `goal` at rest; its duration is the time to arrive.
+Trajectory make_approach(const RobotState& s, const Vec2& goal, const Params& params);
+
+/// Fastest time from rest-or-`v0` to stop on a goal `distance` away along a straight line under the
+/// robot's limits (accelerate at a_max to v_max, brake at b_max): the straight-line lower bound.
+double straight_line_time(double distance, double v0, const Params& params);
+
+/// Whether the final approach starts: d_goal <= max(d_min, v^2 / (2 b_max)) (SPEC 2).
+bool in_approach_range(double goal_distance, double speed, const Params& params);
+
+}  // namespace multinav

@@ -1,0 +1,273 @@
+#include "engine/world.hpp"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
+
+#include "engine/cpu_time.hpp"
+#include "engine/spatial_grid.hpp"
+
+namespace multinav {
+namespace {
+
+/// Smallest centre distance between robots, probed with a grid whose cells are d_min wide.
+class ClearanceProbe {
+ public:
+  explicit ClearanceProbe(double d_min) : d_min_(d_min) {}
+  /// Updates the minimum; calls on_pair(i, j, d) for each pair closer than d_min.
+  template <class F>
+  void probe(std::span<const Vec2> positions, F&& on_pair) {
+    grid_.build(positions, d_min_);
+    grid_.for_each_close_pair([&](int i, int j, double d) {
+      min_ = std::min(min_, d);
+      on_pair(i, j, d);
+    });
+  }
+  double min() const { return min_; }
+
+ private:
+  double d_min_;
+  double min_ = std::numeric_limits<double>::infinity();
+  SpatialGrid grid_;
+};
+
+/// Walks sample times on the absolute grid k * every, plus each interval's end.
+class Sampler {
+ public:
+  Sampler(double t0, double t1, double every) : t1_(t1), every_(every) {
+    next_ = every > 0.0 ? (std::floor(t0 / every + 1e-9) + 1.0) * every : t1;
+  }
+  /// Called after advancing to time t; invokes cb for a due sample.
+  void after(double t, const SampleCallback& cb) {
+    const bool at_end = t >= t1_ - 1e-9;
+    if (t >= next_ - 1e-9 || at_end) {
+      if (cb) cb(at_end ? t1_ : t);
+      while (next_ <= t + 1e-9) next_ += every_ > 0.0 ? every_ : t1_;
+    }
+  }
+
+ private:
+  double t1_, every_, next_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Box2D
+
+constexpr uintptr_t kWallTag = 0;  // body user data: 0 = wall, i + 1 = robot i
+
+class ContactRecorder : public b2ContactListener {
+ public:
+  void BeginContact(b2Contact* contact) override {
+    const uintptr_t ta = contact->GetFixtureA()->GetBody()->GetUserData().pointer;
+    const uintptr_t tb = contact->GetFixtureB()->GetBody()->GetUserData().pointer;
+    b2WorldManifold manifold;
+    contact->GetWorldManifold(&manifold);
+    ContactEvent e;
+    e.t = time;
+    int a = ta == kWallTag ? ContactEvent::kWall : static_cast<int>(ta - 1);
+    int b = tb == kWallTag ? ContactEvent::kWall : static_cast<int>(tb - 1);
+    if (a == ContactEvent::kWall || (b != ContactEvent::kWall && b < a)) std::swap(a, b);
+    e.a = a;
+    e.b = b;
+    const int points = contact->GetManifold()->pointCount;
+    e.point = points > 0 ? Vec2(manifold.points[0].x, manifold.points[0].y) : Vec2::Zero();
+    events.push_back(e);
+  }
+
+  double time = 0.0;
+  std::vector<ContactEvent> events;
+};
+
+class Box2DExecutor final : public Executor {
+ public:
+  Box2DExecutor(double arena_w, double arena_h, std::span<const Vec2> starts, const Params& params)
+      : params_(params), world_(b2Vec2(0.0f, 0.0f)), probe_(params.d_min_m) {
+    world_.SetContactListener(&recorder_);
+    world_.SetAllowSleeping(true);
+
+    b2BodyDef wall_def;
+    wall_def.type = b2_staticBody;
+    wall_def.userData.pointer = kWallTag;
+    b2Body* walls = world_.CreateBody(&wall_def);
+    const b2Vec2 corners[4] = {{0.0f, 0.0f},
+                               {static_cast<float>(arena_w), 0.0f},
+                               {static_cast<float>(arena_w), static_cast<float>(arena_h)},
+                               {0.0f, static_cast<float>(arena_h)}};
+    for (int k = 0; k < 4; ++k) {
+      b2EdgeShape edge;
+      edge.SetTwoSided(corners[k], corners[(k + 1) % 4]);
+      b2FixtureDef fd;
+      fd.shape = &edge;
+      fd.friction = 0.0f;
+      walls->CreateFixture(&fd);
+    }
+
+    b2CircleShape disk;
+    disk.m_radius = static_cast<float>(params.radius_m);
+    bodies_.reserve(starts.size());
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      def.position.Set(static_cast<float>(starts[i].x()), static_cast<float>(starts[i].y()));
+      def.fixedRotation = true;  // heading is the plan's; a disk's collisions ignore rotation
+      def.userData.pointer = static_cast<uintptr_t>(i + 1);
+      b2Body* body = world_.CreateBody(&def);
+      b2FixtureDef fd;
+      fd.shape = &disk;
+      fd.density = 1.0f;
+      fd.friction = 0.0f;
+      fd.restitution = 0.0f;
+      body->CreateFixture(&fd);
+      bodies_.push_back(body);
+    }
+    positions_.resize(starts.size());
+    read_positions();
+  }
+
+  void execute(std::span<const Trajectory> plans, double t0, double duration_s,
+               double sample_every_s, const SampleCallback& on_sample) override {
+    const double cpu0 = thread_cpu_seconds();
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(duration_s * params_.physics_hz - 1e-9)));
+    const double h = duration_s / steps;
+    // Tracking speed limit: the plan's top speed plus room to correct a push-off.
+    const double v_cap = 2.0 * params_.v_max + 0.05;
+    Sampler sampler(t0, t0 + duration_s, sample_every_s);
+    for (int k = 0; k < steps; ++k) {
+      const double t_next_local = (k + 1) * h;
+      for (std::size_t i = 0; i < bodies_.size(); ++i) {
+        const Vec2 target = plans[i].state_at(t_next_local).p;
+        Vec2 v = (target - positions_[i]) / h;
+        const double speed = v.norm();
+        if (speed > v_cap) v *= v_cap / speed;
+        bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
+      }
+      recorder_.time = t0 + k * h;
+      world_.Step(static_cast<float>(h), params_.velocity_iterations, params_.position_iterations);
+      read_positions();
+      probe_.probe(positions_, [](int, int, double) {});
+      const double cpu_pause = thread_cpu_seconds();
+      sampler.after(t0 + (k + 1) * h, on_sample);
+      excluded_cpu_ += thread_cpu_seconds() - cpu_pause;
+    }
+    cpu_ += thread_cpu_seconds() - cpu0;
+  }
+
+  Vec2 position(int i) const override { return positions_[i]; }
+  const std::vector<ContactEvent>& contacts() const override { return recorder_.events; }
+  double min_clearance() const override { return probe_.min(); }
+  double cpu_seconds() const override { return cpu_ - excluded_cpu_; }
+
+ private:
+  void read_positions() {
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      const b2Vec2 p = bodies_[i]->GetPosition();
+      positions_[i] = Vec2(p.x, p.y);
+    }
+  }
+
+  Params params_;
+  b2World world_;
+  ContactRecorder recorder_;
+  std::vector<b2Body*> bodies_;
+  std::vector<Vec2> positions_;
+  ClearanceProbe probe_;
+  double cpu_ = 0.0, excluded_cpu_ = 0.0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Analytic
+
+class AnalyticExecutor final : public Executor {
+ public:
+  AnalyticExecutor(double arena_w, double arena_h, std::span<const Vec2> starts,
+                   const Params& params)
+      : params_(params),
+        arena_w_(arena_w),
+        arena_h_(arena_h),
+        positions_(starts.begin(), starts.end()),
+        probe_(params.d_min_m) {}
+
+  void execute(std::span<const Trajectory> plans, double t0, double duration_s,
+               double sample_every_s, const SampleCallback& on_sample) override {
+    const double cpu0 = thread_cpu_seconds();
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(duration_s / params_.check_step_s - 1e-9)));
+    const double h = duration_s / steps;
+    const double r = params_.radius_m;
+    Sampler sampler(t0, t0 + duration_s, sample_every_s);
+    // Sample callbacks need positions at their own times, so step at the finer of both grids.
+    const int sub = sample_every_s > 0.0 && sample_every_s < h
+                        ? static_cast<int>(std::ceil(h / sample_every_s - 1e-9))
+                        : 1;
+    for (int k = 0; k < steps; ++k) {
+      for (int s = 1; s <= sub; ++s) {
+        const double t_local = (k + static_cast<double>(s) / sub) * h;
+        for (std::size_t i = 0; i < positions_.size(); ++i) {
+          positions_[i] = plans[i].state_at(t_local).p;
+        }
+        const double cpu_pause = thread_cpu_seconds();
+        sampler.after(t0 + t_local, on_sample);
+        excluded_cpu_ += thread_cpu_seconds() - cpu_pause;
+      }
+      const double t = t0 + (k + 1) * h;
+      std::set<std::pair<int, int>> overlapping;
+      probe_.probe(positions_, [&](int i, int j, double d) {
+        if (d >= 2.0 * r) return;
+        overlapping.insert({i, j});
+        if (!overlapping_.count({i, j})) {
+          contacts_.push_back({t, i, j, 0.5 * (positions_[i] + positions_[j])});
+        }
+      });
+      overlapping_ = std::move(overlapping);
+      for (std::size_t i = 0; i < positions_.size(); ++i) {
+        const Vec2& p = positions_[i];
+        const bool touching =
+            p.x() < r || p.y() < r || p.x() > arena_w_ - r || p.y() > arena_h_ - r;
+        const bool was = wall_touching_.count(static_cast<int>(i)) > 0;
+        if (touching && !was) {
+          const Vec2 q(std::clamp(p.x(), 0.0, arena_w_), std::clamp(p.y(), 0.0, arena_h_));
+          contacts_.push_back({t, static_cast<int>(i), ContactEvent::kWall, q});
+          wall_touching_.insert(static_cast<int>(i));
+        } else if (!touching && was) {
+          wall_touching_.erase(static_cast<int>(i));
+        }
+      }
+    }
+    cpu_ += thread_cpu_seconds() - cpu0;
+  }
+
+  Vec2 position(int i) const override { return positions_[i]; }
+  const std::vector<ContactEvent>& contacts() const override { return contacts_; }
+  double min_clearance() const override { return probe_.min(); }
+  double cpu_seconds() const override { return cpu_ - excluded_cpu_; }
+
+ private:
+  Params params_;
+  double arena_w_, arena_h_;
+  std::vector<Vec2> positions_;
+  ClearanceProbe probe_;
+  std::vector<ContactEvent> contacts_;
+  std::set<std::pair<int, int>> overlapping_;
+  std::set<int> wall_touching_;
+  double cpu_ = 0.0, excluded_cpu_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Executor> make_box2d_executor(double arena_w, double arena_h,
+                                              std::span<const Vec2> starts, const Params& params) {
+  return std::make_unique<Box2DExecutor>(arena_w, arena_h, starts, params);
+}
+
+std::unique_ptr<Executor> make_analytic_executor(double arena_w, double arena_h,
+                                                 std::span<const Vec2> starts,
+                                                 const Params& params) {
+  return std::make_unique<AnalyticExecutor>(arena_w, arena_h, starts, params);
+}
+
+}  // namespace multinav

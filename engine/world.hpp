@@ -1,0 +1,62 @@
+// Executors carry out one interval of planned motion. The Box2D world is the ground truth: it owns
+// the arena's walls and one dynamic disk per robot, drives each body along its plan with velocities
+// set every sub-step (never teleporting), and records every contact through a contact listener.
+// The analytic executor moves robots exactly along their plans (planner-level simulation for
+// training and quick studies); it detects overlaps geometrically at sample times.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "engine/trajectory.hpp"
+#include "scenes/params.hpp"
+
+namespace multinav {
+
+/// One contact that began between two robots or a robot and a wall.
+struct ContactEvent {
+  /// Simulated time [s].
+  double t = 0.0;
+  /// Robot index (into the scene's robots).
+  int a = -1;
+  /// Robot index, or kWall.
+  int b = -1;
+  /// A world point of the contact [m].
+  Vec2 point = Vec2::Zero();
+  static constexpr int kWall = -1;
+};
+
+/// Called at each path sample time t (absolute [s]) during execute(); positions are current.
+using SampleCallback = std::function<void(double t)>;
+
+class Executor {
+ public:
+  virtual ~Executor() = default;
+  /// Moves every robot along plans[i] (local time 0 .. duration_s) starting at absolute time
+  /// `t0`. Calls `on_sample` at every multiple of `sample_every_s` in (t0, t0 + duration_s], and
+  /// at t0 + duration_s.
+  virtual void execute(std::span<const Trajectory> plans, double t0, double duration_s,
+                       double sample_every_s, const SampleCallback& on_sample) = 0;
+  /// Current centre of robot i [m].
+  virtual Vec2 position(int i) const = 0;
+  virtual const std::vector<ContactEvent>& contacts() const = 0;
+  /// Smallest centre distance between any two robots seen so far [m] (exact whenever it is below
+  /// d_min; +inf if no two robots ever came within d_min).
+  virtual double min_clearance() const = 0;
+  /// CPU time spent in execute() so far [s].
+  virtual double cpu_seconds() const = 0;
+};
+
+/// Box2D verification (SPEC 2, 8): 60 Hz sub-steps, 8 velocity / 3 position iterations by default.
+std::unique_ptr<Executor> make_box2d_executor(double arena_w, double arena_h,
+                                              std::span<const Vec2> starts, const Params& params);
+
+/// Planner-level executor: robots land exactly on their plans; "contacts" are overlaps
+/// (centre distance < 2 r) beginning at a check step (params.check_step_s).
+std::unique_ptr<Executor> make_analytic_executor(double arena_w, double arena_h,
+                                                 std::span<const Vec2> starts,
+                                                 const Params& params);
+
+}  // namespace multinav
