@@ -1,0 +1,9 @@
+#include "planners/straight_planner.hpp"
+
+namespace multinav {
+
+PlanCommand StraightPlanner::plan(const PlanRequest& request) const {
+  return {0.0, request.params.a_max};
+}
+
+}  // namespace multinav
