@@ -111,6 +111,14 @@ constexpr std::array kDescriptors{
     ParamDescriptor{{"parked_clearance_m", "m", "[0, 100]",
                      "Clearance kept from parked robots, centre to centre; safe and paper: 2."},
                     closed(&Params::parked_clearance_m, 0, 100)},
+    ParamDescriptor{{"path_clearance_m", "m", "[0, 100]",
+                     "Centre distance sampled coordination and decision rounds keep between the "
+                     "look-ahead paths of two moving robots (SPEC: d_min)."},
+                    closed(&Params::path_clearance_m, 0, 100)},
+    ParamDescriptor{{"squeeze_clearance_m", "m", "[0, 100]",
+                     "Last-resort centre distance from parked robots in sampled coordination, "
+                     "tried before stopping, so a robot boxed in by parked robots can get out."},
+                    closed(&Params::squeeze_clearance_m, 0, 100)},
     ParamDescriptor{{"approach_sees_others", "", "true|false",
                      "Whether robots in final approach keep watching for critical robots (safe) "
                      "or drive in blindly (paper)."},

@@ -65,6 +65,13 @@ struct Params {
   OnViolation on_violation = OnViolation::turn_in_place;
   /// Clearance kept from parked robots, centre to centre [m], in [0, 100]; safe and paper: 2.
   double parked_clearance_m = 2.0;
+  /// Centre distance that sampled partial coordination and decision rounds keep between the
+  /// look-ahead paths of two moving robots [m], in [0, 100]; SPEC: d_min (3.2). [ours: separate]
+  double path_clearance_m = 3.2;
+  /// Last-resort centre distance from parked robots in sampled partial coordination, tried before
+  /// stopping: a robot boxed in by parked robots (goals may be parked_clearance_m apart) would
+  /// otherwise wait forever [m], in [0, 100]. [ours]
+  double squeeze_clearance_m = 1.2;
   /// Whether robots in final approach keep watching for critical robots (safe) or drive in
   /// blindly (paper).
   bool approach_sees_others = true;

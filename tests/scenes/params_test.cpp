@@ -97,6 +97,8 @@ TEST(ParamTable, ListsEveryFieldInOrder) {
                                           "rounds",
                                           "on_violation",
                                           "parked_clearance_m",
+                                          "path_clearance_m",
+                                          "squeeze_clearance_m",
                                           "approach_sees_others",
                                           "yield_to_parked",
                                           "sample_step_deg",

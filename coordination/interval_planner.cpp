@@ -1,0 +1,245 @@
+#include "coordination/interval_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "coordination/partial_coordination.hpp"
+
+namespace multinav {
+
+std::string_view role_name(Role role) {
+  switch (role) {
+    case Role::free:
+      return "free";
+    case Role::zero:
+      return "zero";
+    case Role::partial:
+      return "partial";
+  }
+  return "free";
+}
+
+namespace {
+
+enum class Kind { parked, approach, free, planned };
+
+// A free robot heads for its goal at a_max; when the goal distance falls to the final-approach
+// range inside the interval, the approach begins right there instead of at the next decision, so
+// a long interval (paper: 16 s covers up to 4.8 m) never overshoots the goal [ours].
+RobotPlan free_plan(const RobotView& robot, const Params& params, const Arena& arena) {
+  const CheckedPath seg = checked_segment(robot, robot.goal_heading(), params.a_max, params, arena);
+  RobotPlan plan;
+  plan.path = seg.path;
+  plan.violations = seg.violations;
+  const int steps = std::max(1, static_cast<int>(std::ceil(params.dt_s / params.check_step_s)));
+  for (int k = 1; k <= steps; ++k) {
+    const double t = params.dt_s * k / steps;
+    const RobotState s = seg.path.state_at(t);
+    if (in_approach_range((robot.goal - s.p).norm(), s.v, params)) {
+      plan.path = seg.path.truncated(t);
+      plan.path.append_all(make_approach(s, robot.goal, params));
+      plan.approach = true;
+      break;
+    }
+  }
+  return plan;
+}
+
+// Right of way in decision rounds: robots in their end game first (they are about to park), then
+// the lower id (the SPEC's tie rule: the higher id yields).
+bool gives_way(const RobotView& self, const RobotView& other, const Params& params) {
+  const bool mine = in_end_game(self, params), theirs = in_end_game(other, params);
+  if (mine != theirs) return theirs;
+  return other.id < self.id;
+}
+
+}  // namespace
+
+std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snapshot& robots,
+                                     std::span<const RobotMemory> memory,
+                                     std::vector<Decision>* decisions) {
+  const Params& params = context.params;
+  const Arena arena{context.arena_w, context.arena_h};
+  const int n = static_cast<int>(robots.size());
+
+  SpatialGrid grid;
+  NeighborLists neighbors;
+  find_neighbors(robots, params, grid, neighbors);
+
+  // Phase 1: every robot's most critical robot, from the frozen snapshot.
+  std::vector<CriticalInfo> critical(n);
+  std::vector<Kind> kind(n, Kind::free);
+  for (int i = 0; i < n; ++i) {
+    const RobotView& robot = robots[i];
+    if (robot.phase == RobotPhase::parked) {
+      kind[i] = Kind::parked;
+      continue;
+    }
+    if (robot.phase == RobotPhase::approach && !params.approach_sees_others) {
+      kind[i] = Kind::approach;
+      continue;
+    }
+    critical[i] = most_critical(robots, i, neighbors.of(i), params);
+    if (critical[i].critical >= 0) {
+      kind[i] = Kind::planned;
+    } else if (robot.phase == RobotPhase::approach) {
+      kind[i] = Kind::approach;
+    }
+  }
+
+  // Phase 2: plans without coordination.
+  std::vector<RobotPlan> plans(n);
+  std::vector<PlanCommand> command(n);
+  std::vector<Role> role(n, Role::free);
+  const double theta_max = params.theta_max_rad();
+  for (int i = 0; i < n; ++i) {
+    const RobotView& robot = robots[i];
+    switch (kind[i]) {
+      case Kind::parked:
+        plans[i].path = Trajectory(robot.state);
+        break;
+      case Kind::approach:
+        plans[i].path = memory[i].approach;
+        plans[i].approach = true;
+        break;
+      case Kind::free:
+        if (in_approach_range(robot.goal_distance(), robot.state.v, params)) {
+          plans[i].path = make_approach(robot.state, robot.goal, params);
+          plans[i].approach = true;
+        } else {
+          plans[i] = free_plan(robot, params, arena);
+        }
+        break;
+      case Kind::planned: {
+        const CriticalInfo& c = critical[i];
+        const PlanRequest request{params,      robots,         i, c.critical, c.distance_m,
+                                  c.angle_rad, neighbors.of(i)};
+        PlanCommand cmd = context.planner.plan(request);
+        if (context.observer) context.observer(request, cmd);
+        cmd.deviation_rad = std::clamp(cmd.deviation_rad, -theta_max, theta_max);
+        cmd.accel = std::clamp(cmd.accel, params.a_min, params.a_max);
+        command[i] = cmd;
+        break;
+      }
+    }
+  }
+
+  // Phase 3: roles (SPEC 7). A conflict is two robots that are each other's most critical.
+  for (int i = 0; i < n; ++i) {
+    if (kind[i] != Kind::planned) continue;
+    const int j = critical[i].critical;
+    const bool mutual = kind[j] == Kind::planned && critical[j].critical == i;
+    if (context.strategy == Strategy::one) {
+      role[i] = mutual ? Role::zero : Role::free;
+      continue;
+    }
+    if (params.yield_to_parked && robots[j].phase != RobotPhase::moving) {
+      role[i] = Role::partial;
+    } else if (mutual) {
+      const double mine = std::abs(command[i].deviation_rad);
+      const double theirs = std::abs(command[j].deviation_rad);
+      const bool yields = mine > theirs || (mine == theirs && robots[i].id > robots[j].id);
+      role[i] = yields ? Role::partial : Role::zero;
+    }
+  }
+
+  // Phase 4: every planned robot's own plan, checked against the constraints.
+  std::vector<CheckedPath> checked(n);
+  for (int i = 0; i < n; ++i) {
+    if (kind[i] != Kind::planned) continue;
+    const RobotView& robot = robots[i];
+    checked[i] = checked_segment(robot, robot.goal_heading() + command[i].deviation_rad,
+                                 command[i].accel, params, arena);
+    plans[i].path = checked[i].path;
+    plans[i].violations = checked[i].violations;
+  }
+
+  // Phase 5: yielding robots re-pick their heading against the others' phase-4 plans.
+  PathBook book;
+  const bool sampled = params.partial_coordination == PartialCoordination::sampled;
+  if (sampled || (context.strategy == Strategy::two && params.rounds > 1)) {
+    book.reset(n, params);
+    for (int i = 0; i < n; ++i) book.set(i, plans[i].path);
+  }
+  std::vector<RobotPlan> yielded = plans;
+  // A robot whose sampled re-pick found no clear path: whoever has right of way over it re-picks
+  // too in the next decision round, as it cannot get out of the way alone [ours].
+  std::vector<char> stuck(n, 0);
+  for (int i = 0; i < n; ++i) {
+    if (role[i] != Role::partial) continue;
+    const RobotView& robot = robots[i];
+    if (sampled) {
+      const SampledChoice choice =
+          sampled_heading(robots, i, command[i].accel, neighbors.of(i), book, params, arena);
+      checked[i] = choice.path;
+      stuck[i] = !choice.clear;
+    } else {
+      const int j = critical[i].critical;
+      const Vec2 other_velocity = plans[j].path.state_at(params.dt_s).velocity();
+      const double heading =
+          tangent_heading(robot, command[i].accel, robots[j], other_velocity, params);
+      checked[i] = checked_segment(robot, heading, command[i].accel, params, arena);
+    }
+    yielded[i].path = checked[i].path;
+    yielded[i].violations = checked[i].violations;
+  }
+  plans = std::move(yielded);
+
+  if (decisions) {
+    for (int i = 0; i < n; ++i) {
+      if (kind[i] != Kind::planned) continue;
+      const CriticalInfo& c = critical[i];
+      decisions->push_back({context.interval, 0, i, c.critical, c.distance_m, c.angle_rad,
+                            wrap_angle(checked[i].heading - robots[i].goal_heading()),
+                            checked[i].accel, role[i]});
+    }
+  }
+
+  // Decision rounds (safe, after Strategy 2 only): robots whose chosen paths still come too close
+  // re-pick by sampling, all from the previous round's paths (two-phase: order-independent). Of
+  // each close pair only the one that gives way re-picks: when both did, two robots blocking each
+  // other both stopped, every interval, forever [ours].
+  const int rounds = context.strategy == Strategy::two ? params.rounds : 1;
+  for (int round = 1; round < rounds; ++round) {
+    for (int i = 0; i < n; ++i) book.set(i, plans[i].path);
+    std::vector<RobotPlan> next = plans;
+    std::vector<char> next_stuck(n, 0);
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      if (robots[i].phase != RobotPhase::moving || plans[i].approach) continue;
+      int worst = -1;
+      double worst_ratio = 1.0;
+      for (int j : neighbors.of(i)) {
+        if (!stuck[j] && !gives_way(robots[i], robots[j], params)) continue;
+        const double ratio = clearance_ratio(book.samples(i), book.samples(j),
+                                             required_clearance(robots[i], robots[j], params));
+        if (ratio < worst_ratio) {
+          worst_ratio = ratio;
+          worst = j;
+        }
+      }
+      if (worst < 0) continue;
+      const double accel = kind[i] == Kind::planned ? command[i].accel : params.a_max;
+      const SampledChoice choice =
+          sampled_heading(robots, i, accel, neighbors.of(i), book, params, arena);
+      next[i].path = choice.path.path;
+      next[i].violations = std::max(plans[i].violations, choice.path.violations);
+      next[i].approach = false;
+      next_stuck[i] = !choice.clear;
+      changed = true;
+      if (decisions) {
+        const Vec2 r = robots[worst].state.p - robots[i].state.p;
+        decisions->push_back({context.interval, round, i, worst, r.norm(),
+                              wrap_angle(heading_of(r) - robots[i].goal_heading()),
+                              wrap_angle(choice.path.heading - robots[i].goal_heading()),
+                              choice.path.accel, Role::partial});
+      }
+    }
+    plans = std::move(next);
+    stuck = std::move(next_stuck);
+    if (!changed) break;
+  }
+  return plans;
+}
+
+}  // namespace multinav

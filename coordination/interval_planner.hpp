@@ -1,0 +1,83 @@
+// One interval of decisions for every robot (SPEC sections 3, 4, 7), two-phase: every robot decides
+// from the same frozen snapshot, then all plans are committed together, so the order of robots
+// never changes the result.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "engine/critical.hpp"
+#include "engine/trajectory.hpp"
+#include "planners/planner.hpp"
+
+namespace multinav {
+
+/// Strategy 1: both robots of a conflict follow their planners (zero coordination).
+/// Strategy 2: the one with the smaller |deviation| keeps its plan, the other yields its heading
+/// to partial coordination (SPEC 7).
+enum class Strategy { one = 1, two = 2 };
+
+/// A robot's role in one decision.
+enum class Role {
+  free,     ///< planned with its planner, not in a mutual conflict
+  zero,     ///< in a conflict, kept its planner's output (zero coordination)
+  partial,  ///< yielded: heading from partial coordination, planner's acceleration kept
+};
+std::string_view role_name(Role role);
+
+/// One recorded decision: who, against whom, with what inputs and outputs, in which round.
+struct Decision {
+  int interval = 0;
+  /// 0: the strategy decision; k > 0: re-pick in decision round k.
+  int round = 0;
+  /// Robot index (into the scene's robots) and its most critical robot's index (or -1).
+  int robot = -1;
+  int critical = -1;
+  double distance_m = 0.0;
+  double angle_rad = 0.0;
+  /// Final heading relative to the goal line [rad] and acceleration [m/s^2].
+  double deviation_rad = 0.0;
+  double accel = 0.0;
+  Role role = Role::free;
+};
+
+/// Called for every planner call, with the request and the planner's raw answer (for training
+/// data and studies). May be empty.
+using PlanObserver = std::function<void(const PlanRequest&, const PlanCommand&)>;
+
+/// What a robot does in the interval.
+struct RobotPlan {
+  /// Motion from the interval's start; covers at least the look-ahead (approach plans end at the
+  /// goal and hold there).
+  Trajectory path;
+  /// True when `path` ends on the goal at rest (final approach): the robot is committed to it.
+  bool approach = false;
+  /// Constraint violations counted in this interval (0 or 1).
+  int violations = 0;
+};
+
+/// Per-robot memory the run keeps between intervals.
+struct RobotMemory {
+  /// The committed final-approach trajectory, as seen from this interval's start (valid when the
+  /// snapshot's phase is approach).
+  Trajectory approach;
+};
+
+struct IntervalContext {
+  const Params& params;
+  const Planner& planner;
+  Strategy strategy = Strategy::two;
+  int interval = 0;
+  double arena_w = 0.0, arena_h = 0.0;
+  PlanObserver observer;  ///< optional
+};
+
+/// Plans one interval. `memory[i]` holds robot i's committed approach when its phase is approach.
+/// Appends decisions to `decisions` (when non-null). Deterministic; independent of robot order.
+std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snapshot& robots,
+                                     std::span<const RobotMemory> memory,
+                                     std::vector<Decision>* decisions);
+
+}  // namespace multinav

@@ -1,0 +1,90 @@
+// The motion rules coordination applies to a (heading, acceleration) choice: the constraint checks
+// and their remedies (SPEC 4), the sampled path book used for clearance checks over the look-ahead,
+// and the two kinds of partial coordination (SPEC 7): tangent and sampled.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "engine/robot_state.hpp"
+#include "engine/trajectory.hpp"
+#include "scenes/params.hpp"
+
+namespace multinav {
+
+struct Arena {
+  double w = 0.0, h = 0.0;
+};
+
+/// A path with the outcome of its constraint checks.
+struct CheckedPath {
+  Trajectory path;
+  /// The final target heading [rad] (after saturation or clipping).
+  double heading = 0.0;
+  double accel = 0.0;
+  int violations = 0;
+};
+
+/// How far the disk of radius r at p sticks out of the arena [m] (0 inside).
+double outside_amount(const Vec2& p, double r, const Arena& arena);
+
+/// Whether the interval part [0, dT] of `path` goes further out of the arena than it starts.
+bool leaves_arena(const Trajectory& path, const Params& params, const Arena& arena);
+
+/// Builds the path for heading `heading` and acceleration `accel` over the look-ahead, applying the
+/// constraint rules: a turn beyond omega_max dT or a path leaving the arena is a violation; in the
+/// `stop` mode (paper) the robot stops for the interval; in `turn_in_place` (safe) the turn
+/// saturates, a heading that would leave the arena is clipped to the nearest one that does not,
+/// and a robot that still cannot move turns in place towards its goal.
+CheckedPath checked_segment(const RobotView& robot, double heading, double accel,
+                            const Params& params, const Arena& arena);
+
+/// Every robot's path sampled at t = 0, c, 2c, ... up to the look-ahead (c = check_step_s).
+class PathBook {
+ public:
+  void reset(int robots, const Params& params);
+  void set(int i, const Trajectory& path);
+  std::span<const Vec2> samples(int i) const {
+    return std::span<const Vec2>(points_).subspan(static_cast<std::size_t>(i) * count_, count_);
+  }
+  int count() const { return count_; }
+  double step() const { return step_; }
+
+ private:
+  std::vector<Vec2> points_;
+  int count_ = 0;
+  double step_ = 0.0;
+};
+
+/// Clearance robot i needs from robot j along the look-ahead: pair_clearance (engine/critical.hpp);
+/// never more than they are apart now (a robot already inside the
+/// distance must not get closer, but is not asked to jump out) [ours].
+double required_clearance(const RobotView& self, const RobotView& other, const Params& params);
+
+/// Smallest ratio (distance / required clearance) between path samples `mine` and robot j's
+/// samples over the look-ahead; >= 1 means the paths keep their distance.
+double clearance_ratio(std::span<const Vec2> mine, std::span<const Vec2> theirs, double required);
+
+/// Tangent partial coordination (paper preset): the heading along the tangent, in the other's
+/// moving frame, to the d_min circle around `other`, the tangent nearer the goal line; straight
+/// away when already inside d_min. `other_velocity` is the other's chosen velocity [m/s].
+double tangent_heading(const RobotView& self, double accel, const RobotView& other,
+                       const Vec2& other_velocity, const Params& params);
+
+/// Result of sampled partial coordination.
+struct SampledChoice {
+  CheckedPath path;
+  /// Whether some candidate kept every clearance (else: the largest-clearance fallback).
+  bool clear = false;
+};
+
+/// Sampled partial coordination (safe preset): on a sample_step grid within +-theta_max of the goal
+/// line, nearest the goal line first (clockwise first on ties: keep right), the first heading whose
+/// path keeps the required clearance from every neighbour's path in `book`; then the same at half
+/// speed; then squeezing past parked robots at squeeze_clearance_m [ours]; then stopping; else
+/// the candidate with the largest clearance.
+SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, double accel,
+                              std::span<const int> neighbors, const PathBook& book,
+                              const Params& params, const Arena& arena);
+
+}  // namespace multinav

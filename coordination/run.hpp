@@ -1,0 +1,68 @@
+// The run loop: plan every interval, execute it (Box2D or the analytic model), track arrivals,
+// travel times, contacts and decisions until every robot is parked or the time limit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "coordination/interval_planner.hpp"
+#include "engine/world.hpp"
+#include "scenes/scene.hpp"
+
+namespace multinav {
+
+struct RunOptions {
+  Strategy strategy = Strategy::two;
+  /// Box2D verification (true) or the planner-level analytic model (false, used by training).
+  bool box2d = true;
+  /// Spacing of recorded path samples [s], in (0, 0.5]; 0 records no paths.
+  double path_every_s = 0.25;
+  /// Record every decision (reports, frames); training turns it off.
+  bool record_decisions = true;
+  /// Optional observer of every planner call.
+  PlanObserver observer;
+};
+
+/// One path sample.
+struct PathSample {
+  double t, x, y, heading_deg;
+};
+
+struct RobotResult {
+  int id = 0;
+  bool reached = false;
+  /// T_i = U_i dT + T_rem_i [s]; the time limit when not reached.
+  double travel_time_s = 0.0;
+  double straight_line_time_s = 0.0;
+  /// U_i: complete intervals before arrival.
+  int intervals = 0;
+  double t_rem_s = 0.0;
+  int violations = 0;
+  std::vector<PathSample> path;
+};
+
+struct RunResult {
+  std::vector<RobotResult> robots;
+  /// Contacts, robots as indices into the scene's robots (b = ContactEvent::kWall for walls).
+  std::vector<ContactEvent> contacts;
+  std::vector<Decision> decisions;  ///< robot/critical as robot indices
+  int robot_contacts = 0;
+  int wall_contacts = 0;
+  bool collision_free = true;
+  bool all_reached = false;
+  /// Paper eq. 1: sum of travel times [s].
+  double total_travel_time_s = 0.0;
+  double straight_line_time_sum_s = 0.0;
+  double min_clearance_m = 0.0;
+  double end_time_s = 0.0;
+  int intervals_run = 0;
+  int planner_calls = 0;
+  double planning_cpu_s = 0.0;
+  double physics_cpu_s = 0.0;
+};
+
+/// Runs a validated scene with the parameters in force. Deterministic.
+RunResult run_scene(const Scene& scene, const Params& params, const Planner& planner,
+                    const RunOptions& options);
+
+}  // namespace multinav
