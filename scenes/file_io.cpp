@@ -62,8 +62,8 @@ void write_file_atomic(const std::string& path, std::string_view data) {
   check_writable(path);
   // Unique within the process and across processes: pid plus a counter.
   static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." +
-                          std::to_string(counter.fetch_add(1));
+  const std::string tmp =
+      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw FileError(path + ": cannot create temporary file: " + std::strerror(errno));
   std::size_t written = 0;

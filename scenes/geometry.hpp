@@ -11,8 +11,12 @@ using Vec2 = Eigen::Vector2d;
 
 inline constexpr double kPi = std::numbers::pi;
 
-inline constexpr double deg_to_rad(double deg) { return deg * (kPi / 180.0); }
-inline constexpr double rad_to_deg(double rad) { return rad * (180.0 / kPi); }
+inline constexpr double deg_to_rad(double deg) {
+  return deg * (kPi / 180.0);
+}
+inline constexpr double rad_to_deg(double rad) {
+  return rad * (180.0 / kPi);
+}
 
 /// Wraps an angle into (-pi, pi].
 inline double wrap_angle(double a) {
@@ -26,9 +30,13 @@ inline Vec2 unit_vector(double heading_rad) {
 }
 
 /// 2-D cross product (z component).
-inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 /// Heading of a vector; 0 for the zero vector.
-inline double heading_of(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+inline double heading_of(const Vec2& v) {
+  return std::atan2(v.y(), v.x());
+}
 
 }  // namespace multinav

@@ -1,5 +1,6 @@
 // Seeded, portable random numbers. std::*_distribution differs between standard libraries, so
-// multinav maps raw 64-bit output to ranges itself; the same seed gives the same numbers everywhere.
+// multinav maps raw 64-bit output to ranges itself; the same seed gives the same numbers
+// everywhere.
 #pragma once
 
 #include <cstdint>

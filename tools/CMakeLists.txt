@@ -1,6 +1,7 @@
 # tools: the thin `multinav` command-line program (parse arguments, call the libraries, print).
 add_library(multinav_cli
   cli_common.cpp
+  run_setup.cpp
   cmd_run.cpp
   cmd_scene.cpp
   cmd_render.cpp)

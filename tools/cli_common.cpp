@@ -6,7 +6,9 @@
 
 namespace multinav::cli {
 
-bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
+bool stderr_is_terminal() {
+  return ::isatty(STDERR_FILENO) == 1;
+}
 
 std::string fixed(double value, int digits) {
   char buf[64];

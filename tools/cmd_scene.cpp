@@ -1,0 +1,110 @@
+// multinav scene: make, show and check scene files.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "scenes/file_io.hpp"
+#include "scenes/scene.hpp"
+#include "tools/cli_common.hpp"
+#include "tools/commands.hpp"
+#include "tools/run_setup.hpp"
+
+namespace multinav::cli {
+namespace {
+
+void emit(const Scene& scene, const std::string& out_path) {
+  const std::string text = scene_to_json(scene).dump(1) + "\n";
+  if (out_path.empty()) {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  } else {
+    write_file_atomic(out_path, text);
+  }
+}
+
+}  // namespace
+
+void register_scene(CLI::App& app, int& exit_code) {
+  CLI::App* scene = app.add_subcommand("scene", "Make, show and check scenes");
+  scene->require_subcommand(1);
+
+  struct RandomArgs {
+    int robots = 8;
+    std::uint64_t seed = 1;
+    std::vector<double> arena;
+    std::string out;
+  };
+  auto ra = std::make_shared<RandomArgs>();
+  CLI::App* random = scene->add_subcommand("random", "Random scene of the paper's setting");
+  random->add_option("--robots", ra->robots, "Number of robots (default 8)");
+  random->add_option("--seed", ra->seed, "Random seed (default 1)");
+  random->add_option("--arena", ra->arena, "Arena width and height [m] (default: paper density)")
+      ->expected(2);
+  random->add_option("--out", ra->out, "Write to this file instead of stdout");
+  random->callback([ra, &exit_code] {
+    if (ra->robots < 1 || static_cast<std::size_t>(ra->robots) > kMaxRobots) {
+      throw UsageError("--robots " + std::to_string(ra->robots) + ": must be in [1, " +
+                       std::to_string(kMaxRobots) + "]");
+    }
+    RandomSceneDef def;
+    def.robots = ra->robots;
+    def.seed = ra->seed;
+    if (ra->arena.empty()) {
+      def.arena_w = def.arena_h = ra->robots == 8 ? 19.95 : 0.0;
+    } else {
+      if (!(ra->arena[0] > 0.0 && ra->arena[1] > 0.0 && ra->arena[0] <= 1e6 &&
+            ra->arena[1] <= 1e6)) {
+        throw UsageError("--arena: width and height must be in (0, 1e6] m");
+      }
+      def.arena_w = ra->arena[0];
+      def.arena_h = ra->arena[1];
+    }
+    if (!ra->out.empty()) check_writable(ra->out);
+    emit(random_scene(def, preset_params(Preset::safe)), ra->out);
+    exit_code = 0;
+  });
+
+  struct CircleArgs {
+    int robots = 8;
+    std::string out;
+  };
+  auto ca = std::make_shared<CircleArgs>();
+  CLI::App* circle =
+      scene->add_subcommand("circle", "Robots on a circle, each going to the antipode");
+  circle->add_option("--robots", ca->robots, "Number of robots (default 8)");
+  circle->add_option("--out", ca->out, "Write to this file instead of stdout");
+  circle->callback([ca, &exit_code] {
+    if (ca->robots < 2 || static_cast<std::size_t>(ca->robots) > kMaxRobots) {
+      throw UsageError("--robots " + std::to_string(ca->robots) + ": must be in [2, " +
+                       std::to_string(kMaxRobots) + "]");
+    }
+    if (!ca->out.empty()) check_writable(ca->out);
+    emit(circle_scene(ca->robots, 0.0, preset_params(Preset::safe)), ca->out);
+    exit_code = 0;
+  });
+
+  auto show_name = std::make_shared<std::string>();
+  auto show_out = std::make_shared<std::string>();
+  CLI::App* show = scene->add_subcommand("show", "Print a built-in scene");
+  show->add_option("name", *show_name, "Built-in scene name")->required();
+  show->add_option("--out", *show_out, "Write to this file instead of stdout");
+  show->callback([show_name, show_out, &exit_code] {
+    if (!show_out->empty()) check_writable(*show_out);
+    emit(builtin_scene(*show_name), *show_out);
+    exit_code = 0;
+  });
+
+  auto check_file = std::make_shared<std::string>();
+  auto check_preset = std::make_shared<std::string>("safe");
+  CLI::App* check = scene->add_subcommand("check", "Validate a scene file");
+  check->add_option("file", *check_file, "Scene file")->required();
+  check->add_option("--preset", *check_preset, "Preset to validate against (default safe)");
+  check->callback([check_file, check_preset, &exit_code] {
+    const Preset preset = parse_preset_arg(*check_preset);
+    const Scene scene = load_scene(*check_file, preset);
+    std::printf("%s: ok (%zu robots, arena %g x %g m)\n", check_file->c_str(), scene.robots.size(),
+                scene.arena_w, scene.arena_h);
+    exit_code = 0;
+  });
+}
+
+}  // namespace multinav::cli
