@@ -28,7 +28,8 @@ RobotState advance(const RobotState& s, const MotionPiece& piece, double t) {
     const double dy = (-vt * c1 + s.v * c0) * inv_w + a * (s1 - s0) * inv_w2;
     out.p = s.p + Vec2(dx, dy);
   }
-  out.heading = wrap_angle(out.heading);
+  // remainder() is costly on the hot path; most headings are already in range.
+  if (out.heading > kPi || out.heading <= -kPi) out.heading = wrap_angle(out.heading);
   return out;
 }
 
