@@ -3,3 +3,5 @@
 add_executable(training_bench training_bench.cpp)
 target_link_libraries(training_bench PRIVATE multinav_coordination multinav_options)
 multinav_add_test(training_test training_test.cpp LIBS multinav_coordination)
+# Coordination and the run loop (issue 2).
+multinav_add_test(coordination_test coordination_test.cpp LIBS multinav_coordination)

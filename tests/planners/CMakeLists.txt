@@ -3,3 +3,5 @@
 multinav_add_test(nn_network_test nn_network_test.cpp LIBS multinav_planners)
 multinav_add_test(oracle_planner_test oracle_planner_test.cpp LIBS multinav_planners)
 multinav_add_test(ga_test ga_test.cpp LIBS multinav_planners)
+# Approach 2 and the baseline.
+multinav_add_test(pfm_test pfm_test.cpp LIBS multinav_planners)

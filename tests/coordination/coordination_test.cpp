@@ -1,0 +1,258 @@
+// Coordination (SPEC 7) and the run loop (SPEC 2, 8): who yields in Strategy 2, partial
+// coordination geometry, contacts caught end to end, travel-time bookkeeping, determinism.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "coordination/interval_planner.hpp"
+#include "coordination/partial_coordination.hpp"
+#include "coordination/report.hpp"
+#include "coordination/run.hpp"
+#include "planners/planner.hpp"
+#include "scenes/scene.hpp"
+
+namespace multinav {
+namespace {
+
+// A planner that answers with a fixed deviation per robot id, to steer Strategy 2.
+class FixedPlanner final : public Planner {
+ public:
+  FixedPlanner(double dev_robot1, double dev_robot2) : dev1_(dev_robot1), dev2_(dev_robot2) {}
+  std::string_view name() const override { return "fixed"; }
+  PlanCommand plan(const PlanRequest& r) const override {
+    return {r.robots[r.self].id == 1 ? dev1_ : dev2_, r.params.a_max};
+  }
+
+ private:
+  double dev1_, dev2_;
+};
+
+Snapshot head_on_snapshot() {
+  RobotView a, b;
+  a.id = 1;
+  a.state = {Vec2(7, 10), 0.0, 0.3};
+  a.goal = Vec2(17, 10);
+  b.id = 2;
+  b.state = {Vec2(10, 10), kPi, 0.3};
+  b.goal = Vec2(0.5 + 2, 10);
+  return {a, b};
+}
+
+std::vector<Decision> decide(const Planner& planner, Strategy strategy, const Params& params) {
+  const Snapshot robots = head_on_snapshot();
+  std::vector<RobotMemory> memory(robots.size());
+  std::vector<Decision> decisions;
+  IntervalContext ctx{params, planner, strategy, 0, 19.95, 19.95, {}};
+  plan_interval(ctx, robots, memory, &decisions);
+  return decisions;
+}
+
+Role role_of(const std::vector<Decision>& ds, int robot) {
+  for (const Decision& d : ds) {
+    if (d.robot == robot && d.round == 0) return d.role;
+  }
+  ADD_FAILURE() << "no decision for robot " << robot;
+  return Role::free;
+}
+
+TEST(Strategy2, TheRobotWithTheSmallerDeviationKeepsItsPlan) {
+  const Params params = preset_params(Preset::safe);
+  {
+    const FixedPlanner planner(deg_to_rad(10), deg_to_rad(-30));
+    const auto ds = decide(planner, Strategy::two, params);
+    EXPECT_EQ(role_of(ds, 0), Role::zero);
+    EXPECT_EQ(role_of(ds, 1), Role::partial);
+    // The keeper's decision is its planner's output.
+    EXPECT_NEAR(ds[0].deviation_rad, deg_to_rad(10), 1e-9);
+  }
+  {
+    const FixedPlanner planner(deg_to_rad(-40), deg_to_rad(5));
+    const auto ds = decide(planner, Strategy::two, params);
+    EXPECT_EQ(role_of(ds, 0), Role::partial);
+    EXPECT_EQ(role_of(ds, 1), Role::zero);
+  }
+  {  // tie: the higher id yields
+    const FixedPlanner planner(deg_to_rad(20), deg_to_rad(-20));
+    const auto ds = decide(planner, Strategy::two, params);
+    EXPECT_EQ(role_of(ds, 0), Role::zero);
+    EXPECT_EQ(role_of(ds, 1), Role::partial);
+  }
+}
+
+TEST(Strategy1, BothFollowTheirPlanners) {
+  const Params params = preset_params(Preset::safe);
+  const FixedPlanner planner(deg_to_rad(10), deg_to_rad(-30));
+  const auto ds = decide(planner, Strategy::one, params);
+  ASSERT_EQ(ds.size(), 2u);  // no decision rounds after Strategy 1
+  EXPECT_EQ(role_of(ds, 0), Role::zero);
+  EXPECT_EQ(role_of(ds, 1), Role::zero);
+  EXPECT_NEAR(ds[1].deviation_rad, deg_to_rad(-30), 1e-9);
+}
+
+TEST(PartialCoordination, TangentHeadingGrazesTheDminCircle) {
+  const Params params = preset_params(Preset::paper);
+  RobotView self;
+  self.state = {Vec2(0, 0), 0.0, 0.3};
+  self.goal = Vec2(20, 0);
+  RobotView other;
+  other.state = {Vec2(8, 0), 0.0, 0.0};
+  // A standing obstacle: the heading is a tangent of the d_min circle, i.e. asin(d_min / 8) off.
+  const double h = tangent_heading(self, 0.0, other, Vec2::Zero(), params);
+  EXPECT_NEAR(std::abs(h), std::asin(params.d_min_m / 8.0), 1e-9);
+  // Inside d_min: straight away from the other (clipped to the goal line +- 90 deg).
+  other.state.p = Vec2(-2, 1);
+  const double away = tangent_heading(self, 0.0, other, Vec2::Zero(), params);
+  EXPECT_NEAR(away, std::atan2(-1.0, 2.0), 1e-9);
+}
+
+TEST(PartialCoordination, SampledHeadingKeepsTheClearanceOrSaysItCannot) {
+  const Params params = preset_params(Preset::safe);
+  Snapshot robots = head_on_snapshot();
+  robots[1].state.p = Vec2(13, 10);
+  PathBook book;
+  book.reset(2, params);
+  const Trajectory other_path =
+      make_segment(robots[1].state, kPi, params.a_max, params.horizon_s, params);
+  book.set(1, other_path);
+  const std::vector<int> neighbors{1};
+  const SampledChoice choice =
+      sampled_heading(robots, 0, params.a_max, neighbors, book, params, Arena{19.95, 19.95});
+  ASSERT_TRUE(choice.clear);
+  for (int k = 0; k < book.count(); ++k) {
+    const double t = k * book.step();
+    EXPECT_GE((choice.path.path.state_at(t).p - other_path.state_at(t).p).norm(),
+              params.path_clearance_m - 1e-9);
+  }
+  EXPECT_LT(choice.path.heading, 0.0);  // clockwise first: keep right
+}
+
+Params resolved(const Scene& scene, Preset preset) {
+  return resolve_params(scene, preset, scene.name);
+}
+
+TEST(Run, StraightHeadOnWithStrategy1IsCaughtByTheContactListener) {
+  const Scene scene = builtin_scene("head-on");
+  const Params params = resolved(scene, Preset::safe);
+  const auto planner = make_planner("straight");
+  RunOptions options;
+  options.strategy = Strategy::one;
+  const RunResult result = run_scene(scene, params, *planner, options);
+  EXPECT_FALSE(result.collision_free);
+  EXPECT_GE(result.robot_contacts, 1);
+  ASSERT_FALSE(result.contacts.empty());
+  EXPECT_EQ(result.contacts[0].a, 0);
+  EXPECT_EQ(result.contacts[0].b, 1);
+  EXPECT_NEAR(result.min_clearance_m, 2 * params.radius_m, 0.02);
+}
+
+TEST(Run, PfmWithStrategy2ResolvesTheHeadOnSwap) {
+  const Scene scene = builtin_scene("head-on");
+  const Params params = resolved(scene, Preset::safe);
+  const auto planner = make_planner("pfm");
+  const RunResult result = run_scene(scene, params, *planner, RunOptions{});
+  EXPECT_TRUE(result.collision_free);
+  EXPECT_TRUE(result.all_reached);
+  EXPECT_GT(result.min_clearance_m, 2 * params.radius_m);
+  for (const RobotResult& r : result.robots) {
+    // T_i = U_i dT + T_rem, and never below the straight-line bound.
+    EXPECT_NEAR(r.travel_time_s, r.intervals * params.dt_s + r.t_rem_s, 1e-9);
+    EXPECT_GE(r.t_rem_s, 0.0);
+    EXPECT_LT(r.t_rem_s, params.dt_s + 1e-9);
+    EXPECT_GE(r.travel_time_s, r.straight_line_time_s);
+    // The robot ends on its goal, and its path samples are at most 0.5 s apart.
+    const PathSample& last = r.path.back();
+    EXPECT_NEAR(std::hypot(last.x - scene.robots[&r - &result.robots[0]].goal.x(),
+                           last.y - scene.robots[&r - &result.robots[0]].goal.y()),
+                0.0, 0.01);
+    for (std::size_t k = 1; k < r.path.size(); ++k) {
+      EXPECT_LE(r.path[k].t - r.path[k - 1].t, 0.5 + 1e-9);
+    }
+  }
+}
+
+TEST(Run, LoneRobotTravelTimeMatchesTheModel) {
+  // One robot from rest, straight to its goal: free motion at a_max, then uniform braking from
+  // d_min; the analytic and Box2D runs agree on the arrival time.
+  Scene scene;
+  scene.name = "lone";
+  scene.robots = {{1, Vec2(2, 10), Vec2(17, 10), 0.0, 0.0}};
+  const Params params = resolved(scene, Preset::safe);
+  const auto planner = make_planner("pfm");
+  RunOptions analytic;
+  analytic.box2d = false;
+  const RunResult a = run_scene(scene, params, *planner, analytic);
+  const RunResult b = run_scene(scene, params, *planner, RunOptions{});
+  ASSERT_TRUE(a.all_reached);
+  ASSERT_TRUE(b.all_reached);
+  // Box2D stores positions in float: the physics run lands within a millimetre's worth of time.
+  EXPECT_NEAR(a.robots[0].travel_time_s, b.robots[0].travel_time_s, 1e-3);
+  // 15 m: accelerate to 0.3 m/s (6 s, 0.9 m), cruise to d_min = 3.2 m before the goal, then
+  // brake uniformly over 3.2 m at 0.3 m/s: 2 * 3.2 / 0.3 s. Entry is checked every 0.25 s.
+  const double cruise = (15.0 - 0.9 - 3.2) / 0.3;
+  EXPECT_NEAR(a.robots[0].travel_time_s, 6.0 + cruise + 2 * 3.2 / 0.3, 0.25);
+}
+
+TEST(Run, SameSceneTwiceGivesIdenticalReports) {
+  const Scene scene = builtin_scene("crossing");
+  for (const Preset preset : {Preset::safe, Preset::paper}) {
+    const Params params = resolved(scene, preset);
+    const auto planner = make_planner("pfm");
+    const ReportHeader header{"pfm", Strategy::two, preset, /*timings=*/false};
+    const std::string first =
+        report_text(report_to_json(scene, params, header, run_scene(scene, params, *planner, {})));
+    const std::string second =
+        report_text(report_to_json(scene, params, header, run_scene(scene, params, *planner, {})));
+    EXPECT_EQ(first, second);
+    EXPECT_GT(first.size(), 1000u);
+  }
+}
+
+TEST(Run, RobotOrderDoesNotChangeTheOutcome) {
+  // Two-phase decisions: listing the robots in reverse gives the same travel times per id.
+  const Scene scene = builtin_scene("paper-2");
+  Scene reversed = scene;
+  std::reverse(reversed.robots.begin(), reversed.robots.end());
+  const Params params = resolved(scene, Preset::safe);
+  const auto planner = make_planner("pfm");
+  RunOptions options;
+  options.box2d = false;  // Box2D's solver order depends on body order; the planning does not
+  const RunResult a = run_scene(scene, params, *planner, options);
+  const RunResult b = run_scene(reversed, params, *planner, options);
+  for (const RobotResult& ra : a.robots) {
+    const auto it = std::find_if(b.robots.begin(), b.robots.end(),
+                                 [&](const RobotResult& rb) { return rb.id == ra.id; });
+    ASSERT_NE(it, b.robots.end());
+    EXPECT_NEAR(it->travel_time_s, ra.travel_time_s, 1e-9) << "robot " << ra.id;
+  }
+}
+
+TEST(Report, HasTheDocumentedFields) {
+  const Scene scene = builtin_scene("head-on");
+  const Params params = resolved(scene, Preset::safe);
+  const auto planner = make_planner("straight");
+  RunOptions options;
+  options.strategy = Strategy::one;
+  const nlohmann::json report =
+      report_to_json(scene, params, {"straight", Strategy::one, Preset::safe, true},
+                     run_scene(scene, params, *planner, options));
+  for (const char* key : {"scene", "planner", "strategy", "preset", "params", "collision_free",
+                          "all_reached", "total_travel_time_s", "min_clearance_m", "planning_cpu_s",
+                          "physics_cpu_s", "robots", "contacts", "decisions"}) {
+    EXPECT_TRUE(report.contains(key)) << key;
+  }
+  EXPECT_EQ(report["format"], kReportFormat);
+  EXPECT_FALSE(report["collision_free"].get<bool>());
+  EXPECT_EQ(report["contacts"][0]["a"], 1);  // ids, not indices
+  EXPECT_EQ(report["contacts"][0]["b"], 2);
+  EXPECT_EQ(report["params"]["dt_s"], 2.0);
+  const nlohmann::json& robot = report["robots"][0];
+  for (const char* key : {"id", "reached", "travel_time_s", "straight_line_time_s", "intervals",
+                          "t_rem_s", "violations", "path"}) {
+    EXPECT_TRUE(robot.contains(key)) << key;
+  }
+  EXPECT_EQ(robot["path"][0].size(), 4u);
+}
+
+}  // namespace
+}  // namespace multinav

@@ -1,0 +1,123 @@
+// Segment kinematics against closed-form distances and times (SPEC section 2).
+#include "engine/trajectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace multinav {
+namespace {
+
+Params params() {
+  return Params{};
+}
+
+TEST(Trajectory, StraightAccelerationMatchesClosedFormUntilTheSpeedCap) {
+  const Params p = params();
+  const RobotState s{Vec2(1.0, 2.0), 0.0, 0.1};
+  const Trajectory traj = make_segment(s, 0.0, 0.05, 10.0, p);
+  // v reaches v_max = 0.3 at t = 4 s: distance 0.1*4 + 0.5*0.05*16 = 0.8 m; then 0.3 m/s.
+  EXPECT_NEAR(traj.state_at(2.0).p.x(), 1.0 + 0.1 * 2 + 0.5 * 0.05 * 4, 1e-12);
+  EXPECT_NEAR(traj.state_at(4.0).v, 0.3, 1e-12);
+  EXPECT_NEAR(traj.state_at(10.0).p.x(), 1.0 + 0.8 + 0.3 * 6.0, 1e-12);
+  EXPECT_NEAR(traj.state_at(10.0).p.y(), 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(traj.duration(), 10.0);
+}
+
+TEST(Trajectory, ArcAtConstantSpeedStaysOnItsCircle) {
+  Params p = params();
+  p.omega_max_deg_s = 45.0;
+  const double v = 0.2, omega = deg_to_rad(45.0);
+  const RobotState s{Vec2(5.0, 5.0), 0.0, v};
+  // Turning +90 deg takes 2 s; with zero acceleration the arc has radius v / omega.
+  const Trajectory traj = make_segment(s, kPi / 2, 0.0, 2.0, p);
+  const Vec2 centre(5.0, 5.0 + v / omega);
+  for (double t : {0.3, 1.0, 1.7, 2.0}) {
+    const RobotState st = traj.state_at(t);
+    EXPECT_NEAR((st.p - centre).norm(), v / omega, 1e-12) << t;
+    EXPECT_NEAR(st.heading, omega * t, 1e-12) << t;
+  }
+  EXPECT_NEAR(traj.state_at(2.0).p.x(), 5.0 + v / omega, 1e-12);
+}
+
+TEST(Trajectory, ArcWithAccelerationMatchesNumericalIntegration) {
+  Params p = params();
+  const RobotState s{Vec2(0.0, 0.0), 0.3, 0.05};
+  const Trajectory traj = make_segment(s, 0.3 + 1.2, 0.04, 6.0, p);
+  // Euler integration with a tiny step of the same ODE.
+  Vec2 q = s.p;
+  double psi = s.heading, v = s.v;
+  const double dt = 1e-5;
+  const double omega = p.omega_max_rad_s();
+  for (double t = 0.0; t < 6.0 - 1e-12; t += dt) {
+    const double w = t < 1.2 / omega ? omega : 0.0;
+    q += dt * v * unit_vector(psi + 0.5 * w * dt);
+    psi += w * dt;
+    v = std::min(p.v_max, v + 0.04 * dt);
+  }
+  EXPECT_NEAR((traj.state_at(6.0).p - q).norm(), 0.0, 1e-5);
+}
+
+TEST(Trajectory, ApproachBrakesUniformlyAndStopsOnTheGoal) {
+  const Params p = params();
+  const RobotState s{Vec2(2.0, 2.0), 0.4, 0.3};
+  const Vec2 goal(4.0, 3.0);
+  const double d = (goal - s.p).norm();
+  const Trajectory traj = make_approach(s, goal, p);
+  EXPECT_NEAR(traj.duration(), 2.0 * d / 0.3, 1e-12);  // T_rem = 2 d / v
+  EXPECT_NEAR((traj.end().p - goal).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(traj.end().v, 0.0, 1e-12);
+  // Halfway in time, uniform braking has covered 3/4 of the distance.
+  EXPECT_NEAR((traj.state_at(traj.duration() / 2).p - s.p).norm(), 0.75 * d, 1e-9);
+}
+
+TEST(Trajectory, SlowRobotAcceleratesBeforeBraking) {
+  const Params p = params();
+  const RobotState s{Vec2(2.0, 2.0), 0.0, 0.0};
+  const Vec2 goal(5.0, 2.0);
+  const Trajectory traj = make_approach(s, goal, p);
+  EXPECT_NEAR(traj.duration(), straight_line_time(3.0, 0.0, p), 1e-12);
+  EXPECT_NEAR((traj.end().p - goal).norm(), 0.0, 1e-9);
+}
+
+TEST(Trajectory, StraightLineTimeIsTheTrapezoidBound) {
+  const Params p = params();
+  // 0 -> 0.3 at 0.05: 6 s, 0.9 m; 0.3 -> 0 at 0.2: 1.5 s, 0.225 m; cruise the rest.
+  EXPECT_NEAR(straight_line_time(10.0, 0.0, p), 6.0 + 1.5 + (10.0 - 0.9 - 0.225) / 0.3, 1e-12);
+  // Short hop: triangle with peak sqrt(2 d / (1/a + 1/b)).
+  const double vp = std::sqrt(2.0 * 0.5 / (1 / 0.05 + 1 / 0.2));
+  EXPECT_NEAR(straight_line_time(0.5, 0.0, p), vp / 0.05 + vp / 0.2, 1e-12);
+  EXPECT_EQ(straight_line_time(0.0, 0.0, p), 0.0);
+}
+
+TEST(Trajectory, SuffixAndTruncationAgreeWithTheWhole) {
+  const Params p = params();
+  const Trajectory traj = make_segment({Vec2(1, 1), 1.0, 0.1}, -0.5, 0.03, 8.0, p);
+  const Trajectory tail = traj.suffix(3.0);
+  for (double t : {0.0, 1.0, 4.5}) {
+    EXPECT_NEAR((tail.state_at(t).p - traj.state_at(3.0 + t).p).norm(), 0.0, 1e-12);
+  }
+  const Trajectory head = traj.truncated(3.0);
+  EXPECT_NEAR(head.duration(), 3.0, 1e-12);
+  EXPECT_NEAR((head.end().p - traj.state_at(3.0).p).norm(), 0.0, 1e-12);
+}
+
+TEST(Trajectory, StopBrakesAtBmaxThenTurnsInPlace) {
+  const Params p = params();
+  const RobotState s{Vec2(3, 3), 0.0, 0.3};
+  const Trajectory traj = make_stop(s, kPi / 2, 4.0, p);
+  EXPECT_NEAR(traj.state_at(1.5).v, 0.0, 1e-12);
+  EXPECT_NEAR(traj.end().p.x(), 3.0 + 0.3 * 0.3 / (2 * 0.2), 1e-12);
+  EXPECT_NEAR(traj.end().heading, kPi / 2, 1e-12);  // 90 deg at 45 deg/s takes 2 s of 2.5 left
+}
+
+TEST(Trajectory, ApproachRangeFollowsSpec) {
+  const Params p = params();
+  EXPECT_TRUE(in_approach_range(3.2, 0.3, p));
+  EXPECT_FALSE(in_approach_range(3.21, 0.3, p));
+  // A fast robot starts braking earlier: v^2 / (2 b_max).
+  EXPECT_TRUE(in_approach_range(9.0, 2.0, p));
+}
+
+}  // namespace
+}  // namespace multinav
