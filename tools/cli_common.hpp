@@ -15,6 +15,9 @@ class UsageError : public std::runtime_error {
 /// Whether stderr is a terminal (progress bars) or a file/pipe (plain lines).
 bool stderr_is_terminal();
 
+/// Throws FileError unless `dir` is an existing, writable folder for frame files.
+void check_frames_dir(const std::string& dir);
+
 /// Fixed-point formatting with `digits` decimals (locale-independent).
 std::string fixed(double value, int digits);
 

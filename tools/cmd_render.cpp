@@ -25,14 +25,6 @@ struct TrainingArgs {
   int size = 1600;
 };
 
-void check_frames_dir(const std::string& dir) {
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) {
-    throw FileError(dir + ": frame folder does not exist (create it first)");
-  }
-  check_writable((std::filesystem::path(dir) / "frame_00000.png").string());
-}
-
 void run_render(const RenderArgs& a, bool size_given, bool fps_given) {
   if (a.plot.empty() && a.svg.empty() && a.frames.empty() && a.video.empty()) {
     throw UsageError("render: nothing to do; give --plot, --svg, --frames or --video");

@@ -6,6 +6,7 @@
 #include "coordination/report.hpp"
 #include "coordination/run.hpp"
 #include "planners/planner.hpp"
+#include "render/render.hpp"
 #include "scenes/file_io.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
@@ -26,6 +27,9 @@ struct RunArgs {
   bool analytic = false;
   bool no_timings = false;
   bool quiet = false;
+  std::string plot_path, svg_path, frames_dir;
+  double fps = 10.0;
+  int size = 0;
 };
 
 void print_table(const Scene& scene, const Params& params, const RunResult& result,
@@ -66,6 +70,13 @@ int run_command(const RunArgs& args) {
   config.net_path = args.net_path;
   const std::unique_ptr<Planner> planner = make_planner(planner_name, config);
   if (!args.report_path.empty()) check_writable(args.report_path);
+  if (!args.plot_path.empty()) check_writable(args.plot_path);
+  if (!args.svg_path.empty()) check_writable(args.svg_path);
+  if (!args.frames_dir.empty()) {
+    check_frames_dir(args.frames_dir);
+    render::check_fps(args.fps);
+  }
+  if (args.size != 0) render::check_size(args.size);
 
   RunOptions options;
   options.strategy = args.strategy == 1 ? Strategy::one : Strategy::two;
@@ -73,10 +84,23 @@ int run_command(const RunArgs& args) {
   options.path_every_s = args.path_every_s;
   const RunResult result = run_scene(loaded.scene, params, *planner, options);
 
-  if (!args.report_path.empty()) {
-    ReportHeader header{planner_name, options.strategy, preset, !args.no_timings};
-    write_file_atomic(args.report_path,
-                      report_text(report_to_json(loaded.scene, params, header, result)));
+  const ReportHeader header{planner_name, options.strategy, preset, !args.no_timings};
+  const nlohmann::json report = report_to_json(loaded.scene, params, header, result);
+  if (!args.report_path.empty()) write_file_atomic(args.report_path, report_text(report));
+  if (!args.plot_path.empty() || !args.svg_path.empty() || !args.frames_dir.empty()) {
+    // Drawn from the report itself, exactly as `multinav render` would draw the saved file.
+    const render::ReportView view = render::parse_report(report, loaded.source);
+    if (!args.plot_path.empty() || !args.svg_path.empty()) {
+      render::PlotOptions plot;
+      if (args.size != 0) plot.size = args.size;
+      render::write_path_plot(view, plot, args.plot_path, args.svg_path);
+    }
+    if (!args.frames_dir.empty()) {
+      render::FrameOptions frames;
+      frames.fps = args.fps;
+      if (args.size != 0) frames.size = args.size;
+      render::write_frames(view, frames, args.frames_dir, "");
+    }
   }
   if (!args.quiet) print_table(loaded.scene, params, result, planner_name, args);
   return result.collision_free && result.all_reached ? 0 : 1;
@@ -109,6 +133,11 @@ void register_run(CLI::App& app, int& exit_code) {
   run->add_flag("--no-timings", args->no_timings,
                 "Write CPU times as null, so identical runs give byte-identical reports");
   run->add_flag("--quiet", args->quiet, "Print nothing (exit status and report only)");
+  run->add_option("--plot", args->plot_path, "Also draw the path plot (PNG) here");
+  run->add_option("--svg", args->svg_path, "Also draw the path plot as SVG here");
+  run->add_option("--frames", args->frames_dir, "Also render frames into this existing folder");
+  run->add_option("--fps", args->fps, "Frames per simulated second for --frames (default 10)");
+  run->add_option("--size", args->size, "Image size [px] (default 1600 plot, 1024 frames)");
   run->callback([args, &exit_code] { exit_code = run_command(*args); });
 }
 
