@@ -41,13 +41,21 @@ class Sampler {
   Sampler(double t0, double t1, double every) : t1_(t1), every_(every) {
     next_ = every > 0.0 ? (std::floor(t0 / every + 1e-9) + 1.0) * every : t1;
   }
-  /// Called after advancing to time t; invokes cb for a due sample.
-  void after(double t, const SampleCallback& cb) {
+  /// Called after advancing to time t; invokes cb for a due sample. Returns the thread CPU time
+  /// the callback took [s], which the executor's own CPU time excludes. The clock is read only
+  /// around a callback: a thread CPU clock read is a system call (about 2 us on a VM), and
+  /// reading it twice per sub-step cost more than the 8-robot physics itself.
+  double after(double t, const SampleCallback& cb) {
     const bool at_end = t >= t1_ - 1e-9;
-    if (t >= next_ - 1e-9 || at_end) {
-      if (cb) cb(at_end ? t1_ : t);
-      while (next_ <= t + 1e-9) next_ += every_ > 0.0 ? every_ : t1_;
+    if (!(t >= next_ - 1e-9 || at_end)) return 0.0;
+    double spent = 0.0;
+    if (cb) {
+      const double cpu0 = thread_cpu_seconds();
+      cb(at_end ? t1_ : t);
+      spent = thread_cpu_seconds() - cpu0;
     }
+    while (next_ <= t + 1e-9) next_ += every_ > 0.0 ? every_ : t1_;
+    return spent;
   }
 
  private:
@@ -150,9 +158,7 @@ class Box2DExecutor final : public Executor {
       world_.Step(static_cast<float>(h), params_.velocity_iterations, params_.position_iterations);
       read_positions();
       probe_.probe(positions_, [](int, int, double) {});
-      const double cpu_pause = thread_cpu_seconds();
-      sampler.after(t0 + (k + 1) * h, on_sample);
-      excluded_cpu_ += thread_cpu_seconds() - cpu_pause;
+      excluded_cpu_ += sampler.after(t0 + (k + 1) * h, on_sample);
     }
     cpu_ += thread_cpu_seconds() - cpu0;
   }
@@ -210,9 +216,7 @@ class AnalyticExecutor final : public Executor {
         for (std::size_t i = 0; i < positions_.size(); ++i) {
           positions_[i] = plans[i].state_at(t_local).p;
         }
-        const double cpu_pause = thread_cpu_seconds();
-        sampler.after(t0 + t_local, on_sample);
-        excluded_cpu_ += thread_cpu_seconds() - cpu_pause;
+        excluded_cpu_ += sampler.after(t0 + t_local, on_sample);
       }
       const double t = t0 + (k + 1) * h;
       std::set<std::pair<int, int>> overlapping;
