@@ -7,7 +7,11 @@
 
 namespace multinav {
 
-RobotState advance(const RobotState& s, const MotionPiece& piece, double t) {
+namespace {
+
+// advance() with the cosine and sine of s.heading given (Trajectory's knots carry them).
+RobotState advance_from(const RobotState& s, double c0, double s0, const MotionPiece& piece,
+                        double t) {
   const double a = piece.accel;
   const double w = piece.omega_rad_s;
   const double v1 = std::max(0.0, s.v + a * t);
@@ -16,11 +20,10 @@ RobotState advance(const RobotState& s, const MotionPiece& piece, double t) {
   out.heading = s.heading + w * t;
   if (w == 0.0) {
     const double dist = s.v * t + 0.5 * a * t * t;
-    out.p = s.p + std::max(0.0, dist) * unit_vector(s.heading);
+    out.p = s.p + std::max(0.0, dist) * Vec2(c0, s0);
   } else {
     // x(t) = [(v0 + a t) sin(psi)/w + a cos(psi)/w^2], y(t) = [-(v0 + a t) cos(psi)/w +
     // a sin(psi)/w^2], both evaluated between psi0 and psi0 + w t (integration by parts).
-    const double c0 = std::cos(s.heading), s0 = std::sin(s.heading);
     const double c1 = std::cos(out.heading), s1 = std::sin(out.heading);
     const double vt = s.v + a * t;
     const double inv_w = 1.0 / w, inv_w2 = inv_w * inv_w;
@@ -33,11 +36,20 @@ RobotState advance(const RobotState& s, const MotionPiece& piece, double t) {
   return out;
 }
 
+}  // namespace
+
+RobotState advance(const RobotState& s, const MotionPiece& piece, double t) {
+  return advance_from(s, std::cos(s.heading), std::sin(s.heading), piece, t);
+}
+
 void Trajectory::append(const MotionPiece& piece) {
   if (!(piece.duration_s > 0.0)) return;
   assert(count_ < kMaxPieces);
   if (count_ >= kMaxPieces) return;
+  const Knot& k = knots_[count_];
+  knots_[count_ + 1] = Knot::at(advance_from(k.s, k.cos_h, k.sin_h, piece, piece.duration_s));
   pieces_[count_++] = piece;
+  duration_ += piece.duration_s;
 }
 
 void Trajectory::append_capped(double duration_s, double omega_rad_s, double accel, double v_cap) {
@@ -56,22 +68,17 @@ void Trajectory::append_capped(double duration_s, double omega_rad_s, double acc
   append({duration_s - t_switch, omega_rad_s, hold_speed_accel});
 }
 
-double Trajectory::duration() const {
-  double d = 0.0;
-  for (int k = 0; k < count_; ++k) d += pieces_[k].duration_s;
-  return d;
-}
-
 RobotState Trajectory::state_at(double t) const {
-  RobotState s = start_;
   double remaining = std::max(0.0, t);
   for (int k = 0; k < count_; ++k) {
     const MotionPiece& piece = pieces_[k];
-    if (remaining <= piece.duration_s) return advance(s, piece, remaining);
-    s = advance(s, piece, piece.duration_s);
+    if (remaining <= piece.duration_s) {
+      const Knot& knot = knots_[k];
+      return advance_from(knot.s, knot.cos_h, knot.sin_h, piece, remaining);
+    }
     remaining -= piece.duration_s;
   }
-  return s;
+  return knots_[count_].s;
 }
 
 Trajectory Trajectory::suffix(double t0) const {
@@ -90,7 +97,7 @@ Trajectory Trajectory::suffix(double t0) const {
 }
 
 Trajectory Trajectory::truncated(double t1) const {
-  Trajectory out(start_);
+  Trajectory out(start());
   double elapsed = 0.0;
   for (int k = 0; k < count_ && elapsed < t1; ++k) {
     MotionPiece piece = pieces_[k];

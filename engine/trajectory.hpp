@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "engine/robot_state.hpp"
 #include "scenes/params.hpp"
@@ -27,7 +28,7 @@ class Trajectory {
 
   Trajectory() = default;
   /// A trajectory that holds `start` (no pieces) until pieces are appended.
-  explicit Trajectory(const RobotState& start) : start_(start) {}
+  explicit Trajectory(const RobotState& start) { knots_[0] = Knot::at(start); }
 
   /// Appends a piece; pieces of zero duration are dropped. At most kMaxPieces.
   void append(const MotionPiece& piece);
@@ -38,9 +39,9 @@ class Trajectory {
   /// State at local time t (clamped to [0, duration()]); after the last piece the robot holds its
   /// final position, heading and speed 0 if the last piece ended at rest, else its final speed.
   RobotState state_at(double t) const;
-  const RobotState& start() const { return start_; }
+  const RobotState& start() const { return knots_[0].s; }
   RobotState end() const { return state_at(duration()); }
-  double duration() const;
+  double duration() const { return duration_; }
   int piece_count() const { return count_; }
   const MotionPiece& piece(int k) const { return pieces_[k]; }
 
@@ -52,8 +53,23 @@ class Trajectory {
   void append_all(const Trajectory& next);
 
  private:
-  RobotState start_;
+  // The state where each piece begins, with the cosine and sine of its heading, computed once when
+  // the piece is appended: state_at() is called for every robot at every sub-step and path sample,
+  // and walking the pieces from the start with a sincos per piece was the largest cost of big
+  // runs. The knots are exactly the states the walk would compute (same operations, same order),
+  // so results are bit-identical to evaluating from the start.
+  struct Knot {
+    RobotState s;
+    double cos_h = 1.0, sin_h = 0.0;
+    static Knot at(const RobotState& state) {
+      return {state, std::cos(state.heading), std::sin(state.heading)};
+    }
+  };
+  /// knots_[k]: state at the start of piece k; knots_[count_]: the end state.
+  std::array<Knot, kMaxPieces + 1> knots_{};
   std::array<MotionPiece, kMaxPieces> pieces_{};
+  /// Sum of the pieces' durations, accumulated in piece order.
+  double duration_ = 0.0;
   int count_ = 0;
 };
 
