@@ -11,6 +11,19 @@
 #include "engine/cpu_time.hpp"
 #include "engine/spatial_grid.hpp"
 
+// Box2D 2.4 times every island solve with b2Timer (gettimeofday, up to six reads per island per
+// step) for b2World::GetProfile(), which multinav never reads. An isolated robot is an island of
+// its own, so with thousands of robots these clock reads were the largest single cost of the
+// physics (about a third of a 1000-robot run). Defining the timer here makes it free: the
+// executable's definition takes precedence over the shared library's, whose own calls go through
+// the PLT. Box2D's behaviour does not depend on the timer; only the profile reads 0. If Box2D is
+// linked so that its calls bind internally, these definitions are simply unused.
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const {
+  return 0.0f;
+}
+
 namespace multinav {
 namespace {
 
