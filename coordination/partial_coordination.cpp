@@ -179,8 +179,13 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
     for (int k = escape ? steps + 1 : 0; k <= (escape ? escape_steps : steps); ++k) {
       for (double sign : {-1.0, 1.0}) {
         if (k == 0 && sign > 0.0) continue;
-        const double heading = goal_heading + sign * k * step;
-        if (std::abs(wrap_angle(heading - robot.state.heading)) > max_turn + 1e-9) continue;
+        double heading = goal_heading + sign * k * step;
+        const double turn = wrap_angle(heading - robot.state.heading);
+        if (std::abs(turn) > max_turn + 1e-9) {
+          // Escapes turn as far as the interval allows (a robot at rest turns in place).
+          if (!escape) continue;
+          heading = robot.state.heading + (turn > 0.0 ? max_turn : -max_turn);
+        }
         const Trajectory path =
             half_speed ? make_segment_to_speed(robot.state, heading, 0.5 * robot.state.v,
                                                params.b_max, params.horizon_s, params)

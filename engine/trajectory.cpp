@@ -119,7 +119,9 @@ Trajectory make_segment(const RobotState& s, double target_heading, double accel
   const double t_arc = std::min(duration_s, std::abs(turn) / omega);
   Trajectory traj(s);
   const double signed_omega = turn >= 0.0 ? omega : -omega;
-  traj.append_capped(t_arc, signed_omega, accel, params.v_max);
+  // A robot at rest turns in place, then drives off: an arc from standstill would first creep
+  // along the old heading, e.g. into the wall it stopped at [ours].
+  traj.append_capped(t_arc, signed_omega, s.v > 0.0 ? accel : 0.0, params.v_max);
   // Land exactly on the target heading (the arc's closed form leaves rounding error).
   traj.append_capped(duration_s - t_arc, 0.0, accel, params.v_max);
   return traj;

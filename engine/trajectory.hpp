@@ -78,6 +78,7 @@ RobotState advance(const RobotState& s, const MotionPiece& piece, double t);
 
 /// The normal segment (SPEC 2): an arc turning at up to omega_max from the current heading to
 /// `target_heading`, then a straight line; speed v0 + a t capped at v_max; lasting `duration_s`.
+/// A robot at rest (v0 = 0) turns in place first and accelerates on the straight [ours].
 /// The turn is not limited here: callers decide what a too-large turn means (a violation).
 Trajectory make_segment(const RobotState& s, double target_heading, double accel, double duration_s,
                         const Params& params);

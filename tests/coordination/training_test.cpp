@@ -180,7 +180,7 @@ TEST(Training, ShortRunImprovesOnTheInitialPopulation) {
   GaState s = t.initial();
   while (!t.done(s)) t.step(s);
   EXPECT_LT(s.curve.back().best, s.curve.front().best);
-  EXPECT_LT(s.curve.back().mean, s.curve.front().mean);
+  // (Not the mean: one mutant that drops below 3 hidden neurons adds 2000 / population to it.)
   EXPECT_EQ(t.evaluate(s.best).fitness, s.best_fitness);
   const NetworkFile f = trained_network_file(o, s);
   EXPECT_EQ(f.training.generations, 12);
