@@ -148,6 +148,13 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
 
   SampledChoice best;
   double best_ratio = -1.0;
+  auto take = [&](const Trajectory& path, double heading, double path_accel) {
+    best.path.path = path;
+    best.path.heading = wrap_angle(heading);
+    best.path.accel = path_accel;
+  };
+  // Ratio >= 1: keeps every clearance. The largest-clearance fallback only remembers candidates
+  // that ask the full clearance of parked robots.
   auto evaluate = [&](const Trajectory& path, double heading, double path_accel, bool squeeze) {
     if (leaves_arena(path, params, arena)) return false;
     for (int k = 0; k < book.count(); ++k) samples[k] = path.state_at(k * book.step()).p;
@@ -161,16 +168,14 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
     }
     if (!squeeze && ratio > best_ratio) {
       best_ratio = ratio;
-      best.path.path = path;
-      best.path.heading = wrap_angle(heading);
-      best.path.accel = path_accel;
+      take(path, heading, path_accel);
     }
     return ratio >= 1.0;
   };
 
-  // The planner's acceleration, then half the current speed, then the planner's acceleration
-  // squeezing past parked robots at squeeze_clearance_m.
-  // Last of all, before stopping: headings beyond theta_max, to back out of a dead end [ours].
+  // Modes, in order: the planner's acceleration; half the current speed; the planner's
+  // acceleration squeezing past parked robots at squeeze_clearance_m; and, before stopping,
+  // headings beyond theta_max, to back out of a dead end [ours].
   const int escape_steps = static_cast<int>(std::floor(kPi / step + 1e-9));
   for (int mode = 0; mode < 4; ++mode) {
     const bool half_speed = mode == 1, squeeze = mode >= 2, escape = mode == 3;
@@ -190,10 +195,9 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
             half_speed ? make_segment_to_speed(robot.state, heading, 0.5 * robot.state.v,
                                                params.b_max, params.horizon_s, params)
                        : make_segment(robot.state, heading, accel, params.horizon_s, params);
-        if (evaluate(path, heading, half_speed ? 0.0 : accel, squeeze)) {
-          best.path.path = path;
-          best.path.heading = wrap_angle(heading);
-          best.path.accel = half_speed ? 0.0 : accel;
+        const double path_accel = half_speed ? 0.0 : accel;
+        if (evaluate(path, heading, path_accel, squeeze)) {
+          take(path, heading, path_accel);
           best.clear = true;
           return best;
         }
@@ -201,16 +205,8 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
     }
   }
   const Trajectory stop = make_stop(robot.state, robot.state.heading, params.horizon_s, params);
-  if (evaluate(stop, robot.state.heading, 0.0, false)) {
-    best.path.path = stop;
-    best.path.heading = robot.state.heading;
-    best.clear = true;
-    return best;
-  }
-  if (best_ratio < 0.0) {  // every candidate left the arena
-    best.path.path = stop;
-    best.path.heading = robot.state.heading;
-  }
+  best.clear = evaluate(stop, robot.state.heading, 0.0, false);
+  if (best.clear || best_ratio < 0.0) take(stop, robot.state.heading, 0.0);
   return best;
 }
 
