@@ -53,8 +53,8 @@ struct PlannerConfig {
   std::string net_path;
 };
 
-/// Makes a planner by name (see the registry in planner.cpp). Throws std::invalid_argument naming the
-/// planner and the available ones, or the problem with its configuration.
+/// Makes a planner by name (see the registry in planner.cpp). Throws std::invalid_argument naming
+/// the planner and the available ones, or the problem with its configuration.
 std::unique_ptr<Planner> make_planner(std::string_view name, const PlannerConfig& config = {});
 
 /// Registered planner names, best first.

@@ -112,7 +112,8 @@ std::string_view on_violation_name(OnViolation v);
 struct ParamInfo {
   std::string_view name;
   std::string_view unit;
-  std::string_view allowed;  ///< human-readable allowed values, e.g. "[0.1, 120]" or "tangent|sampled"
+  std::string_view
+      allowed;  ///< human-readable allowed values, e.g. "[0.1, 120]" or "tangent|sampled"
   std::string_view doc;
 };
 
@@ -129,6 +130,5 @@ std::string check_params(const Params& params);
 
 /// Every parameter as a JSON object (the report's "params").
 nlohmann::json params_to_json(const Params& params);
-
 
 }  // namespace multinav

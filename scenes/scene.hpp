@@ -59,7 +59,8 @@ Scene load_scene(const std::string& path, Preset preset = Preset::safe);
 /// `source`, the robot id and the problem.
 void validate_scene(const Scene& scene, const Params& params, const std::string& source);
 
-/// Resolves the parameters in force: preset defaults, then the scene's overrides. Throws SceneError.
+/// Resolves the parameters in force: preset defaults, then the scene's overrides. Throws
+/// SceneError.
 Params resolve_params(const Scene& scene, Preset preset, const std::string& source);
 
 nlohmann::json scene_to_json(const Scene& scene);
@@ -84,8 +85,8 @@ struct RandomSceneDef {
 Scene random_scene(const RandomSceneDef& def, const Params& params);
 
 /// Antipodal circle: `robots` evenly spaced on a circle around the arena centre, heading to the
-/// centre, each with its goal at the opposite point. `circle_radius_m` <= 0 picks the smallest radius
-/// that keeps neighbouring starts d_min apart with 10 % to spare, and at least 7 m;
+/// centre, each with its goal at the opposite point. `circle_radius_m` <= 0 picks the smallest
+/// radius that keeps neighbouring starts d_min apart with 10 % to spare, and at least 7 m;
 /// `arena_side_m` <= 0 picks a square arena leaving 2 radii + 1 m between the circle and the walls.
 /// Robot ids 1..N, robot k at angle 360 (k - 1) / N deg; name "circle-<N>". Throws SceneError if
 /// the result is invalid (robots too close, circle outside the arena).
