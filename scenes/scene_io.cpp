@@ -19,6 +19,10 @@ using nlohmann::json;
 /// Deeper documents are rejected: a scene needs 4 levels, and nlohmann's DOM is recursive in
 /// places (dump, comparison), so a hostile 100000-deep file must stop before a DOM is built.
 constexpr int kMaxJsonDepth = 64;
+/// A robot is 10 JSON values; the rest of a valid scene is well under 1000. Counting values in the
+/// first pass bounds the DOM's memory: a 64 MB file of "[{},{},...]" would otherwise become a
+/// 10^7-element DOM (over 1 GB) before the robot count could be checked.
+constexpr std::size_t kMaxJsonValues = 10 * kMaxRobots + 1000;
 
 constexpr std::array<std::string_view, 4> kTopKeys{"name", "arena", "params", "robots"};
 constexpr std::array<std::string_view, 5> kRobotKeys{"id", "start", "goal", "heading_deg", "speed"};
@@ -73,15 +77,17 @@ class StructureCheck final : public json::json_sax_t {
  public:
   explicit StructureCheck(const std::string& source) : source_(source) {}
 
-  bool null() override { return true; }
-  bool boolean(bool) override { return true; }
-  bool number_integer(number_integer_t) override { return true; }
-  bool number_unsigned(number_unsigned_t) override { return true; }
-  bool number_float(number_float_t, const string_t&) override { return true; }
-  bool string(string_t&) override { return true; }
-  bool binary(binary_t&) override { return true; }
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
 
   bool start_object(std::size_t) override {
+    value();
+    arrays_.push_back(kNotArray);
     enter();
     // One key list per open object, reused across objects at the same depth.
     if (keys_.size() < static_cast<std::size_t>(depth_)) keys_.resize(depth_);
@@ -99,14 +105,21 @@ class StructureCheck final : public json::json_sax_t {
       throw SceneError(source_ + ": duplicate key \"" + *dup + "\" in a JSON object");
     }
     --depth_;
+    arrays_.pop_back();
     return true;
   }
   bool start_array(std::size_t) override {
+    value();
+    // The top-level "robots" array is counted against kMaxRobots, with parse_scene's message.
+    const bool robots = depth_ == 1 && arrays_.back() == kNotArray && !keys_[0].empty() &&
+                        keys_[0].back() == "robots";
+    arrays_.push_back(robots ? kRobotsArray : 0);
     enter();
     return true;
   }
   bool end_array() override {
     --depth_;
+    arrays_.pop_back();
     return true;
   }
 
@@ -125,8 +138,31 @@ class StructureCheck final : public json::json_sax_t {
     }
   }
 
+  static constexpr std::size_t kNotArray = SIZE_MAX;
+  /// Flag bit in arrays_ marking the robots array; the low bits count its elements.
+  static constexpr std::size_t kRobotsArray = std::size_t{1} << 62;
+
+  bool value() {
+    if (++values_ > kMaxJsonValues) {
+      throw SceneError(source_ + ": more than " + std::to_string(kMaxJsonValues) +
+                       " JSON values (a scene of the largest size, " + std::to_string(kMaxRobots) +
+                       " robots, has fewer)");
+    }
+    if (!arrays_.empty() && arrays_.back() != kNotArray) {
+      const std::size_t n = ++arrays_.back() & ~kRobotsArray;
+      if ((arrays_.back() & kRobotsArray) != 0 && n > kMaxRobots) {
+        throw SceneError(source_ + ": robots: more robots than the limit of " +
+                         std::to_string(kMaxRobots));
+      }
+    }
+    return true;
+  }
+
   const std::string& source_;
   int depth_ = 0;
+  std::size_t values_ = 0;
+  /// Per open container: kNotArray for an object, else the array's element count (and flag).
+  std::vector<std::size_t> arrays_;
   std::vector<std::vector<std::string>> keys_;
 };
 
