@@ -1,1 +1,11 @@
-# tests for tools
+# tests for tools: end-to-end runs of the built `multinav` binary (issue 6: bad input, signals).
+# MULTINAV_EXE is the binary under test; MULTINAV_SANITIZED drops the address-space limits that
+# AddressSanitizer's shadow memory cannot live with.
+foreach(_test cli_test signals_test)
+  multinav_add_test(${_test} ${_test}.cpp LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(${_test} PRIVATE MULTINAV_EXE="$<TARGET_FILE:multinav>")
+  if(MULTINAV_SANITIZE)
+    target_compile_definitions(${_test} PRIVATE MULTINAV_SANITIZED=1)
+  endif()
+  add_dependencies(${_test} multinav)
+endforeach()

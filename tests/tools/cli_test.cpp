@@ -1,0 +1,339 @@
+// End-to-end: bad input everywhere it enters the `multinav` binary (command-line values, scene,
+// network, checkpoint, report and CSV files, output locations, huge and deeply nested files). Each
+// must give one clear message naming the file or option and what is allowed, exit status 2, and
+// leave the working folder exactly as it was (no output created or changed).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "process_util.hpp"
+
+namespace multinav::test {
+namespace {
+
+const std::string kExe = MULTINAV_EXE;
+const std::string kSource = MULTINAV_SOURCE_DIR;
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    in_ = tmp_.path() / "in";
+    work_ = tmp_.path() / "work";
+    cap_ = tmp_.path() / "capture";
+    fs::create_directories(in_);
+    fs::create_directories(work_ / "folder");
+    fs::create_directories(cap_);
+    // An existing output that a failed command must leave untouched.
+    write_all(work_ / "keep.json", "previous content\n");
+  }
+
+  std::string in(const std::string& name) const { return (in_ / name).string(); }
+  std::string work(const std::string& name) const { return (work_ / name).string(); }
+
+  /// Writes `text` as input file `name`; returns its path.
+  std::string input(const std::string& name, const std::string& text) const {
+    write_all(in_ / name, text);
+    return in(name);
+  }
+
+  ProcessResult run(std::vector<std::string> args, const ProcessOptions& extra = {}) {
+    args.insert(args.begin(), kExe);
+    ProcessOptions options = extra;
+    options.cwd = work_.string();
+    return run_process(args, cap_, options);
+  }
+
+  /// The command must fail with status 2, print one "multinav: error:" line containing every
+  /// fragment, and change nothing in the working folder.
+  void expect_rejected(const std::vector<std::string>& args,
+                       const std::vector<std::string>& fragments,
+                       const ProcessOptions& extra = {}) {
+    std::string cmd;
+    for (const std::string& a : args) cmd += " " + a;
+    SCOPED_TRACE("multinav" + cmd);
+    const auto before = snapshot(work_);
+    const ProcessResult r = run(args, extra);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("multinav: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line expected:\n" << r.err;
+    for (const std::string& f : fragments) {
+      EXPECT_NE(r.err.find(f), std::string::npos) << "missing \"" << f << "\" in: " << r.err;
+    }
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(snapshot(work_), before) << "the working folder changed";
+  }
+
+  /// Command-line syntax errors reported by the argument parser: status 2, the option named,
+  /// nothing written.
+  void expect_usage_error(const std::vector<std::string>& args, const std::string& fragment) {
+    const auto before = snapshot(work_);
+    const ProcessResult r = run(args);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+    EXPECT_EQ(snapshot(work_), before);
+  }
+
+  std::string crossing() const { return read_all(kSource + "/scenes/library/crossing.json"); }
+  std::string network() const { return read_all(kSource + "/planners/networks/default.json"); }
+
+  ProcessTempDir tmp_;
+  fs::path in_, work_, cap_;
+};
+
+// The harness itself: a valid command does write, so the "nothing changed" checks can fail.
+TEST_F(Cli, ValidCommandWritesItsOutput) {
+  const auto before = snapshot(work_);
+  const ProcessResult r = run({"scene", "show", "crossing", "--out", work("crossing.json")});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(snapshot(work_), before);
+  EXPECT_TRUE(fs::exists(work_ / "crossing.json"));
+  // No temporary file left next to it.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(work_)) files += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 2);
+}
+
+TEST_F(Cli, CommandLineValues) {
+  const std::string report = work("keep.json");
+  expect_rejected({"run", "crossing", "--planner", "bogus", "--report", report},
+                  {"unknown planner 'bogus'", "available: nn, pfm"});
+  expect_rejected({"run", "crossing", "--param", "dt_s=0", "--report", report},
+                  {"--param dt_s", "0.0 is out of range", "[0.1, 120]"});
+  expect_rejected({"run", "crossing", "--param", "dt_s=-1"}, {"dt_s", "[0.1, 120]"});
+  expect_rejected({"run", "crossing", "--param", "nosuch=1"}, {"unknown parameter \"nosuch\""});
+  expect_rejected({"run", "crossing", "--param", "dt_s"}, {"expected NAME=VALUE"});
+  expect_rejected({"run", "crossing", "--param", "d_min_m=0.5"},
+                  {"d_min_m (0.5) must exceed 2 * radius_m"});
+  expect_rejected({"run", "crossing", "--strategy", "3"}, {"--strategy 3", "1, 2"});
+  expect_rejected({"run", "crossing", "--preset", "fast"}, {"--preset fast", "safe, paper"});
+  expect_rejected({"run", "crossing", "--path-every", "-1"}, {"--path-every", "[0, 0.5]"});
+  expect_rejected({"run", "no-such-scene"}, {"no-such-scene", "not a built-in scene", "crossing"});
+  expect_rejected({"scene", "random", "--robots", "-5"}, {"--robots -5", "[1, 200000]"});
+  expect_rejected({"scene", "random", "--robots", "0", "--out", work("s.json")}, {"[1, 200000]"});
+  expect_rejected({"scene", "random", "--robots", "20000000"}, {"[1, 200000]"});
+  expect_rejected({"scene", "random", "--arena", "0", "10"}, {"--arena", "(0, 1e6]"});
+  expect_rejected({"scene", "circle", "--robots", "1"}, {"--robots 1", "[2, 200000]"});
+  expect_rejected({"scene", "show", "nosuch"}, {"nosuch"});
+  expect_rejected({"train", "--population", "-1"}, {"population", "[2, 100000]"});
+  expect_rejected({"train", "--threads", "-3"}, {"--threads", "[0, 256]"});
+  expect_rejected({"train", "--fitness", "speed"}, {"--fitness speed", "imitation, travel-time"});
+  expect_rejected({"train", "--mutation", "2"}, {"mutation", "[0, 1]"});
+  expect_rejected({"render", in("r.json"), "--size", "10", "--plot", work("p.png")},
+                  {"10", "[64, 8192]"});
+  expect_rejected({"render", in("r.json"), "--fps", "0", "--frames", work("folder")},
+                  {"fps 0", "(0, 240]"});
+  expect_rejected({"render", in("r.json")}, {"nothing to do"});
+
+  expect_usage_error({"run", "crossing", "--strategy", "abc"}, "--strategy");
+  expect_usage_error({"run", "crossing", "--no-such-option"}, "--no-such-option");
+  expect_usage_error({"scene", "random", "--robots", "1e99"}, "--robots");
+  expect_usage_error({}, "subcommand");
+}
+
+TEST_F(Cli, MissingFilesAndFolders) {
+  expect_rejected({"scene", "check", in("missing.json")}, {"missing.json", "cannot open"});
+  expect_rejected({"run", "crossing", "--planner", "nn", "--net", in("missing.json")},
+                  {"missing.json", "No such file"});
+  expect_rejected({"render", in("missing.json"), "--plot", work("p.png")}, {"missing.json"});
+  expect_rejected({"render-training", in("missing.csv"), "--plot", work("p.png")}, {"missing.csv"});
+  expect_rejected({"train", "--resume", in("missing.json")}, {"missing.json"});
+  // A directory where a file is expected, on every reader.
+  const std::string dir = in_.string();
+  expect_rejected({"scene", "check", dir}, {dir, "is a directory"});
+  expect_rejected({"run", "crossing", "--planner", "nn", "--net", dir}, {"is a directory"});
+  expect_rejected({"render", dir, "--plot", work("p.png")}, {"is a directory"});
+  expect_rejected({"render-training", dir, "--plot", work("p.png")}, {"is a directory"});
+  expect_rejected({"train", "--resume", dir}, {"is a directory"});
+}
+
+TEST_F(Cli, UnusableOutputLocations) {
+  const std::string scene = input("crossing.json", crossing());
+  expect_rejected({"run", scene, "--report", work("no/such/folder/r.json")},
+                  {"r.json", "does not exist"});
+  expect_rejected({"run", scene, "--report", work("folder")}, {"folder", "is a directory"});
+  expect_rejected({"scene", "show", "crossing", "--out", work("folder")}, {"is a directory"});
+  expect_rejected({"train", "--scenes", "1", "--population", "4", "--generations", "1", "--out",
+                   work("nofolder/net.json")},
+                  {"nofolder", "does not exist"});
+  expect_rejected({"train", "--out", work("a.json"), "--checkpoint", work("a.json")},
+                  {"must be different files"});
+  expect_rejected({"render", in("r.json"), "--frames", work("nofolder")},
+                  {"nofolder", "does not exist"});
+  // A folder without write permission (meaningless for root, who may write anywhere).
+  fs::create_directories(work_ / "locked");
+  fs::permissions(work_ / "locked", fs::perms::owner_read | fs::perms::owner_exec);
+  if (::access((work_ / "locked").c_str(), W_OK) != 0) {
+    expect_rejected({"run", scene, "--report", work("locked/r.json")}, {"is not writable"});
+    expect_rejected({"scene", "show", "crossing", "--out", work("locked/s.json")},
+                    {"is not writable"});
+  }
+  fs::permissions(work_ / "locked", fs::perms::owner_all);
+}
+
+TEST_F(Cli, BadSceneFiles) {
+  const std::string robot = R"({"id": 1, "start": [5, 5], "goal": [8, 8]})";
+  auto scene = [&](const std::string& name, const std::string& body) { return input(name, body); };
+  const std::string report = work("keep.json");
+  expect_rejected({"run", scene("outside.json", R"({"arena": [20, 20], "robots": [
+                     {"id": 7, "start": [30, 1], "goal": [5, 5]}]})"),
+                   "--report", report},
+                  {"outside.json", "robot 7", "start", "outside the 20.0 x 20.0 m arena"});
+  expect_rejected({"scene", "check", scene("nan.json", R"({"arena": [20, 20], "robots": [
+                     {"id": 1, "start": [NaN, 1], "goal": [5, 5]}]})")},
+                  {"nan.json", "invalid JSON at byte"});
+  expect_rejected({"scene", "check", scene("inf.json", R"({"arena": [20, 20], "robots": [
+                     {"id": 1, "start": [1e999, 1], "goal": [5, 5]}]})")},
+                  {"inf.json", "number overflow"});
+  expect_rejected({"scene", "check", scene("dupkey.json", R"({"arena": [20, 20], "arena": [9, 9],
+                     "robots": [)" + robot + "]}")},
+                  {"duplicate key \"arena\""});
+  expect_rejected(
+      {"scene", "check",
+       scene("dupid.json", R"({"arena": [20, 20], "robots": [)" + robot +
+                               R"(, {"id": 1, "start": [12, 12], "goal": [15, 15]}]})")},
+      {"robot 1 (index 1)", "duplicate id"});
+  expect_rejected(
+      {"scene", "check",
+       scene("overlap.json", R"({"arena": [20, 20], "robots": [)" + robot +
+                                 R"(, {"id": 2, "start": [5.5, 5], "goal": [15, 15]}]})")},
+      {"robot 2", "overlaps the start of robot 1"});
+  expect_rejected({"run", scene("dt.json", R"({"arena": [20, 20], "params": {"dt_s": 0},
+                     "robots": [)" + robot + "]}")},
+                  {"dt.json", "params.dt_s", "[0.1, 120]"});
+  expect_rejected(
+      {"scene", "check", scene("arena.json", R"({"arena": [-20, 20], "robots": [)" + robot + "]}")},
+      {"arena[0]", "(0, 1e6]"});
+  expect_rejected({"scene", "check", scene("id.json", R"({"arena": [20, 20], "robots": [
+                     {"id": -1, "start": [5, 5], "goal": [8, 8]}]})")},
+                  {"robot at index 0", "[0, 2^31)"});
+  expect_rejected({"scene", "check", scene("empty.json", R"({"arena": [20, 20], "robots": []})")},
+                  {"robots", "at least one robot"});
+  expect_rejected({"scene", "check", scene("key.json", R"({"arena": [20, 20], "colour": 1,
+                     "robots": [)" + robot + "]}")},
+                  {"unknown key \"colour\"", "allowed keys"});
+  expect_rejected({"scene", "check", scene("type.json", R"({"arena": [20, 20], "robots": [
+                     {"id": 1, "start": "here", "goal": [8, 8]}]})")},
+                  {"robot 1: start", "expected an array [x, y]"});
+  expect_rejected({"scene", "check", scene("binary.json", "\xff\xfe{\x01")},
+                  {"binary.json", "invalid JSON"});
+  expect_rejected({"scene", "check", scene("blank.json", "")}, {"blank.json", "invalid JSON"});
+  expect_rejected({"scene", "check", scene("truncated.json", crossing().substr(0, 120))},
+                  {"truncated.json", "invalid JSON"});
+}
+
+TEST_F(Cli, BadNetworkFiles) {
+  const std::string good = network();
+  auto variant = [&](const std::string& name, auto edit) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(good);
+    edit(j);
+    return input(name, j.dump(2));
+  };
+  auto net_run = [&](const std::string& path) {
+    return std::vector<std::string>{"run",   "crossing", "--planner", "nn",
+                                    "--net", path,       "--report",  work("keep.json")};
+  };
+  expect_rejected(net_run(variant("format.json", [](auto& j) { j["format"] = "multinav-net/9"; })),
+                  {"format.json", "format", "multinav-net/9", "expected \"multinav-net/1\""});
+  expect_rejected(net_run(variant("genome.json",
+                                  [](auto& j) {
+                                    j["genome"] = j["genome"].template get<std::string>().substr(1);
+                                  })),
+                  {"genome", "849 bits, expected 850"});
+  expect_rejected(net_run(variant("c1.json", [](auto& j) { j["constants"]["c1"] = 99.0; })),
+                  {"constants.c1"});
+  expect_rejected(net_run(variant("weight.json", [](auto& j) { j["hidden"][0]["v1"] = 0.123; })),
+                  {"hidden[0].v1", "does not match the genome"});
+  expect_rejected(net_run(variant("extra.json", [](auto& j) { j["extra"] = 1; })),
+                  {"extra", "unknown key"});
+  expect_rejected(net_run(input("array.json", "[1, 2, 3]")), {"array.json", "JSON object"});
+  expect_rejected(net_run(input("junk.json", "{\"format\": ")), {"junk.json", "not valid JSON"});
+}
+
+TEST_F(Cli, BadReportsCsvsAndCheckpoints) {
+  const std::string plot = work("plot.png");
+  expect_rejected({"render", input("empty.json", "{}"), "--plot", plot},
+                  {"empty.json", "missing key \"format\""});
+  expect_rejected({"render", input("junk.json", "{\"format\""), "--plot", plot},
+                  {"junk.json", "invalid JSON"});
+  expect_rejected(
+      {"render", input("other.json", R"({"format": "multinav-net/1"})"), "--svg", work("p.svg")},
+      {"other.json", "format"});
+  expect_rejected(
+      {"render-training", input("bad.csv", "generation,best_fitness,mean_fitness\n0,1,x\n"),
+       "--plot", plot},
+      {"bad.csv:2:", "mean_fitness", "not a number"});
+  expect_rejected({"render-training", input("header.csv", "gen,best\n0,1\n"), "--plot", plot},
+                  {"header.csv:1:", "expected the header"});
+  expect_rejected(
+      {"train", "--resume", input("cp.json", R"({"format": "multinav-train-checkpoint/1"})")},
+      {"cp.json", "options"});
+  expect_rejected({"train", "--resume", input("cp2.json", R"({"format": "something"})")},
+                  {"cp2.json", "format"});
+}
+
+// A 2 GB file (sparse: no disk used) is refused by its size before anything is read.
+TEST_F(Cli, HugeFilesAreRefusedBySize) {
+  const std::string big = in("big.json");
+  write_all(big, "");
+  ASSERT_EQ(::truncate(big.c_str(), off_t{2} << 30), 0);
+  const std::string net_run_report = work("keep.json");
+  expect_rejected({"scene", "check", big}, {"big.json", "2147483648 bytes", "67108864-byte limit"});
+  expect_rejected({"run", big, "--report", net_run_report}, {"67108864-byte limit"});
+  expect_rejected({"run", "crossing", "--planner", "nn", "--net", big}, {"1048576-byte limit"});
+  expect_rejected({"render", big, "--plot", work("p.png")}, {"536870912-byte limit"});
+  expect_rejected({"render-training", big, "--plot", work("p.png")}, {"536870912-byte limit"});
+  expect_rejected({"train", "--resume", big}, {"268435456-byte limit"});
+}
+
+// 100000 levels of nesting, as arrays and as objects, on every JSON reader: refused without a
+// stack overflow (the parsers are iterative; the scene reader stops at 64 levels).
+TEST_F(Cli, DeeplyNestedJson) {
+  constexpr int kDepth = 100000;
+  std::string arrays(kDepth, '[');
+  arrays += std::string(kDepth, ']');
+  std::string objects;
+  for (int i = 0; i < kDepth; ++i) objects += "{\"a\":";
+  objects += "1" + std::string(kDepth, '}');
+  for (const auto& [name, text] : {std::pair{"arrays", arrays}, std::pair{"objects", objects}}) {
+    const std::string file = input(std::string(name) + ".json", text);
+    expect_rejected({"scene", "check", file}, {"nested deeper than 64 levels"});
+    expect_rejected({"run", file}, {"nested deeper than 64 levels"});
+    expect_rejected({"run", "crossing", "--planner", "nn", "--net", file}, {file});
+    expect_rejected({"render", file, "--plot", work("p.png")}, {file});
+    expect_rejected({"train", "--resume", file}, {file});
+  }
+}
+
+// 10^7 robots in 30 MB ("{}" each, under the 64 MB file limit): refused by the robot count during
+// the first, streaming pass, before a document is built. Outside the sanitizers, the child runs
+// with a 1 GB address-space limit, which building the 10^7-element document would exceed.
+TEST_F(Cli, TenMillionRobotsAreRefusedByCount) {
+  const std::string file = in("many.json");
+  {
+    std::FILE* f = std::fopen(file.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    std::fputs("{\"arena\": [20, 20], \"robots\": [{}", f);
+    const std::string chunk = [] {
+      std::string c;
+      for (int i = 0; i < 1000; ++i) c += ",{}";
+      return c;
+    }();
+    for (int i = 0; i < 10000 - 1; ++i) std::fwrite(chunk.data(), 1, chunk.size(), f);
+    std::fputs(",{}]}", f);  // 10^7 robots in all
+    ASSERT_EQ(std::fclose(f), 0);
+  }
+  ProcessOptions limited;
+#ifndef MULTINAV_SANITIZED
+  limited.address_space_limit = std::size_t{1} << 30;
+#endif
+  expect_rejected({"scene", "check", file}, {"many.json", "robots", "limit of 200000"}, limited);
+  expect_rejected({"run", file, "--report", work("keep.json")}, {"limit of 200000"}, limited);
+}
+
+}  // namespace
+}  // namespace multinav::test
