@@ -12,3 +12,5 @@ add_executable(multinav main.cpp)
 target_link_libraries(multinav PRIVATE multinav_cli)
 # multinav train (issue 3).
 target_sources(multinav_cli PRIVATE cmd_train.cpp)
+# multinav compare (issue 5).
+target_sources(multinav_cli PRIVATE cmd_compare.cpp)

@@ -11,5 +11,6 @@ void register_run(CLI::App& app, int& exit_code);
 void register_scene(CLI::App& app, int& exit_code);
 void register_render(CLI::App& app, int& exit_code);
 void register_train(CLI::App& app, int& exit_code);
+void register_compare(CLI::App& app, int& exit_code);
 
 }  // namespace multinav::cli

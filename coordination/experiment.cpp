@@ -1,0 +1,575 @@
+#include "coordination/experiment.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "coordination/run.hpp"
+#include "scenes/rng.hpp"
+
+namespace multinav {
+namespace {
+
+Params experiment_params(const ExperimentScene& s, Preset preset,
+                         const std::vector<std::pair<std::string, nlohmann::json>>& overrides) {
+  Params params = resolve_params(s.scene, preset, s.source);
+  for (const auto& [name, value] : overrides) {
+    const std::string problem = apply_param(params, name, value);
+    if (!problem.empty()) throw std::invalid_argument("parameter " + name + ": " + problem);
+  }
+  const std::string problem = check_params(params);
+  if (!problem.empty()) {
+    throw std::invalid_argument("parameters in force for " + s.source + " with preset " +
+                                std::string(preset_name(preset)) + ": " + problem);
+  }
+  validate_scene(s.scene, params, s.source);
+  return params;
+}
+
+template <class T>
+void check_list(const std::vector<T>& list, const char* what) {
+  if (list.empty()) throw std::invalid_argument(std::string("no ") + what + " given");
+  const std::set<T> unique(list.begin(), list.end());
+  if (unique.size() != list.size()) {
+    throw std::invalid_argument(std::string(what) + ": the list repeats an entry");
+  }
+}
+
+std::string num(double value, int digits) {
+  if (!std::isfinite(value)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, value);
+  return buf;
+}
+
+std::string strategy_label(Strategy s) {
+  return std::to_string(static_cast<int>(s));
+}
+
+double ratio_of(const JobResult& r) {
+  return r.straight_line_time_sum_s > 0.0 ? r.total_travel_time_s / r.straight_line_time_sum_s
+                                          : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+std::vector<ExperimentScene> random_experiment_scenes(int count, int robots, std::uint64_t seed) {
+  if (count < 1 || count > 1000000) {
+    throw std::invalid_argument("--random: scene count must be in [1, 1000000]");
+  }
+  const Params geometry = preset_params(Preset::safe);
+  std::vector<ExperimentScene> out;
+  out.reserve(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    RandomSceneDef def;
+    def.robots = robots;
+    def.seed = derive_seed(seed, static_cast<std::uint64_t>(k));
+    def.arena_w = def.arena_h = 0.0;  // the paper's density
+    Scene scene = random_scene(def, geometry);
+    scene.name = "random-" + std::to_string(k);
+    out.push_back({std::move(scene), "random scene " + std::to_string(k) + " (seed " +
+                                         std::to_string(def.seed) + ")"});
+  }
+  return out;
+}
+
+std::vector<ExperimentJob> experiment_jobs(const ExperimentSpec& spec) {
+  std::vector<ExperimentJob> jobs;
+  jobs.reserve(spec.scenes.size() * spec.planners.size() * spec.strategies.size() *
+               spec.presets.size());
+  for (int s = 0; s < static_cast<int>(spec.scenes.size()); ++s) {
+    for (int p = 0; p < static_cast<int>(spec.planners.size()); ++p) {
+      for (int g = 0; g < static_cast<int>(spec.strategies.size()); ++g) {
+        for (int r = 0; r < static_cast<int>(spec.presets.size()); ++r)
+          jobs.push_back({s, p, g, r});
+      }
+    }
+  }
+  return jobs;
+}
+
+void check_experiment(const ExperimentSpec& spec) {
+  if (spec.scenes.empty()) throw std::invalid_argument("no scenes given");
+  check_list(spec.planners, "planners");
+  check_list(spec.strategies, "strategies");
+  check_list(spec.presets, "presets");
+  for (const std::string& name : spec.planners) make_planner(name, spec.planner_config);
+  for (const ExperimentScene& s : spec.scenes) {
+    for (Preset preset : spec.presets) experiment_params(s, preset, spec.overrides);
+  }
+}
+
+ExperimentRun run_experiment(const ExperimentSpec& spec, int threads,
+                             const ExperimentProgress& progress, const ExperimentStop& stop) {
+  if (threads < 1 || threads > 256) throw std::invalid_argument("threads must be in [1, 256]");
+  check_experiment(spec);
+  // Planners are stateless and thread-safe (planners/planner.hpp): one of each serves all jobs.
+  std::vector<std::unique_ptr<Planner>> planners;
+  for (const std::string& name : spec.planners) {
+    planners.push_back(make_planner(name, spec.planner_config));
+  }
+  const std::vector<ExperimentJob> jobs = experiment_jobs(spec);
+  const int total = static_cast<int>(jobs.size());
+  std::vector<JobResult> results(jobs.size());
+
+  std::atomic<int> next{0};
+  std::atomic<bool> stopped{false};
+  std::mutex mutex;  // guards done, progress calls and the first error
+  int done = 0;
+  int error_index = total;
+  std::exception_ptr error;
+  auto work = [&] {
+    for (;;) {
+      if (stop && stop()) stopped = true;
+      if (stopped) return;
+      const int i = next.fetch_add(1);
+      if (i >= total) return;
+      try {
+        const ExperimentJob& job = jobs[i];
+        const ExperimentScene& s = spec.scenes[job.scene];
+        const Params params = experiment_params(s, spec.presets[job.preset], spec.overrides);
+        RunOptions options;
+        options.strategy = spec.strategies[job.strategy];
+        options.box2d = spec.box2d;
+        options.path_every_s = 0.0;  // summaries need no paths: memory stays small
+        options.record_decisions = false;
+        const RunResult run = run_scene(s.scene, params, *planners[job.planner], options);
+        JobResult& out = results[i];
+        out.job = job;
+        for (const RobotResult& r : run.robots) {
+          out.travel_time_s.push_back(r.travel_time_s);
+          out.straight_line_time_s.push_back(r.straight_line_time_s);
+          out.reached.push_back(r.reached ? 1 : 0);
+          out.violations += r.violations;
+        }
+        out.collision_free = run.collision_free;
+        out.all_reached = run.all_reached;
+        out.robot_contacts = run.robot_contacts;
+        out.wall_contacts = run.wall_contacts;
+        out.planner_calls = run.planner_calls;
+        out.intervals = run.intervals_run;
+        out.total_travel_time_s = run.total_travel_time_s;
+        out.straight_line_time_sum_s = run.straight_line_time_sum_s;
+        out.min_clearance_m = run.min_clearance_m;
+        out.timings = {run.planning_cpu_s, run.physics_cpu_s};
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (i < error_index) {
+          error_index = i;
+          error = std::current_exception();
+        }
+        stopped = true;
+        return;
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+      if (progress) progress(done, total);
+    }
+  };
+  const int workers = std::min(threads, std::max(1, total));
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(workers - 1));
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+
+  ExperimentRun run;
+  run.done = done;
+  run.complete = done == total;
+  if (run.complete) run.results = std::move(results);
+  return run;
+}
+
+// ------------------------------------------------------------------------------------------------
+
+ExperimentSummary summarize_experiment(const ExperimentSpec& spec,
+                                       const std::vector<JobResult>& results) {
+  const int np = static_cast<int>(spec.planners.size());
+  const int ng = static_cast<int>(spec.strategies.size());
+  const int nr = static_cast<int>(spec.presets.size());
+  const int ns = static_cast<int>(spec.scenes.size());
+  // results are in experiment_jobs order: index = ((s * np + p) * ng + g) * nr + r.
+  auto at = [&](int s, int p, int g, int r) -> const JobResult& {
+    return results[static_cast<std::size_t>(((s * np + p) * ng + g) * nr + r)];
+  };
+  if (results.size() != static_cast<std::size_t>(ns) * np * ng * nr) {
+    throw std::invalid_argument("summarize_experiment: results do not match the spec");
+  }
+  ExperimentSummary out;
+  for (int p = 0; p < np; ++p) {
+    for (int g = 0; g < ng; ++g) {
+      for (int r = 0; r < nr; ++r) {
+        SummaryRow row;
+        row.planner = p;
+        row.strategy = g;
+        row.preset = r;
+        row.scenes = ns;
+        std::vector<double> ratios;
+        double travel_sum = 0.0;
+        long long robots = 0;
+        int free = 0, arrived = 0;
+        long long robot_contacts = 0, wall_contacts = 0;
+        for (int s = 0; s < ns; ++s) {
+          const JobResult& j = at(s, p, g, r);
+          free += j.collision_free ? 1 : 0;
+          arrived += j.all_reached ? 1 : 0;
+          robot_contacts += j.robot_contacts;
+          wall_contacts += j.wall_contacts;
+          row.violations += j.violations;
+          row.planner_calls += j.planner_calls;
+          row.timings.planning_cpu_s += j.timings.planning_cpu_s;
+          row.timings.physics_cpu_s += j.timings.physics_cpu_s;
+          const double ratio = ratio_of(j);
+          if (std::isfinite(ratio)) ratios.push_back(ratio);
+          for (double t : j.travel_time_s) travel_sum += t;
+          robots += static_cast<long long>(j.travel_time_s.size());
+        }
+        row.collision_free_rate = static_cast<double>(free) / ns;
+        row.all_reached_rate = static_cast<double>(arrived) / ns;
+        row.robot_contacts_per_scene = static_cast<double>(robot_contacts) / ns;
+        row.wall_contacts_per_scene = static_cast<double>(wall_contacts) / ns;
+        row.mean_travel_time_s = robots > 0 ? travel_sum / static_cast<double>(robots) : 0.0;
+        if (!ratios.empty()) {
+          double sum = 0.0;
+          for (double x : ratios) sum += x;
+          row.mean_ratio = sum / static_cast<double>(ratios.size());
+          std::sort(ratios.begin(), ratios.end());
+          const std::size_t m = ratios.size() / 2;
+          row.median_ratio = ratios.size() % 2 ? ratios[m] : 0.5 * (ratios[m - 1] + ratios[m]);
+        }
+        row.planning_cpu_per_call_s =
+            row.planner_calls > 0
+                ? row.timings.planning_cpu_s / static_cast<double>(row.planner_calls)
+                : 0.0;
+        out.rows.push_back(row);
+      }
+    }
+  }
+  for (int g = 0; g < ng; ++g) {
+    for (int r = 0; r < nr; ++r) {
+      WinMatrix w;
+      w.strategy = g;
+      w.preset = r;
+      w.wins.assign(np, std::vector<int>(np, 0));
+      w.eligible.assign(np, std::vector<int>(np, 0));
+      for (int s = 0; s < ns; ++s) {
+        for (int a = 0; a < np; ++a) {
+          const JobResult& ja = at(s, a, g, r);
+          if (!ja.collision_free || !ja.all_reached) continue;
+          for (int b = 0; b < np; ++b) {
+            const JobResult& jb = at(s, b, g, r);
+            if (a == b || !jb.collision_free || !jb.all_reached) continue;
+            ++w.eligible[a][b];
+            if (ja.total_travel_time_s < jb.total_travel_time_s) ++w.wins[a][b];
+          }
+        }
+      }
+      out.wins.push_back(std::move(w));
+    }
+  }
+  return out;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Output
+
+namespace {
+
+/// A table as rows of cells; the first row is the header.
+using Table = std::vector<std::vector<std::string>>;
+
+std::string markdown(const Table& t) {
+  std::string s;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    s += "|";
+    for (const std::string& cell : t[i]) s += " " + cell + " |";
+    s += "\n";
+    if (i == 0) {
+      s += "|";
+      for (std::size_t c = 0; c < t[0].size(); ++c) s += c == 0 ? " --- |" : " ---: |";
+      s += "\n";
+    }
+  }
+  return s;
+}
+
+std::string csv_cell(const std::string& cell) {
+  if (cell.find_first_of(",\"\n") == std::string::npos) return cell;
+  std::string q = "\"";
+  for (char c : cell) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string csv(const Table& t) {
+  std::string s;
+  for (const auto& row : t) {
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (c > 0) s += ',';
+      s += csv_cell(row[c]);
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+std::string config_label(const ExperimentSpec& spec, int g, int r) {
+  return "strategy " + strategy_label(spec.strategies[g]) + ", preset " +
+         std::string(preset_name(spec.presets[r]));
+}
+
+Table summary_table(const ExperimentSpec& spec, const ExperimentSummary& sum, bool timings,
+                    bool machine) {
+  Table t;
+  std::vector<std::string> head = {"planner",
+                                   "strategy",
+                                   "preset",
+                                   "scenes",
+                                   machine ? "collision_free_rate" : "collision-free",
+                                   machine ? "all_arrived_rate" : "all arrived",
+                                   machine ? "robot_contacts_per_scene" : "contacts/scene",
+                                   machine ? "wall_contacts_per_scene" : "wall contacts/scene",
+                                   machine ? "mean_T_over_straight" : "mean T/T_line",
+                                   machine ? "median_T_over_straight" : "median T/T_line",
+                                   machine ? "mean_travel_time_s" : "mean travel time [s]",
+                                   "violations"};
+  if (timings) {
+    head.push_back(machine ? "planning_cpu_per_call_us" : "planning CPU/call [us]");
+    head.push_back(machine ? "planning_cpu_s" : "planning CPU [s]");
+    head.push_back(machine ? "physics_cpu_s" : "physics CPU [s]");
+  }
+  t.push_back(head);
+  for (const SummaryRow& row : sum.rows) {
+    auto pct = [&](double x) { return machine ? num(x, 4) : num(100.0 * x, 1) + " %"; };
+    std::vector<std::string> cells = {spec.planners[row.planner],
+                                      strategy_label(spec.strategies[row.strategy]),
+                                      std::string(preset_name(spec.presets[row.preset])),
+                                      std::to_string(row.scenes),
+                                      pct(row.collision_free_rate),
+                                      pct(row.all_reached_rate),
+                                      num(row.robot_contacts_per_scene, 3),
+                                      num(row.wall_contacts_per_scene, 3),
+                                      num(row.mean_ratio, 4),
+                                      num(row.median_ratio, 4),
+                                      num(row.mean_travel_time_s, 2),
+                                      std::to_string(row.violations)};
+    if (timings) {
+      cells.push_back(num(1e6 * row.planning_cpu_per_call_s, 2));
+      cells.push_back(num(row.timings.planning_cpu_s, 4));
+      cells.push_back(num(row.timings.physics_cpu_s, 4));
+    }
+    t.push_back(cells);
+  }
+  return t;
+}
+
+Table win_table(const ExperimentSpec& spec, const WinMatrix& w) {
+  Table t;
+  std::vector<std::string> head = {"wins / comparable"};
+  for (const std::string& p : spec.planners) head.push_back("vs " + p);
+  t.push_back(head);
+  for (std::size_t a = 0; a < spec.planners.size(); ++a) {
+    std::vector<std::string> row = {spec.planners[a]};
+    for (std::size_t b = 0; b < spec.planners.size(); ++b) {
+      row.push_back(
+          a == b ? "-" : std::to_string(w.wins[a][b]) + " / " + std::to_string(w.eligible[a][b]));
+    }
+    t.push_back(row);
+  }
+  return t;
+}
+
+// The paper's Table 1 for one (strategy, preset): robot rows, a column per (scene, planner).
+Table paper_table(const ExperimentSpec& spec, const std::vector<JobResult>& results, int g, int r,
+                  bool timings, bool machine) {
+  const int np = static_cast<int>(spec.planners.size());
+  const int ng = static_cast<int>(spec.strategies.size());
+  const int nr = static_cast<int>(spec.presets.size());
+  const int ns = static_cast<int>(spec.scenes.size());
+  auto at = [&](int s, int p) -> const JobResult& {
+    return results[static_cast<std::size_t>(((s * np + p) * ng + g) * nr + r)];
+  };
+  std::size_t rows = 0;
+  for (const ExperimentScene& s : spec.scenes) rows = std::max(rows, s.scene.robots.size());
+  Table t;
+  std::vector<std::string> head = {"robot"};
+  for (int s = 0; s < ns; ++s) {
+    for (int p = 0; p < np; ++p) head.push_back(spec.scenes[s].scene.name + " " + spec.planners[p]);
+  }
+  t.push_back(head);
+  for (std::size_t k = 0; k < rows; ++k) {
+    std::vector<std::string> row = {std::to_string(k + 1)};
+    for (int s = 0; s < ns; ++s) {
+      for (int p = 0; p < np; ++p) {
+        const JobResult& j = at(s, p);
+        if (k >= j.travel_time_s.size()) {
+          row.push_back("");
+        } else {
+          // A robot that did not arrive shows the time limit, marked.
+          row.push_back(num(j.travel_time_s[k], 2) + (j.reached[k] ? ""
+                                                      : machine    ? ""
+                                                                   : " (not arrived)"));
+        }
+      }
+    }
+    t.push_back(row);
+  }
+  auto add_row = [&](const std::string& label, auto cell) {
+    std::vector<std::string> row = {label};
+    for (int s = 0; s < ns; ++s) {
+      for (int p = 0; p < np; ++p) row.push_back(cell(at(s, p)));
+    }
+    t.push_back(row);
+  };
+  add_row(machine ? "total_T_s" : "total T [s]",
+          [](const JobResult& j) { return num(j.total_travel_time_s, 2); });
+  add_row(machine ? "T_over_straight" : "T / T_line",
+          [](const JobResult& j) { return num(ratio_of(j), 3); });
+  add_row(machine ? "all_arrived" : "all arrived",
+          [](const JobResult& j) { return std::string(j.all_reached ? "yes" : "no"); });
+  add_row(machine ? "robot_contacts" : "contacts robot-robot",
+          [](const JobResult& j) { return std::to_string(j.robot_contacts); });
+  add_row(machine ? "wall_contacts" : "contacts wall",
+          [](const JobResult& j) { return std::to_string(j.wall_contacts); });
+  add_row("violations", [](const JobResult& j) { return std::to_string(j.violations); });
+  add_row(machine ? "planner_calls" : "planner calls",
+          [](const JobResult& j) { return std::to_string(j.planner_calls); });
+  if (timings) {
+    add_row(machine ? "planning_cpu_ms" : "planning CPU per run [ms]",
+            [](const JobResult& j) { return num(1e3 * j.timings.planning_cpu_s, 3); });
+    add_row(machine ? "physics_cpu_ms" : "physics CPU per run [ms]",
+            [](const JobResult& j) { return num(1e3 * j.timings.physics_cpu_s, 3); });
+  }
+  return t;
+}
+
+nlohmann::json json_number(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+std::string json_output(const ExperimentSpec& spec, const std::vector<JobResult>& results,
+                        const ExperimentSummary& sum, bool timings) {
+  using nlohmann::json;
+  json j;
+  j["format"] = "multinav-compare/1";
+  j["executor"] = spec.box2d ? "box2d" : "analytic";
+  j["planners"] = spec.planners;
+  json strategies = json::array(), presets = json::array(), scenes = json::array();
+  for (Strategy s : spec.strategies) strategies.push_back(static_cast<int>(s));
+  for (Preset p : spec.presets) presets.push_back(std::string(preset_name(p)));
+  for (const ExperimentScene& s : spec.scenes) {
+    scenes.push_back(
+        {{"name", s.scene.name}, {"source", s.source}, {"robots", s.scene.robots.size()}});
+  }
+  j["strategies"] = strategies;
+  j["presets"] = presets;
+  j["scenes"] = scenes;
+  json params = json::object();
+  for (const auto& [name, value] : spec.overrides) params[name] = value;
+  j["param_overrides"] = params;
+  json jobs = json::array();
+  for (const JobResult& r : results) {
+    json o;
+    o["scene"] = r.job.scene;
+    o["planner"] = spec.planners[r.job.planner];
+    o["strategy"] = static_cast<int>(spec.strategies[r.job.strategy]);
+    o["preset"] = std::string(preset_name(spec.presets[r.job.preset]));
+    o["collision_free"] = r.collision_free;
+    o["all_reached"] = r.all_reached;
+    o["robot_contacts"] = r.robot_contacts;
+    o["wall_contacts"] = r.wall_contacts;
+    o["violations"] = r.violations;
+    o["planner_calls"] = r.planner_calls;
+    o["intervals"] = r.intervals;
+    o["total_travel_time_s"] = r.total_travel_time_s;
+    o["straight_line_time_sum_s"] = r.straight_line_time_sum_s;
+    o["min_clearance_m"] = json_number(r.min_clearance_m);
+    o["travel_time_s"] = r.travel_time_s;
+    json reached = json::array();
+    for (char c : r.reached) reached.push_back(c != 0);
+    o["reached"] = reached;
+    o["planning_cpu_s"] = timings ? json(r.timings.planning_cpu_s) : json(nullptr);
+    o["physics_cpu_s"] = timings ? json(r.timings.physics_cpu_s) : json(nullptr);
+    jobs.push_back(std::move(o));
+  }
+  j["jobs"] = jobs;
+  json rows = json::array();
+  for (const SummaryRow& row : sum.rows) {
+    rows.push_back(
+        {{"planner", spec.planners[row.planner]},
+         {"strategy", static_cast<int>(spec.strategies[row.strategy])},
+         {"preset", std::string(preset_name(spec.presets[row.preset]))},
+         {"scenes", row.scenes},
+         {"collision_free_rate", row.collision_free_rate},
+         {"all_reached_rate", row.all_reached_rate},
+         {"robot_contacts_per_scene", row.robot_contacts_per_scene},
+         {"wall_contacts_per_scene", row.wall_contacts_per_scene},
+         {"mean_T_over_straight", row.mean_ratio},
+         {"median_T_over_straight", row.median_ratio},
+         {"mean_travel_time_s", row.mean_travel_time_s},
+         {"violations", row.violations},
+         {"planner_calls", row.planner_calls},
+         {"planning_cpu_per_call_s", timings ? json(row.planning_cpu_per_call_s) : json(nullptr)}});
+  }
+  j["summary"] = rows;
+  json wins = json::array();
+  for (const WinMatrix& w : sum.wins) {
+    wins.push_back({{"strategy", static_cast<int>(spec.strategies[w.strategy])},
+                    {"preset", std::string(preset_name(spec.presets[w.preset]))},
+                    {"wins", w.wins},
+                    {"comparable", w.eligible}});
+  }
+  j["wins"] = wins;
+  j["wins_note"] =
+      "wins[a][b]: scenes where planner a's total travel time is below planner b's, counted on "
+      "the comparable scenes, where both runs were collision-free and all robots arrived";
+  return j.dump(1) + "\n";
+}
+
+}  // namespace
+
+std::string format_experiment(const ExperimentSpec& spec, const std::vector<JobResult>& results,
+                              const CompareOutput& output) {
+  const ExperimentSummary sum = summarize_experiment(spec, results);
+  if (output.format == CompareFormat::json) return json_output(spec, results, sum, output.timings);
+  const bool md = output.format == CompareFormat::md;
+  std::string s;
+  const char* executor = spec.box2d ? "Box2D" : "analytic model";
+  if (output.layout == CompareLayout::paper_table) {
+    for (int g = 0; g < static_cast<int>(spec.strategies.size()); ++g) {
+      for (int r = 0; r < static_cast<int>(spec.presets.size()); ++r) {
+        const Table t = paper_table(spec, results, g, r, output.timings, !md);
+        if (md) {
+          s += "### Travel times [s], " + config_label(spec, g, r) + " (" + executor + ")\n\n";
+          s += markdown(t) + "\n";
+        } else {
+          s += "# " + config_label(spec, g, r) + "\n" + csv(t);
+        }
+      }
+    }
+    return s;
+  }
+  const Table t = summary_table(spec, sum, output.timings, !md);
+  if (!md) return csv(t);
+  s += "### " + std::to_string(spec.scenes.size()) + " scenes (" + executor + ")\n\n";
+  s += markdown(t) + "\n";
+  s += "T/T_line: a scene's total travel time over its sum of straight-line times. Wins count "
+       "scenes where the row's planner has the smaller total travel time T than the column's, "
+       "out of the comparable scenes: those where both runs were collision-free and all robots "
+       "arrived.\n\n";
+  for (const WinMatrix& w : sum.wins) {
+    s += "#### Wins on T, " + config_label(spec, w.strategy, w.preset) + "\n\n";
+    s += markdown(win_table(spec, w)) + "\n";
+  }
+  return s;
+}
+
+}  // namespace multinav

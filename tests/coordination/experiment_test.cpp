@@ -1,0 +1,225 @@
+// multinav compare's library: determinism across thread counts, summary numbers on a hand-checkable
+// set, the paper table layout, bad inputs, and stopping.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "coordination/experiment.hpp"
+
+namespace multinav {
+namespace {
+
+ExperimentSpec small_spec(bool box2d) {
+  ExperimentSpec spec;
+  spec.scenes = random_experiment_scenes(3, 4, 11);
+  spec.scenes.push_back({builtin_scene("head-on"), "built-in scene head-on"});
+  spec.planners = {"straight", "pfm"};
+  spec.strategies = {Strategy::one, Strategy::two};
+  spec.presets = {Preset::safe, Preset::paper};
+  spec.box2d = box2d;
+  return spec;
+}
+
+TEST(Experiment, JobsAreSceneMajor) {
+  const ExperimentSpec spec = small_spec(false);
+  const std::vector<ExperimentJob> jobs = experiment_jobs(spec);
+  ASSERT_EQ(jobs.size(), 4u * 2 * 2 * 2);
+  EXPECT_EQ(jobs[1].preset, 1);
+  EXPECT_EQ(jobs[2].strategy, 1);
+  EXPECT_EQ(jobs[4].planner, 1);
+  EXPECT_EQ(jobs[8].scene, 1);
+}
+
+TEST(Experiment, RandomScenesUsePaperDensityAndDerivedSeeds) {
+  const auto a = random_experiment_scenes(2, 8, 5);
+  const auto b = random_experiment_scenes(2, 8, 5);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0].scene.name, "random-0");
+  EXPECT_DOUBLE_EQ(a[0].scene.arena_w, 19.95);
+  EXPECT_EQ(scene_to_json(a[1].scene), scene_to_json(b[1].scene));
+  EXPECT_NE(scene_to_json(a[0].scene)["robots"], scene_to_json(a[1].scene)["robots"]);
+  const auto big = random_experiment_scenes(1, 800, 5);
+  EXPECT_NEAR(big[0].scene.arena_w, 199.5, 0.01);  // 100 x the robots, 10 x the side
+}
+
+TEST(Experiment, ResultsDoNotDependOnThreadCount) {
+  for (const bool box2d : {false, true}) {
+    const ExperimentSpec spec = small_spec(box2d);
+    const ExperimentRun one = run_experiment(spec, 1);
+    const ExperimentRun two = run_experiment(spec, 2);
+    const ExperimentRun many = run_experiment(spec, 7);
+    ASSERT_TRUE(one.complete && two.complete && many.complete);
+    CompareOutput json_out{CompareFormat::json, CompareLayout::summary, false};
+    const std::string reference = format_experiment(spec, one.results, json_out);
+    EXPECT_EQ(reference, format_experiment(spec, two.results, json_out));
+    EXPECT_EQ(reference, format_experiment(spec, many.results, json_out));
+    CompareOutput md{CompareFormat::md, CompareLayout::paper_table, false};
+    EXPECT_EQ(format_experiment(spec, one.results, md), format_experiment(spec, two.results, md));
+  }
+}
+
+// Two scenes, two planners, one strategy and preset, results made up so that every number can be
+// checked by hand.
+struct HandSet {
+  ExperimentSpec spec;
+  std::vector<JobResult> results;
+};
+
+HandSet hand_set() {
+  HandSet h;
+  h.spec.scenes = {{builtin_scene("head-on"), "a"}, {builtin_scene("crossing"), "b"}};
+  h.spec.scenes[1].scene.name = "second";
+  h.spec.planners = {"A", "B"};
+  h.spec.strategies = {Strategy::two};
+  h.spec.presets = {Preset::safe};
+  auto job = [](int scene, int planner, double t1, double t2, double line, bool free,
+                bool arrived) {
+    JobResult r;
+    r.job = {scene, planner, 0, 0};
+    r.travel_time_s = {t1, t2};
+    r.straight_line_time_s = {line / 2, line / 2};
+    r.reached = {1, static_cast<char>(arrived ? 1 : 0)};
+    r.total_travel_time_s = t1 + t2;
+    r.straight_line_time_sum_s = line;
+    r.collision_free = free;
+    r.robot_contacts = free ? 0 : 2;
+    r.all_reached = arrived;
+    r.violations = 1;
+    r.planner_calls = 10;
+    r.timings.planning_cpu_s = 0.001;
+    return r;
+  };
+  // Order: scene-major, then planner.
+  h.results = {job(0, 0, 4, 6, 5, true, true),      // A: T 10, ratio 2
+               job(0, 1, 6, 6, 5, true, true),      // B: T 12, ratio 2.4
+               job(1, 0, 10, 10, 10, false, true),  // A: T 20, ratio 2, a contact
+               job(1, 1, 5, 10, 10, true, true)};   // B: T 15, ratio 1.5
+  return h;
+}
+
+TEST(Experiment, SummaryNumbersByHand) {
+  const HandSet h = hand_set();
+  const ExperimentSummary sum = summarize_experiment(h.spec, h.results);
+  ASSERT_EQ(sum.rows.size(), 2u);
+  const SummaryRow& a = sum.rows[0];
+  const SummaryRow& b = sum.rows[1];
+  EXPECT_EQ(a.scenes, 2);
+  EXPECT_DOUBLE_EQ(a.collision_free_rate, 0.5);
+  EXPECT_DOUBLE_EQ(a.all_reached_rate, 1.0);
+  EXPECT_DOUBLE_EQ(a.robot_contacts_per_scene, 1.0);
+  EXPECT_DOUBLE_EQ(a.mean_ratio, 2.0);
+  EXPECT_DOUBLE_EQ(a.median_ratio, 2.0);
+  EXPECT_DOUBLE_EQ(a.mean_travel_time_s, 30.0 / 4);
+  EXPECT_EQ(a.violations, 2);
+  EXPECT_EQ(a.planner_calls, 20);
+  EXPECT_DOUBLE_EQ(a.planning_cpu_per_call_s, 0.002 / 20);
+  EXPECT_DOUBLE_EQ(b.collision_free_rate, 1.0);
+  EXPECT_DOUBLE_EQ(b.mean_ratio, (2.4 + 1.5) / 2);
+  EXPECT_DOUBLE_EQ(b.median_ratio, (2.4 + 1.5) / 2);
+  EXPECT_DOUBLE_EQ(b.mean_travel_time_s, 27.0 / 4);
+  // Wins count only scene 0: on scene 1 A had a contact.
+  ASSERT_EQ(sum.wins.size(), 1u);
+  EXPECT_EQ(sum.wins[0].eligible[0][1], 1);
+  EXPECT_EQ(sum.wins[0].eligible[1][0], 1);
+  EXPECT_EQ(sum.wins[0].wins[0][1], 1);
+  EXPECT_EQ(sum.wins[0].wins[1][0], 0);
+}
+
+TEST(Experiment, PaperTableLayout) {
+  const HandSet h = hand_set();
+  CompareOutput out{CompareFormat::md, CompareLayout::paper_table, false};
+  const std::string md = format_experiment(h.spec, h.results, out);
+  EXPECT_NE(md.find("| robot | head-on A | head-on B | second A | second B |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 1 | 4.00 | 6.00 | 10.00 | 5.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| total T [s] | 10.00 | 12.00 | 20.00 | 15.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| contacts robot-robot | 0 | 0 | 2 | 0 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("CPU"), std::string::npos) << "no timings asked for";
+  out.timings = true;
+  EXPECT_NE(format_experiment(h.spec, h.results, out).find("planning CPU per run [ms]"),
+            std::string::npos);
+  CompareOutput csv{CompareFormat::csv, CompareLayout::summary, false};
+  const std::string text = format_experiment(h.spec, h.results, csv);
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "planner,strategy,preset,scenes,collision_free_rate,all_arrived_rate,"
+            "robot_contacts_per_scene,wall_contacts_per_scene,mean_T_over_straight,"
+            "median_T_over_straight,mean_travel_time_s,violations");
+  EXPECT_NE(text.find("\nA,2,safe,2,0.5000,1.0000,1.000,0.000,2.0000,2.0000,7.50,2\n"),
+            std::string::npos)
+      << text;
+}
+
+TEST(Experiment, BadInputIsRejectedBeforeAnythingRuns) {
+  auto expect_invalid = [](const ExperimentSpec& spec, const std::string& needle) {
+    try {
+      run_experiment(spec, 1);
+      ADD_FAILURE() << "accepted; expected an error mentioning " << needle;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  ExperimentSpec spec = small_spec(false);
+  spec.planners = {};
+  expect_invalid(spec, "no planners");
+  spec = small_spec(false);
+  spec.planners = {"pfm", "no-such-planner"};
+  expect_invalid(spec, "no-such-planner");
+  spec = small_spec(false);
+  spec.strategies = {Strategy::two, Strategy::two};
+  expect_invalid(spec, "strategies");
+  spec = small_spec(false);
+  spec.presets = {};
+  expect_invalid(spec, "no presets");
+  spec = small_spec(false);
+  spec.scenes = {};
+  expect_invalid(spec, "no scenes");
+  spec = small_spec(false);
+  spec.overrides = {{"dt_s", 1000.0}};
+  expect_invalid(spec, "dt_s");
+  spec = small_spec(false);
+  spec.overrides = {{"no_such_param", 1.0}};
+  expect_invalid(spec, "no_such_param");
+  // Two robots starting on top of each other: the message names the scene's source.
+  spec = small_spec(false);
+  Scene bad = builtin_scene("head-on");
+  bad.robots[1].start = bad.robots[0].start;
+  spec.scenes.push_back({bad, "broken.json"});
+  expect_invalid(spec, "broken.json");
+  EXPECT_THROW(run_experiment(small_spec(false), 0), std::invalid_argument);
+}
+
+TEST(Experiment, StopBeforeTheFirstJobRunsNothing) {
+  int calls = 0;
+  const ExperimentRun run = run_experiment(
+      small_spec(false), 2, [&](int, int) { ++calls; }, [] { return true; });
+  EXPECT_FALSE(run.complete);
+  EXPECT_EQ(run.done, 0);
+  EXPECT_TRUE(run.results.empty());
+  EXPECT_EQ(calls, 0);
+}
+
+TEST(Experiment, StopAfterSomeJobsGivesNoPartialResults) {
+  int done_seen = 0;
+  const ExperimentRun run = run_experiment(
+      small_spec(false), 1, [&](int done, int) { done_seen = done; },
+      [&] { return done_seen >= 3; });
+  EXPECT_FALSE(run.complete);
+  EXPECT_EQ(run.done, 3);
+  EXPECT_TRUE(run.results.empty());
+}
+
+TEST(Experiment, ProgressCountsEveryJob) {
+  int last = 0, total_seen = 0;
+  const ExperimentSpec spec = small_spec(false);
+  const ExperimentRun run = run_experiment(spec, 2, [&](int done, int total) {
+    EXPECT_EQ(done, last + 1);
+    last = done;
+    total_seen = total;
+  });
+  EXPECT_TRUE(run.complete);
+  EXPECT_EQ(last, 32);
+  EXPECT_EQ(total_seen, 32);
+}
+
+}  // namespace
+}  // namespace multinav

@@ -1,0 +1,234 @@
+// multinav compare: run scenes x planners x strategies x presets in parallel and print the paper's
+// Table 1 layout (a handful of scenes) or the many-scene summary with pairwise wins. The work is
+// in coordination/experiment; this file parses options, shows progress and writes the output.
+//
+// Exit status: 0 done (whatever the runs' outcomes: compare measures, it does not judge); 2 bad
+// options or input (nothing written); 130 / 143 stopped by SIGINT / SIGTERM: the jobs already
+// running finish, no new job starts, and nothing is written (a summary of a partial set would
+// look like a clean sample of fewer scenes).
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "coordination/experiment.hpp"
+#include "planners/planner.hpp"
+#include "scenes/file_io.hpp"
+#include "tools/cli_common.hpp"
+#include "tools/commands.hpp"
+#include "tools/run_setup.hpp"
+
+namespace multinav::cli {
+namespace {
+
+// The one piece of global mutable state: the number of the signal that asked compare to stop
+// (0: none). Set by the handler, polled by the worker threads before each job; a lock-free atomic
+// is safe in both roles (a volatile sig_atomic_t is not meant for other threads).
+std::atomic<int> g_compare_stop{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void on_compare_signal(int sig) {
+  g_compare_stop.store(sig);
+}
+
+struct CompareArgs {
+  std::vector<std::string> scenes;
+  int random = 0;
+  int robots = 8;
+  std::uint64_t seed = 1;
+  std::vector<std::string> planners = {"nn", "pfm", "straight"};
+  std::vector<std::string> strategies = {"2"};
+  std::vector<std::string> presets = {"safe"};
+  std::string format = "md";
+  std::string table = "auto";
+  std::string out;
+  std::string net_path;
+  std::vector<std::string> params;
+  int threads = 0;
+  bool analytic = false;
+  bool no_timings = false;
+  bool quiet = false;
+};
+
+/// Scenes at most this many get the paper's Table 1 layout under --table auto.
+constexpr std::size_t kPaperTableMaxScenes = 8;
+
+class Progress {
+ public:
+  Progress(bool enabled, int total)
+      : enabled_(enabled),
+        terminal_(stderr_is_terminal()),
+        total_(total),
+        start_(std::chrono::steady_clock::now()) {}
+  void update(int done) {
+    if (!enabled_) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double left = done > 0 ? elapsed * (total_ - done) / done : 0.0;
+    if (terminal_) {
+      constexpr int kWidth = 30;
+      const int filled = total_ > 0 ? kWidth * done / total_ : kWidth;
+      std::fprintf(stderr, "\r[%s%s] %d/%d runs, %.1f s, ~%.0f s left ",
+                   std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(),
+                   done, total_, elapsed, left);
+      if (done == total_) std::fputc('\n', stderr);
+    } else {
+      // Plain lines when not a terminal: about every 10 %, and at the end.
+      const int step = std::max(1, total_ / 10);
+      if (done % step == 0 || done == total_) {
+        std::fprintf(stderr, "compare: %d/%d runs, %.1f s\n", done, total_, elapsed);
+      }
+    }
+  }
+  void interrupted() const {
+    if (enabled_ && terminal_) std::fputc('\n', stderr);
+  }
+
+ private:
+  bool enabled_, terminal_;
+  int total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+int compare_command(const CompareArgs& args) {
+  ExperimentSpec spec;
+  for (const std::string& arg : args.scenes) {
+    LoadedScene loaded = load_scene_arg(arg);
+    spec.scenes.push_back({std::move(loaded.scene), loaded.source});
+  }
+  if (args.random < 0) throw UsageError("--random: must be >= 1");
+  if (args.random > 0) {
+    if (args.robots < 1 || static_cast<std::size_t>(args.robots) > kMaxRobots) {
+      throw UsageError("--robots " + std::to_string(args.robots) + ": must be in [1, " +
+                       std::to_string(kMaxRobots) + "]");
+    }
+    for (ExperimentScene& s : random_experiment_scenes(args.random, args.robots, args.seed)) {
+      spec.scenes.push_back(std::move(s));
+    }
+  }
+  if (spec.scenes.empty()) throw UsageError("no scenes: give scene files or names, or --random N");
+  spec.planners = args.planners;
+  for (const std::string& s : args.strategies) {
+    if (s == "1") {
+      spec.strategies.push_back(Strategy::one);
+    } else if (s == "2") {
+      spec.strategies.push_back(Strategy::two);
+    } else {
+      throw UsageError("--strategies " + s + ": allowed values are 1, 2");
+    }
+  }
+  for (const std::string& p : args.presets) {
+    const auto preset = parse_preset(p);
+    if (!preset) throw UsageError("--presets " + p + ": unknown preset (allowed: safe, paper)");
+    spec.presets.push_back(*preset);
+  }
+  spec.overrides = parse_param_overrides(args.params);
+  spec.planner_config.net_path = args.net_path;
+  spec.box2d = !args.analytic;
+
+  CompareOutput output;
+  if (args.format == "md") {
+    output.format = CompareFormat::md;
+  } else if (args.format == "csv") {
+    output.format = CompareFormat::csv;
+  } else if (args.format == "json") {
+    output.format = CompareFormat::json;
+  } else {
+    throw UsageError("--format " + args.format + ": allowed values are md, csv, json");
+  }
+  if (args.table == "auto") {
+    output.layout = spec.scenes.size() <= kPaperTableMaxScenes ? CompareLayout::paper_table
+                                                               : CompareLayout::summary;
+  } else if (args.table == "paper") {
+    output.layout = CompareLayout::paper_table;
+  } else if (args.table == "summary") {
+    output.layout = CompareLayout::summary;
+  } else {
+    throw UsageError("--table " + args.table + ": allowed values are auto, paper, summary");
+  }
+  output.timings = !args.no_timings;
+  if (args.threads < 0 || args.threads > 256) throw UsageError("--threads: must be in [0, 256]");
+  const int threads = args.threads > 0
+                          ? args.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  // Everything is checked before the first run: a typo fails now, not after an hour.
+  check_experiment(spec);
+  if (!args.out.empty()) check_writable(args.out);
+
+  g_compare_stop.store(0);
+  std::signal(SIGINT, on_compare_signal);
+  std::signal(SIGTERM, on_compare_signal);
+  struct RestoreSignals {
+    ~RestoreSignals() {
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+    }
+  } restore;
+
+  const int total = static_cast<int>(experiment_jobs(spec).size());
+  Progress progress(!args.quiet, total);
+  const ExperimentRun run = run_experiment(
+      spec, threads, [&](int done, int) { progress.update(done); },
+      [] { return g_compare_stop.load() != 0; });
+  if (!run.complete) {
+    progress.interrupted();
+    const int sig = g_compare_stop.load();
+    std::fprintf(stderr, "multinav: stopped by signal %d after %d of %d runs; nothing written\n",
+                 sig, run.done, total);
+    return 128 + sig;
+  }
+  const std::string text = format_experiment(spec, run.results, output);
+  if (args.out.empty()) {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  } else {
+    write_file_atomic(args.out, text);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_compare(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<CompareArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Run scenes x planners x strategies x presets and tabulate travel times");
+  cmd->add_option("scenes", args->scenes, "Scene files or built-in scene names");
+  cmd->add_option("--random", args->random,
+                  "Add N random scenes at the paper's density; scene k uses seed "
+                  "derive_seed(--seed, k), k = 0..N-1");
+  cmd->add_option("--robots", args->robots, "Robots per random scene (default 8)");
+  cmd->add_option("--seed", args->seed, "Base seed of the random scenes (default 1)");
+  cmd->add_option("--planners", args->planners,
+                  "Comma-separated planners (default nn,pfm,straight)")
+      ->allow_extra_args(false)
+      ->delimiter(',');
+  cmd->add_option("--strategies", args->strategies,
+                  "Comma-separated strategies, 1 and/or 2 (default 2)")
+      ->allow_extra_args(false)
+      ->delimiter(',');
+  cmd->add_option("--presets", args->presets,
+                  "Comma-separated presets, safe and/or paper (default safe)")
+      ->allow_extra_args(false)
+      ->delimiter(',');
+  cmd->add_option("--format", args->format, "Output format: md (default), csv or json");
+  cmd->add_option("--table", args->table,
+                  "Layout: auto (default: paper for <= 8 scenes, else summary), paper, summary");
+  cmd->add_option("--out", args->out, "Write the output here (atomically) instead of stdout");
+  cmd->add_option("--threads", args->threads,
+                  "Worker threads, in [0, 256] (0: all cores; results do not depend on it)");
+  cmd->add_option("--net", args->net_path, "Network file for the nn planner");
+  cmd->add_option("--param", args->params,
+                  "Override a parameter in every run, NAME=VALUE (repeatable)")
+      ->allow_extra_args(false);
+  cmd->add_flag("--analytic", args->analytic, "Planner-level model instead of Box2D");
+  cmd->add_flag("--no-timings", args->no_timings,
+                "Leave CPU timings out, so identical comparisons give byte-identical output");
+  cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
+  cmd->callback([args, &exit_code] { exit_code = compare_command(*args); });
+}
+
+}  // namespace multinav::cli
