@@ -14,3 +14,7 @@ target_link_libraries(multinav PRIVATE multinav_cli)
 target_sources(multinav_cli PRIVATE cmd_train.cpp)
 # multinav compare (issue 5).
 target_sources(multinav_cli PRIVATE cmd_compare.cpp)
+# Benchmarks (issue 5), not run by ctest.
+if(MULTINAV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

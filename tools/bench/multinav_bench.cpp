@@ -1,0 +1,233 @@
+// multinav's benchmarks (Google Benchmark; built by default, never run by ctest): one planner
+// decision, one interval of planning and one interval of Box2D physics for N robots at the
+// paper's density, a whole 8-robot run with physics, one training fitness evaluation. After the
+// runs it fits cost ~ N^k by least squares on log-log for the per-interval families and prints k.
+// docs/performance.md records the results and the command that reproduces them.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coordination/interval_planner.hpp"
+#include "coordination/run.hpp"
+#include "coordination/training.hpp"
+#include "engine/critical.hpp"
+#include "engine/world.hpp"
+#include "planners/nn_file.hpp"
+#include "planners/planner.hpp"
+#include "scenes/scene.hpp"
+
+namespace multinav {
+namespace {
+
+Snapshot snapshot_of(const Scene& scene) {
+  Snapshot robots(scene.robots.size());
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    const RobotSpec& s = scene.robots[i];
+    robots[i].id = s.id;
+    robots[i].state = {s.start, wrap_angle(deg_to_rad(s.heading_deg)), s.speed};
+    robots[i].goal = s.goal;
+  }
+  return robots;
+}
+
+/// A random scene of N robots at the paper's density, robots already under way (half speed,
+/// heading for their goals) so that planning sees the conflicts of a running scene, not a start.
+struct Crowd {
+  Scene scene;
+  Params params;
+  Snapshot robots;
+  std::vector<RobotMemory> memory;
+};
+
+const Crowd& crowd(int n) {
+  // Benchmarks run one at a time on the main thread; the cache only avoids regenerating scenes.
+  static std::map<int, Crowd> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  Crowd c;
+  c.params = preset_params(Preset::safe);
+  RandomSceneDef def;
+  def.robots = n;
+  def.seed = 42;
+  def.arena_w = def.arena_h = 0.0;
+  def.speed = 0.5 * c.params.v_max;
+  c.scene = random_scene(def, c.params);
+  c.robots = snapshot_of(c.scene);
+  for (RobotView& r : c.robots) r.state.heading = r.goal_heading();
+  c.memory.resize(c.robots.size());
+  return cache.emplace(n, std::move(c)).first->second;
+}
+
+void BM_PlannerDecision(benchmark::State& state, const char* planner_name) {
+  const Crowd& c = crowd(1000);
+  const std::unique_ptr<Planner> planner = make_planner(planner_name);
+  SpatialGrid grid;
+  NeighborLists neighbors;
+  find_neighbors(c.robots, c.params, grid, neighbors);
+  // Every robot of the crowd that has a critical robot: one request each, cycled through.
+  std::vector<PlanRequest> requests;
+  for (int i = 0; i < static_cast<int>(c.robots.size()); ++i) {
+    const CriticalInfo info = most_critical(c.robots, i, neighbors.of(i), c.params);
+    if (info.critical < 0) continue;
+    requests.push_back(
+        {c.params, c.robots, i, info.critical, info.distance_m, info.angle_rad, neighbors.of(i)});
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(planner->plan(requests[k]));
+    if (++k == requests.size()) k = 0;
+  }
+  state.counters["requests"] = static_cast<double>(requests.size());
+}
+BENCHMARK_CAPTURE(BM_PlannerDecision, nn, "nn");
+BENCHMARK_CAPTURE(BM_PlannerDecision, pfm, "pfm");
+
+void BM_PlanInterval(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Crowd& c = crowd(n);
+  const std::unique_ptr<Planner> planner = make_planner("nn");
+  const IntervalContext context{c.params,        *planner, Strategy::two, 0, c.scene.arena_w,
+                                c.scene.arena_h, {}};
+  std::vector<Decision> decisions;
+  for (auto _ : state) {
+    decisions.clear();
+    benchmark::DoNotOptimize(plan_interval(context, c.robots, c.memory, &decisions));
+  }
+  state.SetItemsProcessed(state.iterations() * n);  // items/s = robot decisions per second
+  // Seconds per robot (shown with a unit prefix, e.g. "8.2us").
+  state.counters["per_robot"] = benchmark::Counter(
+      n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PlanInterval)->Arg(8)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// One interval (dT = 2 s, 120 sub-steps at 60 Hz) of Box2D for N robots along their planned paths.
+void BM_Box2DInterval(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Crowd& c = crowd(n);
+  const std::unique_ptr<Planner> planner = make_planner("nn");
+  const IntervalContext context{c.params,        *planner, Strategy::two, 0, c.scene.arena_w,
+                                c.scene.arena_h, {}};
+  const std::vector<RobotPlan> plans = plan_interval(context, c.robots, c.memory, nullptr);
+  std::vector<Trajectory> paths;
+  std::vector<Vec2> starts;
+  for (const RobotPlan& p : plans) paths.push_back(p.path);
+  for (const RobotView& r : c.robots) starts.push_back(r.state.p);
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::unique_ptr<Executor> executor =
+        make_box2d_executor(c.scene.arena_w, c.scene.arena_h, starts, c.params);
+    state.ResumeTiming();
+    executor->execute(paths, 0.0, c.params.dt_s, 0.0, {});
+    state.PauseTiming();
+    executor.reset();
+    state.ResumeTiming();
+  }
+  state.SetItemsProcessed(state.iterations() * n);
+  // Seconds per robot (shown with a unit prefix, e.g. "8.2us").
+  state.counters["per_robot"] = benchmark::Counter(
+      n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Box2DInterval)->Arg(8)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// A whole run of paper-3 (8 robots) with Box2D verification at 60 Hz, as `multinav run` does it.
+void BM_WholeRun8(benchmark::State& state, const char* planner_name) {
+  const Scene scene = builtin_scene("paper-3");
+  const Params params = resolve_params(scene, Preset::safe, "paper-3");
+  const std::unique_ptr<Planner> planner = make_planner(planner_name);
+  RunOptions options;
+  double planning = 0.0;
+  for (auto _ : state) {
+    const RunResult r = run_scene(scene, params, *planner, options);
+    planning += r.planning_cpu_s;
+    benchmark::DoNotOptimize(r.total_travel_time_s);
+  }
+  state.counters["planning_cpu_us"] =
+      benchmark::Counter(1e6 * planning / static_cast<double>(state.iterations()));
+}
+BENCHMARK_CAPTURE(BM_WholeRun8, nn, "nn")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WholeRun8, pfm, "pfm")->Unit(benchmark::kMillisecond);
+
+// One imitation fitness evaluation of the shipped network over the default 200 training scenes.
+void BM_TrainingFitness(benchmark::State& state) {
+  static const ImitationSet set = build_imitation_set(TrainingOptions{}, 1);
+  const NetworkFile file = parse_network_file(std::string(default_network_text()), "default");
+  for (auto _ : state) benchmark::DoNotOptimize(imitation_fitness(file.net, set).fitness);
+  state.counters["decisions"] = static_cast<double>(set.decisions.size());
+}
+BENCHMARK(BM_TrainingFitness)->Unit(benchmark::kMillisecond);
+
+/// Console output as usual, plus the exponent k of cost ~ N^k per family with an N argument
+/// (median of repetitions when there are any).
+class FitReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.error_occurred) continue;
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if (run.run_type == Run::RT_Aggregate && !median) continue;
+      const std::string name = run.run_name.function_name;
+      const std::string& args = run.run_name.args;
+      if (args.empty() || args.find_first_not_of("0123456789") != std::string::npos) continue;
+      Series& s = series_[name];
+      if (median && !s.from_median) s = Series{{}, true};
+      if (!median && s.from_median) continue;
+      s.points[std::stod(args)] = run.GetAdjustedCPUTime();  // last run of a size wins
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    for (const auto& [name, all] : series_) {
+      // Over every N, and from N = 100 on (8 robots rarely conflict: it is not the trend).
+      fit(name, all.points);
+      std::map<double, double> large;
+      for (const auto& [n, t] : all.points) {
+        if (n >= 100) large[n] = t;
+      }
+      if (large.size() != all.points.size()) fit(name, large);
+    }
+  }
+
+ private:
+  static void fit(const std::string& name, const std::map<double, double>& points) {
+    if (points.size() < 2) return;
+    {
+      const auto& s = points;
+      double sx = 0, sy = 0, sxx = 0, sxy = 0;
+      for (const auto& [n, t] : s) {
+        const double x = std::log(n), y = std::log(t);
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+      }
+      const double m = static_cast<double>(s.size());
+      const double k = (m * sxy - sx * sy) / (m * sxx - sx * sx);
+      std::printf("%s: CPU time ~ N^%.3f (least squares on log-log over N =", name.c_str(), k);
+      for (const auto& [n, t] : s) std::printf(" %.0f", n);
+      std::printf(")\n");
+    }
+  }
+  struct Series {
+    std::map<double, double> points;
+    bool from_median = false;
+  };
+  std::map<std::string, Series> series_;
+};
+
+}  // namespace
+}  // namespace multinav
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  multinav::FitReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
