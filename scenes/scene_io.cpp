@@ -151,8 +151,9 @@ class StructureCheck final : public json::json_sax_t {
     if (!arrays_.empty() && arrays_.back() != kNotArray) {
       const std::size_t n = ++arrays_.back() & ~kRobotsArray;
       if ((arrays_.back() & kRobotsArray) != 0 && n > kMaxRobots) {
-        throw SceneError(source_ + ": robots: more robots than the limit of " +
-                         std::to_string(kMaxRobots));
+        // Counting stops here: the message gives the count so far, like parse_scene's.
+        throw SceneError(source_ + ": robots: " + std::to_string(n) +
+                         "+ robots, more than the limit of " + std::to_string(kMaxRobots));
       }
     }
     return true;
