@@ -25,6 +25,10 @@ target_compile_options(multinav_options INTERFACE -Wall -Wextra -ffp-contract=of
 if(MULTINAV_WERROR)
   target_compile_options(multinav_options INTERFACE -Werror)
 endif()
+# GCC 12's -Wrestrict fires falsely inside libstdc++'s std::string operator+ (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(multinav_options INTERFACE -Wno-restrict)
+endif()
 if(MULTINAV_SANITIZE)
   target_compile_options(multinav_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                     -fno-sanitize-recover=undefined)
