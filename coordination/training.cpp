@@ -384,7 +384,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
     throw std::invalid_argument(source + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) bad(source, "(top level)", "expected a JSON object");

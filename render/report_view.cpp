@@ -236,7 +236,7 @@ ReportView load_report(const std::string& path) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     // nlohmann's message carries the line and column.
     throw ReportError(path + ": invalid JSON: " + e.what());
   }
