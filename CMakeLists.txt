@@ -34,6 +34,16 @@ if(MULTINAV_SANITIZE)
                                                     -fno-sanitize-recover=undefined)
   target_link_options(multinav_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(MULTINAV_BUILD_FUZZ)
+  # Coverage for libFuzzer in every library, plus ASan/UBSan so that memory errors and undefined
+  # behaviour are findings (tests/fuzz, docs/robustness.md).
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MULTINAV_BUILD_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(multinav_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(multinav_options INTERFACE -fsanitize=address,undefined)
+endif()
 
 find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -52,4 +62,6 @@ add_subdirectory(tools)
 if(MULTINAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(MULTINAV_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,0 +1,57 @@
+// The bodies of the libFuzzer targets, shared with fuzz_regressions_test so that every committed
+// crashing input (tests/fuzz/regressions/) is replayed by the ordinary test suite, with any
+// compiler. A body returns normally for accepted and for rejected input; anything else (a crash, a
+// sanitizer report, an exception of an unexpected type, a broken round trip) is a finding.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "planners/nn_file.hpp"
+#include "scenes/scene.hpp"
+
+namespace multinav::fuzz {
+
+/// A broken invariant: abort, so that libFuzzer keeps the input as a crash.
+[[noreturn]] inline void finding(const char* what) {
+  std::fprintf(stderr, "fuzz finding: %s\n", what);
+  std::abort();
+}
+
+/// Scene text -> parse, resolve the parameters, validate; an accepted scene must survive
+/// format_scene -> parse_scene unchanged. Bad input may only throw SceneError.
+inline void scene_one(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const Scene scene = parse_scene(text, "fuzz.json");
+    for (Preset preset : {Preset::safe, Preset::paper}) {
+      const Params params = resolve_params(scene, preset, "fuzz.json");
+      validate_scene(scene, params, "fuzz.json");
+    }
+    const std::string formatted = format_scene(scene);
+    const Scene again = parse_scene(formatted, "formatted.json");
+    if (format_scene(again) != formatted) finding("format_scene/parse_scene round trip differs");
+  } catch (const SceneError&) {
+    // rejected with a message: fine
+  }
+}
+
+/// Network file text -> parse and validate; an accepted file must format to a file that parses
+/// back to the same text. Bad input may only throw std::invalid_argument.
+inline void network_one(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const NetworkFile file = parse_network_file(text, "fuzz.json");
+    const std::string formatted = format_network_file(file);
+    const NetworkFile again = parse_network_file(formatted, "formatted.json");
+    if (format_network_file(again) != formatted) finding("network file round trip differs");
+  } catch (const std::invalid_argument&) {
+    // rejected with a message: fine
+  }
+}
+
+}  // namespace multinav::fuzz
