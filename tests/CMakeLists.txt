@@ -1,6 +1,10 @@
 # tests: GoogleTest suites mirroring the modules (tests/engine, tests/planners, ...), run by ctest.
 find_package(GTest REQUIRED)
 
+# Every test executable (and what they run, e.g. the multinav binary): CI builds this target
+# rather than everything (benchmarks and tools that no test runs).
+add_custom_target(multinav_tests)
+
 # multinav_add_test(NAME source... LIBS lib...): one test executable = one ctest entry.
 function(multinav_add_test name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
@@ -10,6 +14,7 @@ function(multinav_add_test name)
                                              MULTINAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+  add_dependencies(multinav_tests ${name})
 endfunction()
 
 add_subdirectory(scenes)
