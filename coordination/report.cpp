@@ -39,6 +39,13 @@ nlohmann::json report_to_json(const Scene& scene, const Params& params, const Re
   report["total_travel_time_s"] = result.total_travel_time_s;
   report["straight_line_time_sum_s"] = result.straight_line_time_sum_s;
   report["min_clearance_m"] = finite_or_null(result.min_clearance_m);
+  report["closest_approach"] = result.closest.a >= 0
+                                   ? json{{"t", result.closest.t},
+                                          {"a", scene.robots[result.closest.a].id},
+                                          {"b", scene.robots[result.closest.b].id},
+                                          {"distance_m", result.closest.distance},
+                                          {"point", point(result.closest.point)}}
+                                   : json(nullptr);
   report["end_time_s"] = result.end_time_s;
   report["intervals_run"] = result.intervals_run;
   report["planner_calls"] = result.planner_calls;

@@ -112,7 +112,8 @@ RunResult run_scene(const Scene& scene, const Params& params, const Planner& pla
     }
   }
   result.collision_free = result.robot_contacts == 0;
-  result.min_clearance_m = executor->min_clearance();
+  result.closest = executor->closest_pair();
+  result.min_clearance_m = result.closest.distance;
   result.physics_cpu_s = executor->cpu_seconds();
   return result;
 }

@@ -54,6 +54,8 @@ struct RunResult {
   double total_travel_time_s = 0.0;
   double straight_line_time_sum_s = 0.0;
   double min_clearance_m = 0.0;
+  /// Where and when that was (robot indices).
+  ClosestPair closest;
   double end_time_s = 0.0;
   int intervals_run = 0;
   int planner_calls = 0;

@@ -27,24 +27,26 @@ float b2Timer::GetMilliseconds() const {
 namespace multinav {
 namespace {
 
-/// Smallest centre distance between robots, probed with a grid whose cells are d_min wide.
+/// Smallest centre distance between robots, probed with a grid whose cells are d_min wide; keeps
+/// where and when it happened (the first time, on ties).
 class ClearanceProbe {
  public:
   explicit ClearanceProbe(double d_min) : d_min_(d_min) {}
-  /// Updates the minimum; calls on_pair(i, j, d) for each pair closer than d_min.
+  /// Updates the closest approach at time t; calls on_pair(i, j, d) for each pair closer than
+  /// the grid's cell size (at least d_min).
   template <class F>
-  void probe(std::span<const Vec2> positions, F&& on_pair) {
+  void probe(double t, std::span<const Vec2> positions, F&& on_pair) {
     grid_.build(positions, d_min_);
     grid_.for_each_close_pair([&](int i, int j, double d) {
-      min_ = std::min(min_, d);
+      if (d < closest_.distance) closest_ = {t, i, j, d, 0.5 * (positions[i] + positions[j])};
       on_pair(i, j, d);
     });
   }
-  double min() const { return min_; }
+  const ClosestPair& closest() const { return closest_; }
 
  private:
   double d_min_;
-  double min_ = std::numeric_limits<double>::infinity();
+  ClosestPair closest_;
   SpatialGrid grid_;
 };
 
@@ -170,7 +172,7 @@ class Box2DExecutor final : public Executor {
       recorder_.time = t0 + k * h;
       world_.Step(static_cast<float>(h), params_.velocity_iterations, params_.position_iterations);
       read_positions();
-      probe_.probe(positions_, [](int, int, double) {});
+      probe_.probe(t0 + (k + 1) * h, positions_, [](int, int, double) {});
       excluded_cpu_ += sampler.after(t0 + (k + 1) * h, on_sample);
     }
     cpu_ += thread_cpu_seconds() - cpu0;
@@ -178,7 +180,7 @@ class Box2DExecutor final : public Executor {
 
   Vec2 position(int i) const override { return positions_[i]; }
   const std::vector<ContactEvent>& contacts() const override { return recorder_.events; }
-  double min_clearance() const override { return probe_.min(); }
+  const ClosestPair& closest_pair() const override { return probe_.closest(); }
   double cpu_seconds() const override { return cpu_ - excluded_cpu_; }
 
  private:
@@ -233,7 +235,7 @@ class AnalyticExecutor final : public Executor {
       }
       const double t = t0 + (k + 1) * h;
       std::set<std::pair<int, int>> overlapping;
-      probe_.probe(positions_, [&](int i, int j, double d) {
+      probe_.probe(t, positions_, [&](int i, int j, double d) {
         if (d >= 2.0 * r) return;
         overlapping.insert({i, j});
         if (!overlapping_.count({i, j})) {
@@ -260,7 +262,7 @@ class AnalyticExecutor final : public Executor {
 
   Vec2 position(int i) const override { return positions_[i]; }
   const std::vector<ContactEvent>& contacts() const override { return contacts_; }
-  double min_clearance() const override { return probe_.min(); }
+  const ClosestPair& closest_pair() const override { return probe_.closest(); }
   double cpu_seconds() const override { return cpu_ - excluded_cpu_; }
 
  private:

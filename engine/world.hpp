@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -28,6 +29,18 @@ struct ContactEvent {
   static constexpr int kWall = -1;
 };
 
+/// Where and when two robots came closest.
+struct ClosestPair {
+  /// Simulated time [s].
+  double t = 0.0;
+  /// Robot indices, a < b (-1 when no pair was ever within range).
+  int a = -1, b = -1;
+  /// Centre distance [m].
+  double distance = std::numeric_limits<double>::infinity();
+  /// Midpoint between the two centres [m].
+  Vec2 point = Vec2::Zero();
+};
+
 /// Called at each path sample time t (absolute [s]) during execute(); positions are current.
 using SampleCallback = std::function<void(double t)>;
 
@@ -42,9 +55,9 @@ class Executor {
   /// Current centre of robot i [m].
   virtual Vec2 position(int i) const = 0;
   virtual const std::vector<ContactEvent>& contacts() const = 0;
-  /// Smallest centre distance between any two robots seen so far [m] (exact whenever it is below
-  /// d_min; +inf if no two robots ever came within d_min).
-  virtual double min_clearance() const = 0;
+  /// The closest two robots have come so far (checked every sub-step): exact whenever it is
+  /// below d_min; distance +inf if no two robots ever came within the probe's range (>= d_min).
+  virtual const ClosestPair& closest_pair() const = 0;
   /// CPU time spent in execute() so far [s].
   virtual double cpu_seconds() const = 0;
 };

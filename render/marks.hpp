@@ -36,6 +36,23 @@ class Marks {
     number(dl, c, h, colour, label);
   }
 
+  /// Black open diamond: where two robots came closest.
+  void closest(DisplayList& dl, Point c) const {
+    const float a = 0.0110f * s_;
+    const Rgba ink{0, 0, 0, 255};
+    dl.polyline({{c.x, c.y - a}, {c.x + a, c.y}, {c.x, c.y + a}, {c.x - a, c.y}, {c.x, c.y - a}},
+                Stroke{Rgba{255, 255, 255, 220}, 5.5f * u_});
+    dl.polyline({{c.x, c.y - a}, {c.x + a, c.y}, {c.x, c.y + a}, {c.x - a, c.y}, {c.x, c.y - a}},
+                Stroke{ink, 2.4f * u_});
+  }
+
+  /// Dashed black ring around a robot's footprint: it yielded (partial coordination) here, as the
+  /// frames draw a yielding robot.
+  void yielded(DisplayList& dl, Point c, float robot_px) const {
+    dl.circle(c, std::max(robot_px, 0.004f * s_) + 2.0f * u_, std::nullopt,
+              Stroke{Rgba{0, 0, 0, 200}, 2.0f * u_, Dash::dashed});
+  }
+
   /// Red cross in a red ring, with a white halo so it shows on top of any path.
   /// `intensity` in (0, 1] fades it (frames flash contacts around their time).
   void contact(DisplayList& dl, Point c, float intensity) const {

@@ -129,7 +129,17 @@ DisplayList build_path_plot(const ReportView& report, int size, const Font& font
     const RobotView& r = report.robots[i];
     marks.start(dl, vp.to_px(r.path.front().pos), robot_colour(i), std::to_string(r.id));
   }
+  // Where robots yielded (Strategy 2's partial coordination), at the decision's interval start.
+  std::size_t yield_count = 0;
+  for (const DecisionView& d : report.decisions) {
+    if (d.role != Role::partial || d.round != 0) continue;
+    const int i = report.index_of(d.robot);
+    marks.yielded(dl, vp.to_px(sample_at(report.robots[i], d.interval * report.dt_s).pos),
+                  robot_px);
+    ++yield_count;
+  }
   for (const ContactView& ct : report.contacts) marks.contact(dl, vp.to_px(ct.point), 1.0f);
+  if (report.closest_approach) marks.closest(dl, vp.to_px(report.closest_approach->point));
 
   // --- title ---------------------------------------------------------------------------------
   std::string title = "Scene " + report.scene + " \u00b7 planner " + report.planner +
@@ -154,7 +164,7 @@ DisplayList build_path_plot(const ReportView& report, int size, const Font& font
   // --- legend --------------------------------------------------------------------------------
   const float lx0 = S * (1.0f - kLegendW - 0.02f), lx1 = S * (1.0f - 0.02f);
   const float ltop = y0;
-  const std::size_t n_marks = 4;
+  const std::size_t n_marks = 6;
   float row = 0.024f * S;
   float fs = 0.0115f * S;
   // Shrink rows to fit all robots in the arena's height; below a legible size, list the first
@@ -207,9 +217,21 @@ DisplayList build_path_plot(const ReportView& report, int size, const Font& font
   dl.circle({mx, y + row / 2}, fr, std::nullopt, Stroke{Rgba{110, 110, 110, 140}, 1.3f * u});
   dl.text("footprint every \u0394T", {sw1 + 0.008f * S, baseline(y)}, fs, kInk);
   y += row;
+  small.yielded(dl, {mx, y + row / 2}, fr);
+  dl.text("yielded (" + std::to_string(yield_count) + ")", {sw1 + 0.008f * S, baseline(y)}, fs,
+          kInk);
+  y += row;
   small.contact(dl, {mx, y + row / 2}, 0.8f);
   dl.text("contact (" + std::to_string(report.contacts.size()) + ")",
           {sw1 + 0.008f * S, baseline(y)}, fs, kInk);
+  y += row;
+  small.closest(dl, {mx, y + row / 2});
+  const std::string closest_label = report.closest_approach && report.min_clearance_m
+                                        ? "closest: " + fixed_text(*report.min_clearance_m, 2) +
+                                              " m, " + std::to_string(report.closest_approach->a) +
+                                              "\u2013" + std::to_string(*report.closest_approach->b)
+                                        : std::string("closest approach");
+  dl.text(closest_label, {sw1 + 0.008f * S, baseline(y)}, fs, kInk);
   return dl;
 }
 

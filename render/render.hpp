@@ -94,6 +94,9 @@ struct ReportView {
   std::vector<RobotView> robots;
   std::vector<ContactView> contacts;
   std::vector<DecisionView> decisions;
+  /// Where and when two robots came closest (`b` always set); absent in older reports or when no
+  /// two robots came within range.
+  std::optional<ContactView> closest_approach;
 
   /// Index into `robots` of the robot with this id, or -1.
   int index_of(int id) const;

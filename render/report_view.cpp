@@ -209,6 +209,17 @@ ReportView parse_report(const json& r, const std::string& source) {
     v.contacts.push_back(ct);
   }
 
+  if (const auto it = r.find("closest_approach"); it != r.end() && !it->is_null()) {
+    const std::string w = "closest_approach";
+    const json& jc = c.object(*it, w);
+    ContactView ca;
+    ca.t_s = c.number(c.key(jc, w, "t"), w + ".t");
+    ca.a = robot_ref(c.key(jc, w, "a"), w + ".a");
+    ca.b = robot_ref(c.key(jc, w, "b"), w + ".b");
+    ca.point = c.vec2(c.key(jc, w, "point"), w + ".point");
+    v.closest_approach = ca;
+  }
+
   const json& decisions = c.array(c.key(r, "", "decisions"), "decisions");
   for (std::size_t i = 0; i < decisions.size(); ++i) {
     const std::string w = Checker::idx("decisions", i);

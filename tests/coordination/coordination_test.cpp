@@ -246,6 +246,11 @@ TEST(Report, HasTheDocumentedFields) {
   EXPECT_EQ(report["contacts"][0]["a"], 1);  // ids, not indices
   EXPECT_EQ(report["contacts"][0]["b"], 2);
   EXPECT_EQ(report["params"]["dt_s"], 2.0);
+  // The closest approach is the head-on contact itself: robots 1 and 2, a diameter apart.
+  EXPECT_EQ(report["closest_approach"]["a"], 1);
+  EXPECT_EQ(report["closest_approach"]["b"], 2);
+  EXPECT_NEAR(report["closest_approach"]["distance_m"].get<double>(), 1.0, 0.02);
+  EXPECT_NEAR(report["closest_approach"]["point"][1].get<double>(), 10.0, 0.05);
   const nlohmann::json& robot = report["robots"][0];
   for (const char* key : {"id", "reached", "travel_time_s", "straight_line_time_s", "intervals",
                           "t_rem_s", "violations", "path"}) {

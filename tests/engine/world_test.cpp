@@ -33,7 +33,10 @@ TEST(Box2DExecutor, HeadOnCollisionIsRecordedAsAContact) {
   // They meet when the 9 m gap between the disks closes at 0.6 m/s: t = 15 s, at x = 10.
   EXPECT_NEAR(c.t, 9.0 / 0.6, 0.05);
   EXPECT_NEAR(c.point.x(), 10.0, 0.05);
-  EXPECT_NEAR(world->min_clearance(), 1.0, 0.02);
+  EXPECT_NEAR(world->closest_pair().distance, 1.0, 0.02);
+  EXPECT_EQ(world->closest_pair().a, 0);
+  EXPECT_EQ(world->closest_pair().b, 1);
+  EXPECT_NEAR(world->closest_pair().point.x(), 10.0, 0.05);
   // Physics keeps them apart: the disks do not pass through each other.
   EXPECT_LT(world->position(0).x(), world->position(1).x());
 }
