@@ -252,6 +252,10 @@ TEST_F(Cli, BadNetworkFiles) {
                   {"extra", "unknown key"});
   expect_rejected(net_run(input("array.json", "[1, 2, 3]")), {"array.json", "JSON object"});
   expect_rejected(net_run(input("junk.json", "{\"format\": ")), {"junk.json", "not valid JSON"});
+  // Found by fuzz_network: a number beyond the double range is nlohmann's out_of_range, not a
+  // parse_error, and escaped as an internal error (exit 3).
+  expect_rejected(net_run(input("overflow.json", R"({"format": 1e999})")),
+                  {"overflow.json", "not valid JSON", "number overflow"});
 }
 
 TEST_F(Cli, BadReportsCsvsAndCheckpoints) {
@@ -274,6 +278,11 @@ TEST_F(Cli, BadReportsCsvsAndCheckpoints) {
       {"cp.json", "options"});
   expect_rejected({"train", "--resume", input("cp2.json", R"({"format": "something"})")},
                   {"cp2.json", "format"});
+  // The same number overflow as in network files, in the report and checkpoint readers.
+  expect_rejected({"render", input("overflow.json", R"({"format": 1e999})"), "--plot", plot},
+                  {"overflow.json", "invalid JSON", "number overflow"});
+  expect_rejected({"train", "--resume", input("overflow.json", R"({"format": 1e999})")},
+                  {"overflow.json", "not valid JSON", "number overflow"});
 }
 
 // A 2 GB file (sparse: no disk used) is refused by its size before anything is read.
