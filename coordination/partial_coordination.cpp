@@ -37,7 +37,7 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
   const bool stop_mode = params.on_violation == OnViolation::stop;
   auto stopped = [&](double turn_to) {
     out.path = make_stop(s, turn_to, params.horizon_s, params);
-    out.heading = s.heading;
+    out.heading = out.path.end().heading;
     out.violations = 1;
     return out;
   };

@@ -27,7 +27,7 @@ RunResult run_scene(const Scene& scene, const Params& params, const Planner& pla
         straight_line_time((spec.goal - spec.start).norm(), spec.speed, params);
     result.straight_line_time_sum_s += r.straight_line_time_s;
     if (options.path_every_s > 0.0) {
-      r.path.push_back({0.0, spec.start.x(), spec.start.y(), spec.heading_deg});
+      r.path.push_back({0.0, spec.start.x(), spec.start.y(), rad_to_deg(robots[i].state.heading)});
     }
   }
 

@@ -122,7 +122,7 @@ Trajectory make_segment(const RobotState& s, double target_heading, double accel
   // A robot at rest turns in place, then drives off: an arc from standstill would first creep
   // along the old heading, e.g. into the wall it stopped at [ours].
   traj.append_capped(t_arc, signed_omega, s.v > 0.0 ? accel : 0.0, params.v_max);
-  // Land exactly on the target heading (the arc's closed form leaves rounding error).
+  // Then straight on the heading the arc ended on (the target, unless the interval ran out).
   traj.append_capped(duration_s - t_arc, 0.0, accel, params.v_max);
   return traj;
 }
@@ -173,8 +173,8 @@ struct StraightProfile {
 StraightProfile fastest_profile(double distance, double v0, const Params& p) {
   const double a = p.a_max, b = p.b_max;
   v0 = std::min(v0, p.v_max);
-  // Braking from v0 alone may already overshoot: then brake harder is not allowed; brake at the
-  // rate that stops on the goal (only reachable with odd parameters).
+  // Braking at b_max from v0 would overshoot: brake harder, at v0^2 / (2 d), to stop on the goal
+  // (only reachable with odd parameters).
   if (v0 * v0 / (2.0 * b) >= distance) {
     const double t = distance > 0.0 && v0 > 0.0 ? 2.0 * distance / v0 : 0.0;
     return {0.0, 0.0, t, v0};

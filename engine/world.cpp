@@ -50,7 +50,8 @@ class ClearanceProbe {
   SpatialGrid grid_;
 };
 
-/// Walks sample times on the absolute grid k * every, plus each interval's end.
+/// Samples at the first step at or after each time k * every of the absolute grid, and at each
+/// interval's end (with the defaults, 60 Hz steps and 0.25 s samples, these coincide).
 class Sampler {
  public:
   Sampler(double t0, double t1, double every) : t1_(t1), every_(every) {
@@ -221,7 +222,8 @@ class AnalyticExecutor final : public Executor {
     const double h = duration_s / steps;
     const double r = params_.radius_m;
     Sampler sampler(t0, t0 + duration_s, sample_every_s);
-    // Sample callbacks need positions at their own times, so step at the finer of both grids.
+    // Path samples need positions often enough: step at least as finely as the sample spacing
+    // (samples then fall on the first step at or after each grid time).
     const int sub = sample_every_s > 0.0 && sample_every_s < h
                         ? static_cast<int>(std::ceil(h / sample_every_s - 1e-9))
                         : 1;

@@ -111,7 +111,9 @@ int run_command(const RunArgs& args) {
 void register_run(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand(
-      "run", "Run a scene: plan, move in Box2D, report contacts (exit 0: all arrived, no contact)");
+      "run",
+      "Run a scene: plan, move in Box2D, report contacts (exit 0: all arrived, no robot-robot "
+      "contact)");
   run->add_option("scene", args->scene,
                   "Scene file, or a built-in scene name (default: the built-in default scene)");
   run->add_option(
