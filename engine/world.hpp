@@ -48,8 +48,8 @@ class Executor {
  public:
   virtual ~Executor() = default;
   /// Moves every robot along plans[i] (local time 0 .. duration_s) starting at absolute time
-  /// `t0`. Calls `on_sample` at every multiple of `sample_every_s` in (t0, t0 + duration_s], and
-  /// at t0 + duration_s.
+  /// `t0`. Calls `on_sample` at the first step at or after every multiple of `sample_every_s` in
+  /// (t0, t0 + duration_s], and at t0 + duration_s.
   virtual void execute(std::span<const Trajectory> plans, double t0, double duration_s,
                        double sample_every_s, const SampleCallback& on_sample) = 0;
   /// Current centre of robot i [m].

@@ -49,7 +49,7 @@ void register_scene(CLI::App& app, int& exit_code) {
     def.robots = ra->robots;
     def.seed = ra->seed;
     if (ra->arena.empty()) {
-      def.arena_w = def.arena_h = ra->robots == 8 ? 19.95 : 0.0;
+      def.arena_w = def.arena_h = 0.0;  // the paper's density: 19.95 m square for 8 robots
     } else {
       if (!(ra->arena[0] > 0.0 && ra->arena[1] > 0.0 && ra->arena[0] <= 1e6 &&
             ra->arena[1] <= 1e6)) {
