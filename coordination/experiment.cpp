@@ -218,8 +218,10 @@ ExperimentSummary summarize_experiment(const ExperimentSpec& spec,
         long long robots = 0;
         int free = 0, arrived = 0;
         long long robot_contacts = 0, wall_contacts = 0;
+        row.min_clearance_m = std::numeric_limits<double>::infinity();
         for (int s = 0; s < ns; ++s) {
           const JobResult& j = at(s, p, g, r);
+          row.min_clearance_m = std::min(row.min_clearance_m, j.min_clearance_m);
           free += j.collision_free ? 1 : 0;
           arrived += j.all_reached ? 1 : 0;
           robot_contacts += j.robot_contacts;
@@ -245,6 +247,7 @@ ExperimentSummary summarize_experiment(const ExperimentSpec& spec,
           std::sort(ratios.begin(), ratios.end());
           const std::size_t m = ratios.size() / 2;
           row.median_ratio = ratios.size() % 2 ? ratios[m] : 0.5 * (ratios[m - 1] + ratios[m]);
+          row.max_ratio = ratios.back();
         }
         row.planning_cpu_per_call_s =
             row.planner_calls > 0
@@ -339,6 +342,8 @@ Table summary_table(const ExperimentSpec& spec, const ExperimentSummary& sum, bo
                                    machine ? "wall_contacts_per_scene" : "wall contacts/scene",
                                    machine ? "mean_T_over_straight" : "mean T/T_line",
                                    machine ? "median_T_over_straight" : "median T/T_line",
+                                   machine ? "max_T_over_straight" : "max T/T_line",
+                                   machine ? "min_clearance_m" : "min clearance [m]",
                                    machine ? "mean_travel_time_s" : "mean travel time [s]",
                                    "violations"};
   if (timings) {
@@ -359,6 +364,8 @@ Table summary_table(const ExperimentSpec& spec, const ExperimentSummary& sum, bo
                                       num(row.wall_contacts_per_scene, 3),
                                       num(row.mean_ratio, 4),
                                       num(row.median_ratio, 4),
+                                      num(row.max_ratio, 4),
+                                      num(row.min_clearance_m, 3),
                                       num(row.mean_travel_time_s, 2),
                                       std::to_string(row.violations)};
     if (timings) {
@@ -514,6 +521,8 @@ std::string json_output(const ExperimentSpec& spec, const std::vector<JobResult>
          {"wall_contacts_per_scene", row.wall_contacts_per_scene},
          {"mean_T_over_straight", row.mean_ratio},
          {"median_T_over_straight", row.median_ratio},
+         {"max_T_over_straight", row.max_ratio},
+         {"min_clearance_m", json_number(row.min_clearance_m)},
          {"mean_travel_time_s", row.mean_travel_time_s},
          {"violations", row.violations},
          {"planner_calls", row.planner_calls},

@@ -118,7 +118,9 @@ struct SummaryRow {
   double robot_contacts_per_scene = 0.0;
   double wall_contacts_per_scene = 0.0;
   /// Mean and median over scenes of T / sum(straight_line_time_s) (scenes with a positive sum).
-  double mean_ratio = 0.0, median_ratio = 0.0;
+  double mean_ratio = 0.0, median_ratio = 0.0, max_ratio = 0.0;
+  /// Smallest min_clearance_m over the scenes [m] (+inf when no pair ever came within range).
+  double min_clearance_m = 0.0;
   /// Mean travel time of a robot [s] (over every robot of every scene).
   double mean_travel_time_s = 0.0;
   /// Violations summed over scenes.

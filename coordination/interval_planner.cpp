@@ -53,6 +53,59 @@ bool gives_way(const RobotView& self, const RobotView& other, const Params& para
   return other.id < self.id;
 }
 
+// The last line of defence (scored coordination) [ours]: a plan whose part inside this interval
+// still breaks the separation from the plan of a robot it gives way to (or of one that already
+// braked) is not executed; its robot brakes at b_max instead (a braking robot stays on its old
+// line, behind where it planned to be). Robots are stopped in synchronous passes until no such
+// conflict is left, each at most once, so the result does not depend on the order of robots.
+// Recorded as a decision of the round after the last, with the most threatening robot as the
+// critical one.
+void brake_where_unsafe(const Snapshot& robots, const NeighborLists& neighbors,
+                        const Params& params, int interval, PathBook& book,
+                        std::vector<RobotPlan>& plans, std::vector<Decision>* decisions) {
+  const int n = static_cast<int>(robots.size());
+  const int committed =
+      std::min(book.count(), static_cast<int>(std::ceil(params.dt_s / book.step() - 1e-9)) + 1);
+  std::vector<char> braked(n, 0);
+  for (int i = 0; i < n; ++i) book.set(i, plans[i].path);
+  for (int pass = 0; pass < n; ++pass) {
+    std::vector<int> threat(n, -1);
+    bool any = false;
+    for (int i = 0; i < n; ++i) {
+      if (braked[i] || robots[i].phase == RobotPhase::parked) continue;
+      double worst_ratio = 1.0;
+      for (int j : neighbors.of(i)) {
+        if (!braked[j] && !gives_way(robots[i], robots[j], params)) continue;
+        const double ratio =
+            clearance_ratio(book.samples(i).first(committed), book.samples(j).first(committed),
+                            required_clearance(robots[i], robots[j], params));
+        if (ratio < worst_ratio) {
+          worst_ratio = ratio;
+          threat[i] = j;
+        }
+      }
+      any = any || threat[i] >= 0;
+    }
+    if (!any) return;
+    for (int i = 0; i < n; ++i) {
+      if (threat[i] < 0) continue;
+      const RobotView& robot = robots[i];
+      braked[i] = 1;
+      plans[i].path = make_stop(robot.state, robot.goal_heading(), params.horizon_s, params);
+      plans[i].approach = false;
+      plans[i].choice = {};
+      book.set(i, plans[i].path);
+      if (decisions) {
+        const Vec2 r = robots[threat[i]].state.p - robot.state.p;
+        decisions->push_back({interval, params.rounds, i, threat[i], r.norm(),
+                              wrap_angle(heading_of(r) - robot.goal_heading()),
+                              wrap_angle(robot.state.heading - robot.goal_heading()), -params.b_max,
+                              Role::partial});
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snapshot& robots,
@@ -61,6 +114,7 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   const Params& params = context.params;
   const Arena arena{context.arena_w, context.arena_h};
   const int n = static_cast<int>(robots.size());
+  const bool scored = params.partial_coordination == PartialCoordination::scored;
 
   SpatialGrid grid;
   NeighborLists neighbors;
@@ -75,10 +129,13 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
       kind[i] = Kind::parked;
       continue;
     }
-    if (robot.phase == RobotPhase::approach && !params.approach_sees_others) {
+    // Scored coordination keeps the end game committed: a robot braking onto its goal has right
+    // of way (others give way to it in the rounds), so it is never pushed off its goal [ours].
+    if (robot.phase == RobotPhase::approach && (!params.approach_sees_others || scored)) {
       kind[i] = Kind::approach;
       continue;
     }
+    if (scored && in_approach_range(robot.goal_distance(), robot.state.v, params)) continue;
     critical[i] = most_critical(robots, i, neighbors.of(i), params);
     if (critical[i].critical >= 0) {
       kind[i] = Kind::planned;
@@ -157,7 +214,7 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   // Phase 5: yielding robots re-pick their heading against the others' phase-4 plans.
   PathBook book;
   const bool sampled = params.partial_coordination == PartialCoordination::sampled;
-  if (sampled || (context.strategy == Strategy::two && params.rounds > 1)) {
+  if (sampled || scored || (context.strategy == Strategy::two && params.rounds > 1)) {
     book.reset(n, params);
     for (int i = 0; i < n; ++i) book.set(i, plans[i].path);
   }
@@ -165,7 +222,39 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   // A robot whose sampled re-pick found no clear path: whoever has right of way over it re-picks
   // too in the next decision round, as it cannot get out of the way alone [ours].
   std::vector<char> stuck(n, 0);
+  // The accelerations coordination works with: the planner's, or a_max for a free robot.
+  auto planned_accel = [&](int i) {
+    return kind[i] == Kind::planned ? command[i].accel : params.a_max;
+  };
+  // Scored: the choice, which the next interval's hysteresis reads.
+  auto scored_repick = [&](int i, const CheckedPath& own, RobotPlan& plan) {
+    const SampledChoice choice = scored_motion(robots, i, planned_accel(i), own, neighbors.of(i),
+                                               book, memory[i].previous, params, arena);
+    if (!choice.own) {
+      plan.choice = {true, choice.path.heading,
+                     wrap_angle(choice.path.heading - robots[i].goal_heading())};
+    }
+    plan.path = choice.path.path;
+    plan.approach = choice.approach;
+    return choice;
+  };
   for (int i = 0; i < n; ++i) {
+    if (scored && context.strategy == Strategy::two && kind[i] != Kind::parked &&
+        kind[i] != Kind::approach && !plans[i].approach) {
+      // Scored (Strategy 2): yielding robots, and any robot whose plan would leave the arena
+      // within the look-ahead, take the best safe motion; the planner's command comes first.
+      const bool planned = kind[i] == Kind::planned;
+      const CheckedPath own =
+          planned ? checked[i]
+                  : CheckedPath{plans[i].path, robots[i].goal_heading(), params.a_max, 0};
+      const bool inside = keeps_clear(robots, i, own.path, {}, book, params, arena);
+      if (role[i] != Role::partial && inside) continue;
+      const SampledChoice choice = scored_repick(i, own, yielded[i]);
+      if (planned) checked[i] = choice.path;
+      stuck[i] = !choice.clear;
+      yielded[i].violations = std::max(plans[i].violations, choice.path.violations);
+      continue;
+    }
     if (role[i] != Role::partial) continue;
     const RobotView& robot = robots[i];
     if (sampled) {
@@ -219,12 +308,13 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
         }
       }
       if (worst < 0) continue;
-      const double accel = kind[i] == Kind::planned ? command[i].accel : params.a_max;
+      const double accel = planned_accel(i);
       const SampledChoice choice =
-          sampled_heading(robots, i, accel, neighbors.of(i), book, params, arena);
+          scored ? scored_repick(i, CheckedPath{plans[i].path, 0.0, accel, 0}, next[i])
+                 : sampled_heading(robots, i, accel, neighbors.of(i), book, params, arena);
       next[i].path = choice.path.path;
       next[i].violations = std::max(plans[i].violations, choice.path.violations);
-      next[i].approach = false;
+      next[i].approach = choice.approach;
       next_stuck[i] = !choice.clear;
       changed = true;
       if (decisions) {
@@ -238,6 +328,9 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
     plans = std::move(next);
     stuck = std::move(next_stuck);
     if (!changed) break;
+  }
+  if (scored && context.strategy == Strategy::two) {
+    brake_where_unsafe(robots, neighbors, params, context.interval, book, plans, decisions);
   }
   return plans;
 }

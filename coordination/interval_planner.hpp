@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "coordination/partial_coordination.hpp"
 #include "engine/critical.hpp"
 #include "engine/trajectory.hpp"
 #include "planners/planner.hpp"
@@ -56,6 +57,8 @@ struct RobotPlan {
   bool approach = false;
   /// Constraint violations counted in this interval (0 or 1).
   int violations = 0;
+  /// The choice, for the next interval's hysteresis (scored coordination).
+  PreviousChoice choice;
 };
 
 /// Per-robot memory the run keeps between intervals.
@@ -63,6 +66,8 @@ struct RobotMemory {
   /// The committed final-approach trajectory, as seen from this interval's start (valid when the
   /// snapshot's phase is approach).
   Trajectory approach;
+  /// What the robot chose in the previous interval.
+  PreviousChoice previous;
 };
 
 struct IntervalContext {

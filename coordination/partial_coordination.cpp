@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 
 #include "engine/critical.hpp"
 
@@ -85,6 +86,15 @@ void PathBook::set(int i, const Trajectory& path) {
 
 double required_clearance(const RobotView& self, const RobotView& other, const Params& params) {
   const double now = (other.state.p - self.state.p).norm();
+  if (params.partial_coordination == PartialCoordination::scored) {
+    // A parked robot does not move: only this robot's own tracking error matters, so the
+    // smaller squeeze clearance is kept from it.
+    double wanted = params.path_clearance_m;
+    if (other.phase == RobotPhase::parked) {
+      wanted = std::min({wanted, params.squeeze_clearance_m, (self.goal - other.state.p).norm()});
+    }
+    return std::min(wanted, now - 1e-6);
+  }
   if (in_end_game(self, params) || in_end_game(other, params)) {
     // Near goals robots may have to pass closer than parked_clearance_m (a goal can lie next to
     // another robot's start); they may close in down to squeeze_clearance_m, no further [ours].
@@ -208,6 +218,207 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
   best.clear = evaluate(stop, robot.state.heading, 0.0, false);
   if (best.clear || best_ratio < 0.0) take(stop, robot.state.heading, 0.0);
   return best;
+}
+
+namespace {
+
+// Sample positions of `path` at the book's times, and the smallest ratio of distance to required
+// clearance over the neighbours; stops early once the ratio is below `stop_below`.
+struct ClearanceTest {
+  const std::vector<RobotView>& robots;
+  int self;
+  std::span<const int> neighbors;
+  const PathBook& book;
+  const Params& params;
+  const Arena& arena;
+  std::vector<Vec2> samples;
+
+  // Ratio >= 1 keeps every clearance; -1 when the path leaves the arena over the look-ahead.
+  double ratio(const Trajectory& path, double stop_below) {
+    samples.resize(book.count());
+    const double r = params.radius_m;
+    const double start_out = outside_amount(path.start().p, r, arena);
+    for (int k = 0; k < book.count(); ++k) {
+      samples[k] = path.state_at(k * book.step()).p;
+      if (outside_amount(samples[k], r, arena) > start_out + 1e-9) return -1.0;
+    }
+    double worst = std::numeric_limits<double>::infinity();
+    for (int j : neighbors) {
+      const double req = required_clearance(robots[self], robots[j], params);
+      worst = std::min(worst, clearance_ratio(samples, book.samples(j), req));
+      if (worst < stop_below) return worst;
+    }
+    return worst;
+  }
+};
+
+struct Candidate {
+  Trajectory path;
+  double heading = 0.0;
+  double accel = 0.0;
+  double score = 0.0;
+  bool approach = false;
+};
+
+}  // namespace
+
+double predicted_arrival_s(const Trajectory& path, const Vec2& goal, const Params& params) {
+  const double horizon = path.duration();
+  const double omega = params.omega_max_rad_s();
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 1; k <= 4; ++k) {
+    const double t = horizon * k / 4.0;
+    const RobotState s = path.state_at(t);
+    const Vec2 to_goal = goal - s.p;
+    const double d = to_goal.norm();
+    const double turn = d > 1e-9 ? std::abs(wrap_angle(heading_of(to_goal) - s.heading)) : 0.0;
+    best = std::min(best, t + straight_line_time(d, s.v, params) + turn / omega);
+  }
+  return best;
+}
+
+bool keeps_clear(const std::vector<RobotView>& robots, int self, const Trajectory& path,
+                 std::span<const int> neighbors, const PathBook& book, const Params& params,
+                 const Arena& arena) {
+  ClearanceTest test{robots, self, neighbors, book, params, arena, {}};
+  return test.ratio(path, 1.0) >= 1.0;
+}
+
+SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, double accel,
+                            const CheckedPath& own, std::span<const int> neighbors,
+                            const PathBook& book, const PreviousChoice& previous,
+                            const Params& params, const Arena& arena) {
+  const RobotView& robot = robots[self];
+  const RobotState& s = robot.state;
+  const double goal_heading = robot.goal_heading();
+  const double step = deg_to_rad(params.sample_step_deg);
+  const int steps = static_cast<int>(std::floor(params.theta_max_rad() / step + 1e-9));
+  const double max_turn = params.omega_max_rad_s() * params.dt_s;
+  const double horizon = params.horizon_s;
+  ClearanceTest test{robots, self, neighbors, book, params, arena, {}};
+
+  SampledChoice out;
+  // The planner's command wins whenever it is safe: coordination corrects what is unsafe only.
+  if (test.ratio(own.path, 1.0) >= 1.0) {
+    out.path = own;
+    out.clear = true;
+    out.own = true;
+    return out;
+  }
+
+  const double prev_side = previous.coordinated && std::abs(previous.deviation_rad) > 0.5 * step
+                               ? (previous.deviation_rad > 0.0 ? 1.0 : -1.0)
+                               : 0.0;
+  auto penalty = [&](double heading) {
+    const double dev = wrap_angle(heading - goal_heading);
+    const double side = std::abs(dev) > 0.5 * step ? (dev > 0.0 ? 1.0 : -1.0) : 0.0;
+    double extra = side > 0.0 ? params.keep_right_s : 0.0;
+    if (prev_side != 0.0 && side == -prev_side) extra += params.hysteresis_s;
+    return extra;
+  };
+
+  std::vector<Candidate> candidates;
+  candidates.reserve(4 * (2 * steps + 2) + 2);
+  // Untested candidates, best score first; ties go to the one made first (clockwise headings
+  // first), deterministically.
+  auto worse = [&](int a, int b) {
+    const double sa = candidates[a].score, sb = candidates[b].score;
+    return sa != sb ? sa > sb : a > b;
+  };
+  std::priority_queue<int, std::vector<int>, decltype(worse)> queue(worse);
+  auto add = [&](Trajectory path, double heading, double path_accel, bool approach = false) {
+    const double score = predicted_arrival_s(path, robot.goal, params) + penalty(heading);
+    candidates.push_back({std::move(path), wrap_angle(heading), path_accel, score, approach});
+    queue.push(static_cast<int>(candidates.size()) - 1);
+  };
+  std::vector<double> headings;
+  headings.reserve(2 * steps + 2);
+  for (int k = -steps; k <= steps; ++k) {
+    const double heading = goal_heading + k * step;
+    if (std::abs(wrap_angle(heading - s.heading)) <= max_turn + 1e-9) headings.push_back(heading);
+  }
+  if (previous.coordinated && std::abs(wrap_angle(previous.heading - s.heading)) <= max_turn) {
+    headings.push_back(previous.heading);
+  }
+  if (headings.empty()) {
+    // Nothing on the grid is reachable this interval: turn as far as allowed towards the goal.
+    const double turn = wrap_angle(goal_heading - s.heading);
+    headings.push_back(s.heading + std::clamp(turn, -max_turn, max_turn));
+  }
+  // Slower motions along a heading arrive no earlier than the planner's acceleration along it, so
+  // they are made only once that one has proved unsafe.
+  const int fast_count = static_cast<int>(headings.size());
+  const bool moving = s.v > 1e-3;
+  auto add_slower = [&](int k) {
+    if (!moving) return;
+    const double heading = headings[k];
+    add(make_segment(s, heading, 0.0, horizon, params), heading, 0.0);
+    add(make_segment_to_speed(s, heading, 0.5 * s.v, params.b_max, horizon, params), heading, 0.0);
+  };
+  for (double heading : headings)
+    add(make_segment(s, heading, accel, horizon, params), heading, accel);
+  add(make_stop(s, goal_heading, horizon, params), goal_heading, 0.0);
+  if (in_approach_range(robot.goal_distance(), s.v, params)) {
+    add(make_approach(s, robot.goal, params), goal_heading, 0.0, true);
+  }
+  std::vector<char> slower_made(fast_count, moving ? 0 : 1);
+  auto take_first_safe = [&] {
+    while (!queue.empty()) {
+      const int k = queue.top();
+      queue.pop();
+      if (test.ratio(candidates[k].path, 1.0) >= 1.0) {
+        const Candidate& c = candidates[k];
+        out.path = {c.path, c.heading, c.accel, 0};
+        out.clear = true;
+        out.approach = c.approach;
+        return true;
+      }
+      if (k < fast_count && !slower_made[k]) {
+        slower_made[k] = 1;
+        add_slower(k);
+      }
+    }
+    return false;
+  };
+  if (take_first_safe()) return out;
+  // Boxed in within theta_max of the goal line (a jam in a crowd): back out, on headings beyond
+  // theta_max as far as the interval's turn allows, before giving up [ours].
+  const int escape_steps = static_cast<int>(std::floor(kPi / step + 1e-9));
+  for (int k = steps + 1; k <= escape_steps; ++k) {
+    for (double sign : {-1.0, 1.0}) {
+      double heading = goal_heading + sign * k * step;
+      const double turn = wrap_angle(heading - s.heading);
+      if (std::abs(turn) > max_turn + 1e-9)
+        heading = s.heading + (turn > 0.0 ? max_turn : -max_turn);
+      headings.push_back(heading);
+      add(make_segment(s, heading, accel, horizon, params), heading, accel);
+      if (moving) {
+        add(make_segment_to_speed(s, heading, 0.5 * s.v, params.b_max, horizon, params), heading,
+            0.0);
+      }
+    }
+  }
+  if (take_first_safe()) return out;
+  // Nothing keeps every clearance: the largest clearance inside the arena, else stop.
+  double best_ratio = -std::numeric_limits<double>::infinity();
+  int best = -1;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const double ratio = test.ratio(candidates[k].path, -std::numeric_limits<double>::infinity());
+    if (ratio > best_ratio) {
+      best_ratio = ratio;
+      best = static_cast<int>(k);
+    }
+  }
+  if (best < 0 || best_ratio < 0.0) {
+    const Trajectory stop = make_stop(s, s.heading, horizon, params);
+    out.path = {stop, wrap_angle(s.heading), 0.0, 0};
+  } else {
+    const Candidate& c = candidates[best];
+    out.path = {c.path, c.heading, c.accel, 0};
+    out.approach = c.approach;
+  }
+  out.clear = false;
+  return out;
 }
 
 }  // namespace multinav

@@ -56,9 +56,12 @@ class PathBook {
   double step_ = 0.0;
 };
 
-/// Clearance robot i needs from robot j along the look-ahead: pair_clearance (engine/critical.hpp);
-/// never more than they are apart now (a robot already inside the
-/// distance must not get closer, but is not asked to jump out) [ours].
+/// Clearance robot i needs from robot j along the look-ahead. `sampled`/`tangent`: pair_clearance
+/// (engine/critical.hpp); `scored`: path_clearance_m for every pair, but only squeeze_clearance_m
+/// from a parked robot (it does not move) and never more than it is from i's goal (goals may be
+/// 2 r apart). Never more than they
+/// are apart now (a robot already inside the distance must not get closer, but is not asked to
+/// jump out) [ours].
 double required_clearance(const RobotView& self, const RobotView& other, const Params& params);
 
 /// Smallest ratio (distance / required clearance) between path samples `mine` and robot j's
@@ -76,6 +79,10 @@ struct SampledChoice {
   CheckedPath path;
   /// Whether some candidate kept every clearance (else: the largest-clearance fallback).
   bool clear = false;
+  /// Scored: whether the planner's own command was kept (no correction was needed).
+  bool own = false;
+  /// Scored: whether the choice is the final approach (ends on the goal at rest).
+  bool approach = false;
 };
 
 /// Sampled partial coordination (safe preset): on a sample_step grid within +-theta_max of the goal
@@ -86,5 +93,42 @@ struct SampledChoice {
 SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, double accel,
                               std::span<const int> neighbors, const PathBook& book,
                               const Params& params, const Arena& arena);
+
+/// Predicted arrival time [s from the interval's start] of a robot that follows `path`: the
+/// earliest, over four times t spread over the look-ahead, of t plus the straight-line time to the
+/// goal from the state at t plus the turn it still needs towards the goal at omega_max [ours].
+double predicted_arrival_s(const Trajectory& path, const Vec2& goal, const Params& params);
+
+/// What a robot chose in the previous interval, for hysteresis in scored coordination.
+struct PreviousChoice {
+  /// Whether the previous interval's motion was chosen by coordination.
+  bool coordinated = false;
+  /// Its heading [rad] and deviation from the goal line then [rad].
+  double heading = 0.0;
+  double deviation_rad = 0.0;
+};
+
+/// Scored partial coordination (safe preset) [ours]: candidate motions are `own` (the planner's
+/// command, always first: it is kept whenever it is safe), the previous heading, every heading on a
+/// sample_step grid within +-theta_max of the goal line that the interval's turn allows, each at
+/// the planner's acceleration, holding speed, slowing to half speed at b_max, and a step (one
+/// interval along it, then braking to rest); stopping, and the final approach when in range; then,
+/// if none of these is safe, headings beyond theta_max (backing out of a jam). Slower motions of a
+/// heading are made only once its faster one proved unsafe. Safe: keeps required_clearance from
+/// every neighbour's path
+/// in `book` and stays in the arena over the whole look-ahead. Of the safe ones, the one with the
+/// earliest predicted arrival wins, where changing sides from the previous choice costs
+/// hysteresis_s and passing on the left keep_right_s. Nothing safe: the candidate with the largest
+/// clearance (clear = false).
+SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, double accel,
+                            const CheckedPath& own, std::span<const int> neighbors,
+                            const PathBook& book, const PreviousChoice& previous,
+                            const Params& params, const Arena& arena);
+
+/// Whether `path` keeps required_clearance from every neighbour's path in `book` and stays in the
+/// arena over the whole look-ahead (scored coordination's safety test).
+bool keeps_clear(const std::vector<RobotView>& robots, int self, const Trajectory& path,
+                 std::span<const int> neighbors, const PathBook& book, const Params& params,
+                 const Arena& arena);
 
 }  // namespace multinav

@@ -46,6 +46,7 @@ nlohmann::json report_to_json(const Scene& scene, const Params& params, const Re
                                           {"distance_m", result.closest.distance},
                                           {"point", point(result.closest.point)}}
                                    : json(nullptr);
+  report["max_tracking_error_m"] = result.max_tracking_error_m;
   report["end_time_s"] = result.end_time_s;
   report["intervals_run"] = result.intervals_run;
   report["planner_calls"] = result.planner_calls;

@@ -75,6 +75,7 @@ RunResult run_scene(const Scene& scene, const Params& params, const Planner& pla
     for (int i = 0; i < n; ++i) {
       RobotView& robot = robots[i];
       if (robot.phase == RobotPhase::parked) continue;
+      memory[i].previous = plans[i].choice;
       const RobotState end = paths[i].state_at(duration);
       robot.state = {executor->position(i), end.heading, end.v};
       if (plans[i].approach && paths[i].duration() <= duration + 1e-9) {
@@ -111,7 +112,10 @@ RunResult run_scene(const Scene& scene, const Params& params, const Planner& pla
       ++result.robot_contacts;
     }
   }
-  result.collision_free = result.robot_contacts == 0;
+  // A wall is as solid as a robot: touching it is a collision too (SPEC 8 counts robot-robot
+  // contacts only) [ours].
+  result.collision_free = result.robot_contacts == 0 && result.wall_contacts == 0;
+  result.max_tracking_error_m = executor->max_tracking_error_m();
   result.closest = executor->closest_pair();
   result.min_clearance_m = result.closest.distance;
   result.physics_cpu_s = executor->cpu_seconds();

@@ -54,6 +54,9 @@ struct RunResult {
   double total_travel_time_s = 0.0;
   double straight_line_time_sum_s = 0.0;
   double min_clearance_m = 0.0;
+  /// Largest distance between a robot's Box2D body and its plan after a sub-step [m] (0 for the
+  /// analytic executor): what path_clearance_m must allow beyond 2 radius_m.
+  double max_tracking_error_m = 0.0;
   /// Where and when that was (robot indices).
   ClosestPair closest;
   double end_time_s = 0.0;

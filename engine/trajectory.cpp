@@ -119,9 +119,19 @@ Trajectory make_segment(const RobotState& s, double target_heading, double accel
   const double t_arc = std::min(duration_s, std::abs(turn) / omega);
   Trajectory traj(s);
   const double signed_omega = turn >= 0.0 ? omega : -omega;
-  // A robot at rest turns in place, then drives off: an arc from standstill would first creep
-  // along the old heading, e.g. into the wall it stopped at [ours].
-  traj.append_capped(t_arc, signed_omega, s.v > 0.0 ? accel : 0.0, params.v_max);
+  // A robot at rest turns in place first: an arc from standstill creeps along the old heading,
+  // e.g. into the wall it stopped at [ours]. `in_place` turns the whole way before driving off;
+  // `arc` only until the target is 90 deg ahead, then accelerates through the rest of the turn as
+  // a moving robot does (the spiral is centimetres wide), so a start facing away from the goal
+  // does not cost the whole turn.
+  double t_still = 0.0;
+  if (s.v <= 0.0) {
+    const double beyond_quarter = std::max(0.0, std::abs(turn) - 0.5 * kPi);
+    t_still =
+        params.rest_turn == RestTurn::in_place ? t_arc : std::min(t_arc, beyond_quarter / omega);
+  }
+  traj.append_capped(t_still, signed_omega, 0.0, params.v_max);
+  traj.append_capped(t_arc - t_still, signed_omega, accel, params.v_max);
   // Then straight on the heading the arc ended on (the target, unless the interval ran out).
   traj.append_capped(duration_s - t_arc, 0.0, accel, params.v_max);
   return traj;
@@ -206,7 +216,8 @@ Trajectory make_approach(const RobotState& s, const Vec2& goal, const Params& pa
   if (d > 1e-12) start.heading = heading_of(to_goal);
   Trajectory traj(start);
   if (d <= 1e-12) return traj;
-  if (s.v >= params.approach_min_speed && s.v > 0.0) {
+  const bool uniform = params.approach_profile == ApproachProfile::uniform;
+  if (uniform && s.v >= params.approach_min_speed && s.v > 0.0) {
     // Uniform braking: the paper's "starts decelerating and stops at the goal".
     const double t = 2.0 * d / s.v;
     traj.append({t, 0.0, -s.v / t});
@@ -220,7 +231,15 @@ Trajectory make_approach(const RobotState& s, const Vec2& goal, const Params& pa
 }
 
 bool in_approach_range(double goal_distance, double speed, const Params& params) {
-  return goal_distance <= std::max(params.d_min_m, speed * speed / (2.0 * params.b_max));
+  const double braking = speed * speed / (2.0 * params.b_max);
+  if (params.approach_profile == ApproachProfile::fastest) {
+    // The braking distance, plus what one check step covers, so that a free robot sampled every
+    // check_step_s never passes the point where it must brake; and a slow robot within a robot's
+    // diameter of its goal commits to it rather than being held off it by a neighbour.
+    const double range = std::max(braking + speed * params.check_step_s, 2.0 * params.radius_m);
+    return goal_distance <= range + 1e-9;
+  }
+  return goal_distance <= std::max(params.d_min_m, braking);
 }
 
 }  // namespace multinav

@@ -78,7 +78,8 @@ RobotState advance(const RobotState& s, const MotionPiece& piece, double t);
 
 /// The normal segment (SPEC 2): an arc turning at up to omega_max from the current heading to
 /// `target_heading`, then a straight line; speed v0 + a t capped at v_max; lasting `duration_s`.
-/// A robot at rest (v0 = 0) turns in place first and accelerates on the straight [ours].
+/// A robot at rest (v0 = 0) turns in place first: all the way (rest_turn in_place), or until the
+/// target is within 90 deg (arc) [ours].
 /// The turn is not limited here: callers decide what a too-large turn means (a violation).
 Trajectory make_segment(const RobotState& s, double target_heading, double accel, double duration_s,
                         const Params& params);
@@ -92,17 +93,19 @@ Trajectory make_segment_to_speed(const RobotState& s, double target_heading, dou
 Trajectory make_stop(const RobotState& s, double target_heading, double duration_s,
                      const Params& params);
 
-/// Final approach (SPEC 2): turn to the goal and brake uniformly to stop on it (T = 2 d / v). A
-/// robot slower than approach_min_speed instead accelerates at a_max (capped at v_max) and brakes
-/// at b_max, which is the from-rest rule of SPEC extended to slow robots [ours]. The trajectory
-/// ends exactly on `goal` at rest; its duration is the time to arrive.
+/// Final approach (SPEC 2): turn to the goal and stop on it. `uniform` (paper): brake uniformly
+/// (T = 2 d / v); a robot slower than approach_min_speed instead accelerates at a_max (capped at
+/// v_max) and brakes at b_max, which is the from-rest rule of SPEC extended to slow robots [ours].
+/// `fastest` (safe): always that time-optimal profile [ours]. The trajectory ends exactly on
+/// `goal` at rest; its duration is the time to arrive.
 Trajectory make_approach(const RobotState& s, const Vec2& goal, const Params& params);
 
 /// Fastest time from rest-or-`v0` to stop on a goal `distance` away along a straight line under the
 /// robot's limits (accelerate at a_max to v_max, brake at b_max): the straight-line lower bound.
 double straight_line_time(double distance, double v0, const Params& params);
 
-/// Whether the final approach starts: d_goal <= max(d_min, v^2 / (2 b_max)) (SPEC 2).
+/// Whether the final approach starts: `uniform`: d_goal <= max(d_min, v^2 / (2 b_max)) (SPEC 2);
+/// `fastest`: d_goal <= max(v^2 / (2 b_max) + v check_step_s, 2 radius_m) [ours].
 bool in_approach_range(double goal_distance, double speed, const Params& params);
 
 }  // namespace multinav

@@ -149,6 +149,7 @@ class Box2DExecutor final : public Executor {
       bodies_.push_back(body);
     }
     positions_.resize(starts.size());
+    targets_.resize(starts.size());
     read_positions();
   }
 
@@ -165,6 +166,7 @@ class Box2DExecutor final : public Executor {
       const double t_next_local = (k + 1) * h;
       for (std::size_t i = 0; i < bodies_.size(); ++i) {
         const Vec2 target = plans[i].state_at(t_next_local).p;
+        targets_[i] = target;
         Vec2 v = (target - positions_[i]) / h;
         const double speed = v.norm();
         if (speed > v_cap) v *= v_cap / speed;
@@ -173,6 +175,10 @@ class Box2DExecutor final : public Executor {
       recorder_.time = t0 + k * h;
       world_.Step(static_cast<float>(h), params_.velocity_iterations, params_.position_iterations);
       read_positions();
+      for (std::size_t i = 0; i < bodies_.size(); ++i) {
+        const double error = (positions_[i] - targets_[i]).squaredNorm();
+        max_error2_ = std::max(max_error2_, error);
+      }
       probe_.probe(t0 + (k + 1) * h, positions_, [](int, int, double) {});
       excluded_cpu_ += sampler.after(t0 + (k + 1) * h, on_sample);
     }
@@ -183,6 +189,7 @@ class Box2DExecutor final : public Executor {
   const std::vector<ContactEvent>& contacts() const override { return recorder_.events; }
   const ClosestPair& closest_pair() const override { return probe_.closest(); }
   double cpu_seconds() const override { return cpu_ - excluded_cpu_; }
+  double max_tracking_error_m() const override { return std::sqrt(max_error2_); }
 
  private:
   void read_positions() {
@@ -197,8 +204,11 @@ class Box2DExecutor final : public Executor {
   ContactRecorder recorder_;
   std::vector<b2Body*> bodies_;
   std::vector<Vec2> positions_;
+  /// Where each robot's plan puts it at the end of the current sub-step.
+  std::vector<Vec2> targets_;
   ClearanceProbe probe_;
   double cpu_ = 0.0, excluded_cpu_ = 0.0;
+  double max_error2_ = 0.0;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -266,6 +276,7 @@ class AnalyticExecutor final : public Executor {
   const std::vector<ContactEvent>& contacts() const override { return contacts_; }
   const ClosestPair& closest_pair() const override { return probe_.closest(); }
   double cpu_seconds() const override { return cpu_ - excluded_cpu_; }
+  double max_tracking_error_m() const override { return 0.0; }
 
  private:
   Params params_;

@@ -60,6 +60,9 @@ class Executor {
   virtual const ClosestPair& closest_pair() const = 0;
   /// CPU time spent in execute() so far [s].
   virtual double cpu_seconds() const = 0;
+  /// Largest distance of a robot from its plan at the end of a sub-step so far [m]: Box2D's
+  /// tracking error (pushes in contacts included); 0 for the analytic executor.
+  virtual double max_tracking_error_m() const = 0;
 };
 
 /// Box2D verification (SPEC 2, 8): 60 Hz sub-steps, 8 velocity / 3 position iterations by default.

@@ -41,7 +41,7 @@ struct EnumField {
 };
 
 using Field = std::variant<DoubleField, IntField, BoolField, EnumField<PartialCoordination>,
-                           EnumField<OnViolation>>;
+                           EnumField<OnViolation>, EnumField<ApproachProfile>, EnumField<RestTurn>>;
 
 struct ParamDescriptor {
   ParamInfo info;
@@ -98,11 +98,19 @@ constexpr std::array kDescriptors{
                      "Below this speed a robot in final approach first accelerates at a_max "
                      "before braking (the paper's pure braking is unbounded as v -> 0)."},
                     closed(&Params::approach_min_speed, 0, 50)},
-    ParamDescriptor{{"partial_coordination", "", "tangent|sampled",
-                     "Partial coordination of the yielding robot in Strategy 2: tangent (paper) "
-                     "or sampled (safe)."},
+    ParamDescriptor{{"approach_profile", "", "uniform|fastest",
+                     "Final approach: uniform braking from max(d_min, v^2/2b_max) (paper), or "
+                     "fastest: cruise and brake at b_max from the braking distance (safe)."},
+                    EnumField<ApproachProfile>{&Params::approach_profile}},
+    ParamDescriptor{{"rest_turn", "", "in_place|arc",
+                     "How a robot at rest turns: in place, then drives off (paper), or along an "
+                     "arc while accelerating (safe)."},
+                    EnumField<RestTurn>{&Params::rest_turn}},
+    ParamDescriptor{{"partial_coordination", "", "tangent|sampled|scored",
+                     "Partial coordination in Strategy 2: tangent (paper), sampled (first safe "
+                     "heading) or scored (earliest predicted arrival among safe motions; safe)."},
                     EnumField<PartialCoordination>{&Params::partial_coordination}},
-    ParamDescriptor{{"rounds", "", "[1, 10]", "Decision rounds per interval. safe: 3, paper: 1."},
+    ParamDescriptor{{"rounds", "", "[1, 10]", "Decision rounds per interval. safe: 10, paper: 1."},
                     IntField{&Params::rounds, 1, 10}},
     ParamDescriptor{{"on_violation", "", "stop|turn_in_place",
                      "Reaction to a violating plan: stop for the interval (paper) or "
@@ -112,8 +120,8 @@ constexpr std::array kDescriptors{
                      "Clearance kept from parked robots, centre to centre; safe and paper: 2."},
                     closed(&Params::parked_clearance_m, 0, 100)},
     ParamDescriptor{{"path_clearance_m", "m", "[0, 100]",
-                     "Centre distance sampled coordination and decision rounds keep between the "
-                     "look-ahead paths of two moving robots (SPEC: d_min)."},
+                     "Centre distance coordination keeps between look-ahead paths at equal times: "
+                     "2 r + measured tracking error + margin (safe: 1.3); paper: d_min."},
                     closed(&Params::path_clearance_m, 0, 100)},
     ParamDescriptor{{"squeeze_clearance_m", "m", "[0, 100]",
                      "Last-resort centre distance from parked robots in sampled coordination, "
@@ -127,6 +135,14 @@ constexpr std::array kDescriptors{
                      "Whether a robot whose most critical robot is parked or in final approach "
                      "always yields to it."},
                     BoolField{&Params::yield_to_parked}},
+    ParamDescriptor{{"hysteresis_s", "s", "[0, 60]",
+                     "Scored coordination keeps its previous heading unless another candidate "
+                     "arrives this much earlier."},
+                    closed(&Params::hysteresis_s, 0, 60)},
+    ParamDescriptor{{"keep_right_s", "s", "[0, 60]",
+                     "Scored coordination: the extra cost of passing on the left, so that "
+                     "symmetric meetings resolve on one side."},
+                    closed(&Params::keep_right_s, 0, 60)},
     ParamDescriptor{{"sample_step_deg", "deg", "[0.5, 45]",
                      "Heading grid step of sampled partial coordination."},
                     closed(&Params::sample_step_deg, 0.5, 45)},
@@ -152,9 +168,18 @@ constexpr auto kInfos = [] {
   return infos;
 }();
 
-constexpr std::array<std::pair<PartialCoordination, std::string_view>, 2> kPartialNames{{
+constexpr std::array<std::pair<PartialCoordination, std::string_view>, 3> kPartialNames{{
     {PartialCoordination::tangent, "tangent"},
     {PartialCoordination::sampled, "sampled"},
+    {PartialCoordination::scored, "scored"},
+}};
+constexpr std::array<std::pair<ApproachProfile, std::string_view>, 2> kApproachNames{{
+    {ApproachProfile::uniform, "uniform"},
+    {ApproachProfile::fastest, "fastest"},
+}};
+constexpr std::array<std::pair<RestTurn, std::string_view>, 2> kRestTurnNames{{
+    {RestTurn::in_place, "in_place"},
+    {RestTurn::arc, "arc"},
 }};
 constexpr std::array<std::pair<OnViolation, std::string_view>, 2> kViolationNames{{
     {OnViolation::stop, "stop"},
@@ -166,6 +191,12 @@ constexpr const auto& enum_names(PartialCoordination) {
 }
 constexpr const auto& enum_names(OnViolation) {
   return kViolationNames;
+}
+constexpr const auto& enum_names(ApproachProfile) {
+  return kApproachNames;
+}
+constexpr const auto& enum_names(RestTurn) {
+  return kRestTurnNames;
 }
 
 template <typename Enum>
@@ -359,6 +390,9 @@ Params preset_params(Preset preset) {
     params.on_violation = OnViolation::stop;
     params.approach_sees_others = false;
     params.yield_to_parked = false;
+    params.approach_profile = ApproachProfile::uniform;
+    params.rest_turn = RestTurn::in_place;
+    params.path_clearance_m = 3.2;
   }
   return params;
 }
@@ -378,6 +412,14 @@ std::string_view partial_coordination_name(PartialCoordination p) {
 }
 
 std::string_view on_violation_name(OnViolation v) {
+  return enum_name(v);
+}
+
+std::string_view approach_profile_name(ApproachProfile v) {
+  return enum_name(v);
+}
+
+std::string_view rest_turn_name(RestTurn v) {
   return enum_name(v);
 }
 

@@ -15,8 +15,10 @@
 namespace multinav {
 
 enum class Preset { safe, paper };
-enum class PartialCoordination { tangent, sampled };
+enum class PartialCoordination { tangent, sampled, scored };
 enum class OnViolation { stop, turn_in_place };
+enum class ApproachProfile { uniform, fastest };
+enum class RestTurn { in_place, arc };
 
 struct Params {
   // --- time (SPEC 2) ---
@@ -55,19 +57,32 @@ struct Params {
   /// of the paper's pure uniform braking, which would take 2 d / v: unbounded as v -> 0 [m/s],
   /// in [0, v_max]. [ours]
   double approach_min_speed = 0.1;
+  /// Final approach: `uniform` braking from max(d_min, v^2 / 2 b_max), T_rem = 2 d / v (paper), or
+  /// `fastest`: cruise at up to v_max and brake at b_max to stop on the goal, starting at the
+  /// braking distance, the profile the straight-line bound assumes (safe). [ours]
+  ApproachProfile approach_profile = ApproachProfile::fastest;
+  /// How a robot at rest turns: `in_place` and then drives off (paper preset), or along an `arc`
+  /// accelerating as it turns, as the SPEC's segment rule says for moving robots (safe). [ours]
+  RestTurn rest_turn = RestTurn::arc;
 
   // --- coordination (SPEC 0, 3, 4, 7) ---
-  /// Partial coordination of the yielding robot in Strategy 2: tangent (paper) or sampled (safe).
-  PartialCoordination partial_coordination = PartialCoordination::sampled;
-  /// Decision rounds per interval, in [1, 10]. safe: 3, paper: 1.
-  int rounds = 3;
+  /// Partial coordination of the yielding robot in Strategy 2: tangent (paper), sampled (the
+  /// first safe heading nearest the goal line), or scored (safe: the candidate motion with the
+  /// earliest predicted arrival among the safe ones). [ours: sampled, scored]
+  PartialCoordination partial_coordination = PartialCoordination::scored;
+  /// Decision rounds per interval, in [1, 10]. safe: 10 (rounds stop as soon as nothing changes;
+  /// circles of 16 and 32 robots need that many to settle), paper: 1.
+  int rounds = 10;
   /// Reaction to a violating plan: stop for the interval (paper) or saturate/clip/turn (safe).
   OnViolation on_violation = OnViolation::turn_in_place;
   /// Clearance kept from parked robots, centre to centre [m], in [0, 100]; safe and paper: 2.
   double parked_clearance_m = 2.0;
-  /// Centre distance that sampled partial coordination and decision rounds keep between the
-  /// look-ahead paths of two moving robots [m], in [0, 100]; SPEC: d_min (3.2). [ours: separate]
-  double path_clearance_m = 3.2;
+  /// Centre distance that partial coordination and decision rounds keep between the look-ahead
+  /// paths of two robots at equal times [m], in [0, 100]. paper: d_min (3.2); safe: 1.3, derived
+  /// from a measurement (docs/coordination.md): 2 radius_m + the largest Box2D tracking error
+  /// measured (below 1e-5 m) + a margin of 0.3 m for others changing their plans after the
+  /// interval. In `scored` it holds for parked robots too. [ours: separate from d_min]
+  double path_clearance_m = 1.3;
   /// Last-resort centre distance from parked robots in sampled partial coordination, tried before
   /// stopping: a robot boxed in by parked robots (goals may be parked_clearance_m apart) would
   /// otherwise wait forever [m], in [0, 100]. [ours]
@@ -77,6 +92,12 @@ struct Params {
   bool approach_sees_others = true;
   /// Whether a robot whose most critical robot is parked or in final approach always yields to it.
   bool yield_to_parked = true;
+  /// Scored coordination: a robot keeps its previous coordinated heading (relative to the goal
+  /// line) unless another candidate arrives this much earlier [s], in [0, 60]. [ours]
+  double hysteresis_s = 1.0;
+  /// Scored coordination: what passing on the left (a counter-clockwise deviation) costs over
+  /// passing on the right [s], in [0, 60], so that symmetric meetings resolve on one side. [ours]
+  double keep_right_s = 0.5;
   /// Heading grid step of sampled partial coordination [deg], in [0.5, 45].
   double sample_step_deg = 5.0;
   /// Time step of path-clearance checks over the look-ahead [s], in [0.01, 10].
@@ -107,6 +128,8 @@ std::optional<Preset> parse_preset(std::string_view name);
 std::string_view preset_name(Preset preset);
 std::string_view partial_coordination_name(PartialCoordination p);
 std::string_view on_violation_name(OnViolation v);
+std::string_view approach_profile_name(ApproachProfile v);
+std::string_view rest_turn_name(RestTurn v);
 
 /// A parameter's declaration: its name in files and on the command line, unit, limits and meaning.
 struct ParamInfo {

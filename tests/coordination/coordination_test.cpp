@@ -107,7 +107,8 @@ TEST(PartialCoordination, TangentHeadingGrazesTheDminCircle) {
 }
 
 TEST(PartialCoordination, SampledHeadingKeepsTheClearanceOrSaysItCannot) {
-  const Params params = preset_params(Preset::safe);
+  Params params = preset_params(Preset::safe);
+  params.partial_coordination = PartialCoordination::sampled;
   Snapshot robots = head_on_snapshot();
   robots[1].state.p = Vec2(13, 10);
   PathBook book;
@@ -125,6 +126,107 @@ TEST(PartialCoordination, SampledHeadingKeepsTheClearanceOrSaysItCannot) {
               params.path_clearance_m - 1e-9);
   }
   EXPECT_LT(choice.path.heading, 0.0);  // clockwise first: keep right
+}
+
+// Scored coordination against a neighbour driving straight at robot 0 (head-on, 6 m apart).
+struct ScoredFixture {
+  Params params = preset_params(Preset::safe);
+  Snapshot robots = head_on_snapshot();
+  PathBook book;
+  std::vector<int> neighbors{1};
+  Arena arena{19.95, 19.95};
+  Trajectory other_path;
+
+  ScoredFixture() {
+    robots[1].state.p = Vec2(13, 10);
+    book.reset(2, params);
+    other_path = make_segment(robots[1].state, kPi, params.a_max, params.horizon_s, params);
+    book.set(1, other_path);
+  }
+  CheckedPath command(double deviation) const {
+    const double heading = robots[0].goal_heading() + deviation;
+    return {make_segment(robots[0].state, heading, params.a_max, params.horizon_s, params), heading,
+            params.a_max, 0};
+  }
+  SampledChoice choose(const CheckedPath& own, const PreviousChoice& previous = {}) const {
+    return scored_motion(robots, 0, params.a_max, own, neighbors, book, previous, params, arena);
+  }
+};
+
+TEST(ScoredCoordination, KeepsThePlannersCommandWhenItIsSafe) {
+  ScoredFixture f;
+  f.robots[1].state.p = Vec2(13, 16);  // far off the line: the straight command is safe
+  f.other_path = make_segment(f.robots[1].state, kPi, f.params.a_max, f.params.horizon_s, f.params);
+  f.book.set(1, f.other_path);
+  const CheckedPath own = f.command(deg_to_rad(20.0));
+  const SampledChoice choice = f.choose(own);
+  EXPECT_TRUE(choice.own);
+  EXPECT_TRUE(choice.clear);
+  EXPECT_DOUBLE_EQ(choice.path.heading, own.heading);
+}
+
+TEST(ScoredCoordination, TakesTheEarliestArrivalAmongSafeMotionsAndKeepsRight) {
+  ScoredFixture f;
+  f.params.keep_right_s = 0.0;
+  const SampledChoice choice = f.choose(f.command(0.0));
+  ASSERT_TRUE(choice.clear);
+  EXPECT_FALSE(choice.own);  // straight on would meet the other robot
+  EXPECT_TRUE(keeps_clear(f.robots, 0, choice.path.path, f.neighbors, f.book, f.params, f.arena));
+  for (int k = 0; k < f.book.count(); ++k) {
+    const double t = k * f.book.step();
+    EXPECT_GE((choice.path.path.state_at(t).p - f.other_path.state_at(t).p).norm(),
+              f.params.path_clearance_m - 1e-9);
+  }
+  // No safe heading on the grid (at the planner's acceleration) arrives earlier.
+  const double chosen = predicted_arrival_s(choice.path.path, f.robots[0].goal, f.params);
+  int safe = 0;
+  for (int deg = -90; deg <= 90; deg += 5) {
+    const CheckedPath c = f.command(deg_to_rad(deg));
+    if (!keeps_clear(f.robots, 0, c.path, f.neighbors, f.book, f.params, f.arena)) continue;
+    ++safe;
+    EXPECT_LE(chosen, predicted_arrival_s(c.path, f.robots[0].goal, f.params) + 1e-9) << deg;
+  }
+  EXPECT_GT(safe, 0);
+  // With the two sides equally good, the bias passes on the right (clockwise).
+  ScoredFixture g;
+  const SampledChoice right = g.choose(g.command(0.0));
+  EXPECT_LT(wrap_angle(right.path.heading - g.robots[0].goal_heading()), 0.0);
+}
+
+TEST(ScoredCoordination, HysteresisKeepsThePreviousSide) {
+  ScoredFixture f;
+  f.params.hysteresis_s = 5.0;
+  const double left = deg_to_rad(30.0);
+  const PreviousChoice previous{true, f.robots[0].goal_heading() + left, left};
+  const SampledChoice choice = f.choose(f.command(0.0), previous);
+  ASSERT_TRUE(choice.clear);
+  EXPECT_GT(wrap_angle(choice.path.heading - f.robots[0].goal_heading()), 0.0);
+  // Without hysteresis the same situation passes on the right.
+  f.params.hysteresis_s = 0.0;
+  const SampledChoice free_choice = f.choose(f.command(0.0), previous);
+  EXPECT_LT(wrap_angle(free_choice.path.heading - f.robots[0].goal_heading()), 0.0);
+}
+
+TEST(ScoredCoordination, NeverPlansOutOfTheArenaOverTheLookAhead) {
+  ScoredFixture f;
+  // Robot 0 drives along the south wall towards the west wall; its goal is north-west. The
+  // planner's command (straight at the west wall) leaves the arena within the look-ahead.
+  f.robots[0].state = {Vec2(2.5, 1.6), kPi, 0.3};
+  f.robots[0].goal = Vec2(1.5, 12.0);
+  f.robots[1].state = {Vec2(15, 15), 0.0, 0.0};
+  f.other_path = Trajectory(f.robots[1].state);
+  f.book.set(1, f.other_path);
+  const CheckedPath own{
+      make_segment(f.robots[0].state, kPi, f.params.a_max, f.params.horizon_s, f.params), kPi,
+      f.params.a_max, 0};
+  ASSERT_FALSE(keeps_clear(f.robots, 0, own.path, {}, f.book, f.params, f.arena));
+  const SampledChoice choice = f.choose(own);
+  ASSERT_TRUE(choice.clear);
+  const double start_out = outside_amount(f.robots[0].state.p, f.params.radius_m, f.arena);
+  for (int k = 0; k <= 80; ++k) {
+    const Vec2 p = choice.path.path.state_at(0.1 * k).p;
+    EXPECT_LE(outside_amount(p, f.params.radius_m, f.arena), start_out + 1e-9) << k;
+  }
 }
 
 Params resolved(const Scene& scene, Preset preset) {
@@ -171,13 +273,55 @@ TEST(Run, PfmWithStrategy2ResolvesTheHeadOnSwap) {
   }
 }
 
-TEST(Run, LoneRobotTravelTimeMatchesTheModel) {
-  // One robot from rest, straight to its goal: free motion at a_max, then uniform braking from
-  // d_min; the analytic and Box2D runs agree on the arrival time.
+TEST(Run, LoneRobotTakesTheStraightLineTimeUnderSafe) {
+  // One robot from rest, heading for its goal: accelerate at a_max, cruise, brake at b_max from
+  // the braking distance, which is the bound itself; entry is checked every 0.25 s.
   Scene scene;
   scene.name = "lone";
   scene.robots = {{1, Vec2(2, 10), Vec2(17, 10), 0.0, 0.0}};
   const Params params = resolved(scene, Preset::safe);
+  const auto planner = make_planner("nn");
+  const RunResult b = run_scene(scene, params, *planner, RunOptions{});
+  ASSERT_TRUE(b.all_reached);
+  // Box2D keeps positions in float: a millimetre's worth of time either way.
+  EXPECT_GE(b.robots[0].travel_time_s, b.robots[0].straight_line_time_s - 1e-3);
+  EXPECT_NEAR(b.robots[0].travel_time_s, straight_line_time(15.0, 0.0, params), 0.25);
+}
+
+// The symmetric scenes that deadlock velocity-obstacle methods resolve under the default, without
+// any contact (robot or wall), every robot arriving, circle-8 within 1.30 of its bound.
+TEST(Run, SymmetricScenesResolveWithoutContact) {
+  Params safe = preset_params(Preset::safe);
+  std::vector<std::pair<Scene, double>> scenes = {{builtin_scene("head-on"), 1.30},
+                                                  {builtin_scene("crossing"), 1.30},
+                                                  {builtin_scene("circle-8"), 1.30},
+                                                  {circle_scene(16, 0.0, safe), 2.0},
+                                                  {circle_scene(32, 0.0, safe), 2.0}};
+  for (const auto& [scene, bound] : scenes) {
+    SCOPED_TRACE(scene.name);
+    const Params params = resolved(scene, Preset::safe);
+    for (const char* name : {"nn", "straight"}) {
+      SCOPED_TRACE(name);
+      const RunResult result = run_scene(scene, params, *make_planner(name), RunOptions{});
+      EXPECT_EQ(result.robot_contacts, 0);
+      EXPECT_EQ(result.wall_contacts, 0);
+      EXPECT_TRUE(result.collision_free);
+      EXPECT_TRUE(result.all_reached);
+      EXPECT_LE(result.total_travel_time_s, bound * result.straight_line_time_sum_s);
+      // The separation holds up to the measured tracking error (parked robots: squeeze).
+      EXPECT_GE(result.min_clearance_m,
+                std::min(params.path_clearance_m, params.squeeze_clearance_m) - 1e-3);
+    }
+  }
+}
+
+TEST(Run, LoneRobotTravelTimeMatchesTheModel) {
+  // One robot from rest, straight to its goal: free motion at a_max, then uniform braking from
+  // d_min (paper preset); the analytic and Box2D runs agree on the arrival time.
+  Scene scene;
+  scene.name = "lone";
+  scene.robots = {{1, Vec2(2, 10), Vec2(17, 10), 0.0, 0.0}};
+  const Params params = resolved(scene, Preset::paper);
   const auto planner = make_planner("pfm");
   RunOptions analytic;
   analytic.box2d = false;

@@ -85,6 +85,7 @@ HandSet hand_set() {
     r.robot_contacts = free ? 0 : 2;
     r.all_reached = arrived;
     r.violations = 1;
+    r.min_clearance_m = t1 / 4;
     r.planner_calls = 10;
     r.timings.planning_cpu_s = 0.001;
     return r;
@@ -143,8 +144,10 @@ TEST(Experiment, PaperTableLayout) {
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "planner,strategy,preset,scenes,collision_free_rate,all_arrived_rate,"
             "robot_contacts_per_scene,wall_contacts_per_scene,mean_T_over_straight,"
-            "median_T_over_straight,mean_travel_time_s,violations");
-  EXPECT_NE(text.find("\nA,2,safe,2,0.5000,1.0000,1.000,0.000,2.0000,2.0000,7.50,2\n"),
+            "median_T_over_straight,max_T_over_straight,min_clearance_m,mean_travel_time_s,"
+            "violations");
+  // A: ratios 2 and 2 (max 2), clearances 1.0 and 2.5 (min 1.0).
+  EXPECT_NE(text.find("\nA,2,safe,2,0.5000,1.0000,1.000,0.000,2.0000,2.0000,2.0000,1.000,7.50,2\n"),
             std::string::npos)
       << text;
 }

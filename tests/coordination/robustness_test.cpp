@@ -79,6 +79,8 @@ void check_run(const Scene& scene, int k, bool box2d, Counts& counts) {
 
   EXPECT_LE(result.end_time_s, params.time_limit_s + params.dt_s) << "ran past the time limit";
   EXPECT_LE(result.intervals_run, static_cast<int>(std::ceil(params.time_limit_s / params.dt_s)));
+  // A wall is as solid as a robot: either kind of contact makes the run not collision-free.
+  EXPECT_EQ(result.collision_free, result.robot_contacts == 0 && result.wall_contacts == 0);
   const ReportHeader header{planner_name, options.strategy, preset, /*timings=*/false};
   const nlohmann::json report = report_to_json(scene, params, header, result);
   EXPECT_EQ(first_non_finite(report, "report"), "");
@@ -92,7 +94,7 @@ void check_run(const Scene& scene, int k, bool box2d, Counts& counts) {
       // Box2D's walls stop every centre. The analytic model has no walls: a robot that meets one
       // (seen: pfm, a robot started at the margin at top speed towards the wall) drives on through
       // it, up to 1.1 m beyond. Then the wall contact must at least have been recorded by then,
-      // so the report does not hide it (wall contacts do not affect collision_free).
+      // so the report does not hide it (and the run is not collision-free).
       bool wall_contact = false;
       for (const ContactEvent& c : result.contacts) {
         wall_contact = wall_contact ||

@@ -58,8 +58,14 @@ TEST(Trajectory, ArcWithAccelerationMatchesNumericalIntegration) {
   EXPECT_NEAR((traj.state_at(6.0).p - q).norm(), 0.0, 1e-5);
 }
 
+Params uniform_approach() {
+  Params p = params();
+  p.approach_profile = ApproachProfile::uniform;
+  return p;
+}
+
 TEST(Trajectory, ApproachBrakesUniformlyAndStopsOnTheGoal) {
-  const Params p = params();
+  const Params p = uniform_approach();
   const RobotState s{Vec2(2.0, 2.0), 0.4, 0.3};
   const Vec2 goal(4.0, 3.0);
   const double d = (goal - s.p).norm();
@@ -72,7 +78,7 @@ TEST(Trajectory, ApproachBrakesUniformlyAndStopsOnTheGoal) {
 }
 
 TEST(Trajectory, SlowRobotAcceleratesBeforeBraking) {
-  const Params p = params();
+  const Params p = uniform_approach();
   const RobotState s{Vec2(2.0, 2.0), 0.0, 0.0};
   const Vec2 goal(5.0, 2.0);
   const Trajectory traj = make_approach(s, goal, p);
@@ -112,11 +118,67 @@ TEST(Trajectory, StopBrakesAtBmaxThenTurnsInPlace) {
 }
 
 TEST(Trajectory, ApproachRangeFollowsSpec) {
-  const Params p = params();
+  const Params p = uniform_approach();
   EXPECT_TRUE(in_approach_range(3.2, 0.3, p));
   EXPECT_FALSE(in_approach_range(3.21, 0.3, p));
   // A fast robot starts braking earlier: v^2 / (2 b_max).
   EXPECT_TRUE(in_approach_range(9.0, 2.0, p));
+}
+
+TEST(Trajectory, FastestApproachCruisesThenBrakesAtBmax) {
+  const Params p = params();
+  ASSERT_EQ(p.approach_profile, ApproachProfile::fastest);
+  const RobotState s{Vec2(2.0, 2.0), 0.0, 0.3};
+  const Vec2 goal(5.0, 2.0);
+  const Trajectory traj = make_approach(s, goal, p);
+  // 3 m at 0.3 m/s: cruise 2.775 m (9.25 s), brake 0.225 m at 0.2 m/s^2 (1.5 s); uniform braking
+  // would take 2 d / v = 20 s.
+  EXPECT_NEAR(traj.duration(), 9.25 + 1.5, 1e-12);
+  EXPECT_NEAR(traj.duration(), straight_line_time(3.0, 0.3, p), 1e-12);
+  EXPECT_NEAR((traj.end().p - goal).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(traj.end().v, 0.0, 1e-12);
+  EXPECT_NEAR(traj.state_at(9.25).v, 0.3, 1e-12);
+}
+
+TEST(Trajectory, FastestApproachStartsAtTheBrakingDistance) {
+  Params p = params();
+  p.v_max = 1.0;
+  const double braking = 1.0 * 1.0 / (2 * p.b_max);  // 2.5 m
+  const double slack = 1.0 * p.check_step_s;         // one check step at 1 m/s
+  EXPECT_TRUE(in_approach_range(braking + slack, 1.0, p));
+  EXPECT_FALSE(in_approach_range(braking + slack + 0.01, 1.0, p));
+  EXPECT_FALSE(in_approach_range(3.0, 0.3, p));  // d_min no longer starts it
+  // A slow robot within a diameter of its goal commits to it.
+  EXPECT_TRUE(in_approach_range(2.0 * p.radius_m, 0.0, p));
+  EXPECT_FALSE(in_approach_range(2.0 * p.radius_m + 0.01, 0.0, p));
+}
+
+TEST(Trajectory, RestTurnInPlaceWaitsForTheWholeTurn) {
+  Params p = params();
+  p.rest_turn = RestTurn::in_place;
+  const RobotState s{Vec2(5, 5), 0.0, 0.0};
+  const Trajectory traj = make_segment(s, kPi, 0.05, 8.0, p);  // 180 deg at 45 deg/s: 4 s
+  EXPECT_NEAR((traj.state_at(4.0).p - s.p).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(traj.state_at(4.0).heading, kPi, 1e-12);
+  EXPECT_NEAR(traj.state_at(8.0).v, 0.05 * 4.0, 1e-12);
+}
+
+TEST(Trajectory, RestTurnArcAcceleratesOnceTheTargetIsAQuarterTurnAway) {
+  const Params p = params();
+  ASSERT_EQ(p.rest_turn, RestTurn::arc);
+  const RobotState s{Vec2(5, 5), 0.0, 0.0};
+  const Trajectory traj = make_segment(s, kPi, 0.05, 8.0, p);
+  // In place for the first 90 deg (2 s), then accelerating through the last 90 deg.
+  EXPECT_NEAR((traj.state_at(2.0).p - s.p).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(traj.state_at(4.0).heading, kPi, 1e-12);
+  EXPECT_NEAR(traj.state_at(4.0).v, 0.05 * 2.0, 1e-12);
+  EXPECT_NEAR(traj.state_at(8.0).v, 0.05 * 6.0, 1e-12);
+  // The spiral stays within centimetres of the start, and ends ahead along the target heading.
+  EXPECT_LT((traj.state_at(4.0).p - s.p).norm(), 0.1);
+  EXPECT_LT(traj.state_at(8.0).p.x(), s.p.x() - 0.5);
+  // A turn of 90 deg or less accelerates from the start.
+  const Trajectory quarter = make_segment(s, kPi / 2, 0.05, 8.0, p);
+  EXPECT_NEAR(quarter.state_at(2.0).v, 0.1, 1e-12);
 }
 
 }  // namespace

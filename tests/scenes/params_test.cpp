@@ -28,8 +28,11 @@ TEST(Presets, SafeIsTheStructDefaults) {
   const Params safe = preset_params(Preset::safe);
   EXPECT_EQ(safe.dt_s, 2.0);
   EXPECT_EQ(safe.horizon_s, 8.0);
-  EXPECT_EQ(safe.partial_coordination, PartialCoordination::sampled);
-  EXPECT_EQ(safe.rounds, 3);
+  EXPECT_EQ(safe.partial_coordination, PartialCoordination::scored);
+  EXPECT_EQ(safe.rounds, 10);
+  EXPECT_EQ(safe.approach_profile, ApproachProfile::fastest);
+  EXPECT_EQ(safe.rest_turn, RestTurn::arc);
+  EXPECT_EQ(safe.path_clearance_m, 1.3);
   EXPECT_EQ(safe.on_violation, OnViolation::turn_in_place);
   EXPECT_TRUE(safe.approach_sees_others);
   EXPECT_TRUE(safe.yield_to_parked);
@@ -45,13 +48,22 @@ TEST(Presets, PaperChangesExactlyTheDocumentedFields) {
   EXPECT_EQ(paper.on_violation, OnViolation::stop);
   EXPECT_FALSE(paper.approach_sees_others);
   EXPECT_FALSE(paper.yield_to_parked);
+  EXPECT_EQ(paper.approach_profile, ApproachProfile::uniform);
+  EXPECT_EQ(paper.rest_turn, RestTurn::in_place);
+  EXPECT_EQ(paper.path_clearance_m, paper.d_min_m);
 
   const json safe_json = params_to_json(preset_params(Preset::safe));
   const json paper_json = params_to_json(paper);
-  const std::set<std::string> expected_changes{
-      "dt_s",           "horizon_s",    "partial_coordination",
-      "rounds",         "on_violation", "approach_sees_others",
-      "yield_to_parked"};
+  const std::set<std::string> expected_changes{"dt_s",
+                                               "horizon_s",
+                                               "partial_coordination",
+                                               "rounds",
+                                               "on_violation",
+                                               "approach_sees_others",
+                                               "yield_to_parked",
+                                               "approach_profile",
+                                               "rest_turn",
+                                               "path_clearance_m"};
   std::set<std::string> changes;
   for (const auto& [key, value] : safe_json.items()) {
     if (paper_json.at(key) != value) changes.insert(key);
@@ -93,6 +105,8 @@ TEST(ParamTable, ListsEveryFieldInOrder) {
                                           "omega_max_deg_s",
                                           "b_max",
                                           "approach_min_speed",
+                                          "approach_profile",
+                                          "rest_turn",
                                           "partial_coordination",
                                           "rounds",
                                           "on_violation",
@@ -101,6 +115,8 @@ TEST(ParamTable, ListsEveryFieldInOrder) {
                                           "squeeze_clearance_m",
                                           "approach_sees_others",
                                           "yield_to_parked",
+                                          "hysteresis_s",
+                                          "keep_right_s",
                                           "sample_step_deg",
                                           "check_step_s",
                                           "pfm_xi",
@@ -141,8 +157,8 @@ TEST(ParamsToJson, ContainsEveryTableEntryAndNothingElse) {
     EXPECT_TRUE(j.contains(std::string(info.name))) << info.name;
   }
   EXPECT_EQ(j.at("dt_s"), 2.0);
-  EXPECT_EQ(j.at("rounds"), 3);
-  EXPECT_EQ(j.at("partial_coordination"), "sampled");
+  EXPECT_EQ(j.at("rounds"), 10);
+  EXPECT_EQ(j.at("partial_coordination"), "scored");
   EXPECT_EQ(j.at("on_violation"), "turn_in_place");
   EXPECT_EQ(j.at("yield_to_parked"), true);
 }
@@ -243,7 +259,7 @@ TEST(ApplyParam, OutOfRangeNamesTheRange) {
   EXPECT_TRUE(contains(negative, "-3")) << negative;
   const std::string huge = apply_param(p, "rounds", std::numeric_limits<std::uint64_t>::max());
   EXPECT_TRUE(contains(huge, "range")) << huge;
-  EXPECT_EQ(p.rounds, 3);
+  EXPECT_EQ(p.rounds, 10);
   EXPECT_EQ(p.dt_s, 2.0);
 }
 
@@ -287,8 +303,8 @@ TEST(ApplyParam, DocumentedRangesAreTheCheckedRanges) {
     }
     ++checked;
   }
-  // Every parameter but the 2 enums and the 2 booleans.
-  EXPECT_EQ(checked, static_cast<int>(param_table().size()) - 4);
+  // Every parameter but the 4 enums and the 2 booleans.
+  EXPECT_EQ(checked, static_cast<int>(param_table().size()) - 6);
 }
 
 TEST(CheckParams, Relations) {

@@ -168,7 +168,7 @@ TEST(ResolveParams, SceneOverridesPreset) {
   const Params safe = resolve_params(s, Preset::safe, kSource);
   EXPECT_EQ(safe.dt_s, 4.0);
   EXPECT_EQ(safe.horizon_s, 8.0);
-  EXPECT_EQ(safe.rounds, 3);
+  EXPECT_EQ(safe.rounds, 10);
   s.params = json::object();
   EXPECT_EQ(resolve_params(s, Preset::paper, kSource).dt_s, 16.0);
 }
