@@ -112,8 +112,8 @@ void register_run(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand(
       "run",
-      "Run a scene: plan, move in Box2D, report contacts (exit 0: all arrived, no robot-robot "
-      "contact)");
+      "Run a scene: plan, move in Box2D, report contacts (exit 0: all arrived, no contact, robot "
+      "or wall)");
   run->add_option("scene", args->scene,
                   "Scene file, or a built-in scene name (default: the built-in default scene)");
   run->add_option(
