@@ -18,9 +18,12 @@
 namespace multinav {
 namespace {
 
-Params experiment_params(const ExperimentScene& s, Preset preset,
+Params experiment_params(const ExperimentScene& s, Preset preset, const Planner& planner,
                          const std::vector<std::pair<std::string, nlohmann::json>>& overrides) {
-  Params params = resolve_params(s.scene, preset, s.source);
+  Params params = resolve_params(
+      s.scene, planner_preset_params(preset, planner),
+      "preset " + std::string(preset_name(preset)) + ", planner " + std::string(planner.name()),
+      s.source);
   for (const auto& [name, value] : overrides) {
     const std::string problem = apply_param(params, name, value);
     if (!problem.empty()) throw std::invalid_argument("parameter " + name + ": " + problem);
@@ -28,7 +31,8 @@ Params experiment_params(const ExperimentScene& s, Preset preset,
   const std::string problem = check_params(params);
   if (!problem.empty()) {
     throw std::invalid_argument("parameters in force for " + s.source + " with preset " +
-                                std::string(preset_name(preset)) + ": " + problem);
+                                std::string(preset_name(preset)) + " and planner " +
+                                std::string(planner.name()) + ": " + problem);
   }
   validate_scene(s.scene, params, s.source);
   return params;
@@ -101,9 +105,14 @@ void check_experiment(const ExperimentSpec& spec) {
   check_list(spec.planners, "planners");
   check_list(spec.strategies, "strategies");
   check_list(spec.presets, "presets");
-  for (const std::string& name : spec.planners) make_planner(name, spec.planner_config);
+  std::vector<std::unique_ptr<Planner>> planners;
+  for (const std::string& name : spec.planners) {
+    planners.push_back(make_planner(name, spec.planner_config));
+  }
   for (const ExperimentScene& s : spec.scenes) {
-    for (Preset preset : spec.presets) experiment_params(s, preset, spec.overrides);
+    for (const std::unique_ptr<Planner>& planner : planners) {
+      for (Preset preset : spec.presets) experiment_params(s, preset, *planner, spec.overrides);
+    }
   }
 }
 
@@ -135,7 +144,8 @@ ExperimentRun run_experiment(const ExperimentSpec& spec, int threads,
       try {
         const ExperimentJob& job = jobs[i];
         const ExperimentScene& s = spec.scenes[job.scene];
-        const Params params = experiment_params(s, spec.presets[job.preset], spec.overrides);
+        const Params params =
+            experiment_params(s, spec.presets[job.preset], *planners[job.planner], spec.overrides);
         RunOptions options;
         options.strategy = spec.strategies[job.strategy];
         options.box2d = spec.box2d;

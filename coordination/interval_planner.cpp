@@ -61,6 +61,7 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   const Params& params = context.params;
   const Arena arena{context.arena_w, context.arena_h};
   const int n = static_cast<int>(robots.size());
+  const PlannerTraits traits = context.planner.traits();
 
   SpatialGrid grid;
   NeighborLists neighbors;
@@ -84,6 +85,9 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
       kind[i] = Kind::planned;
     } else if (robot.phase == RobotPhase::approach) {
       kind[i] = Kind::approach;
+    } else if (traits.plans_every_interval &&
+               !in_approach_range(robot.goal_distance(), robot.state.v, params)) {
+      kind[i] = Kind::planned;  // e.g. ORCA: its constraints hold only if applied every decision
     }
   }
 
@@ -112,12 +116,14 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
         break;
       case Kind::planned: {
         const CriticalInfo& c = critical[i];
-        const PlanRequest request{params,      robots,         i, c.critical, c.distance_m,
-                                  c.angle_rad, neighbors.of(i)};
+        const PlanRequest request{
+            params,          robots,           i,       c.critical, c.distance_m, c.angle_rad,
+            neighbors.of(i), context.interval, arena.w, arena.h};
         PlanCommand cmd = context.planner.plan(request);
         if (context.observer) context.observer(request, cmd);
         cmd.deviation_rad = std::clamp(cmd.deviation_rad, -theta_max, theta_max);
-        cmd.accel = std::clamp(cmd.accel, params.a_min, params.a_max);
+        cmd.accel =
+            std::clamp(cmd.accel, traits.may_brake ? -params.b_max : params.a_min, params.a_max);
         command[i] = cmd;
         break;
       }
@@ -128,6 +134,7 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   for (int i = 0; i < n; ++i) {
     if (kind[i] != Kind::planned) continue;
     const int j = critical[i].critical;
+    if (j < 0) continue;  // planned every interval without a critical robot: free
     const bool mutual = kind[j] == Kind::planned && critical[j].critical == i;
     if (context.strategy == Strategy::one) {
       role[i] = mutual ? Role::zero : Role::free;

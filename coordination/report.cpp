@@ -31,7 +31,7 @@ nlohmann::json report_to_json(const Scene& scene, const Params& params, const Re
   report["planner"] = header.planner;
   report["strategy"] = static_cast<int>(header.strategy);
   report["preset"] = std::string(preset_name(header.preset));
-  report["params"] = params_to_json(params);
+  report["params"] = params_to_json(params, header.planner);
   report["collision_free"] = result.collision_free;
   report["all_reached"] = result.all_reached;
   report["robot_contacts"] = result.robot_contacts;

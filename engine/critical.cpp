@@ -16,7 +16,9 @@ ClosestApproach closest_approach(const Vec2& r, const Vec2& w, double horizon) {
 
 double neighbor_radius(const Params& params) {
   const double reach = std::max({params.d_min_m, params.pfm_rho0_m, params.parked_clearance_m});
-  return reach + 2.0 * params.v_max * params.horizon_s;
+  // ORCA's neighbour distance (default 6 m, below the potential field's 6.4) only widens the
+  // search when set beyond the other reaches.
+  return std::max(reach + 2.0 * params.v_max * params.horizon_s, params.orca_neighbor_dist_m);
 }
 
 void find_neighbors(const Snapshot& robots, const Params& params, SpatialGrid& grid,

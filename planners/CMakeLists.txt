@@ -2,7 +2,9 @@
 add_library(multinav_planners
   planner.cpp
   pfm_planner.cpp
-  straight_planner.cpp)
+  straight_planner.cpp
+  orca_lp.cpp
+  orca_planner.cpp)
 target_include_directories(multinav_planners PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(multinav_planners PUBLIC multinav_engine)
 

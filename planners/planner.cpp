@@ -2,10 +2,12 @@
 
 #include <array>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "planners/nn_planner.hpp"
 #include "planners/oracle_planner.hpp"
+#include "planners/orca_planner.hpp"
 #include "planners/pfm_planner.hpp"
 #include "planners/straight_planner.hpp"
 
@@ -26,6 +28,10 @@ const std::array kRegistry = {
     PlannerEntry{"pfm", "Ge-Cui potential field (Approach 2)",
                  [](const PlannerConfig&) -> std::unique_ptr<Planner> {
                    return std::make_unique<PfmPlanner>();
+                 }},
+    PlannerEntry{"orca", "ORCA velocity obstacles, van den Berg et al. 2011 (baseline; dt_s 0.2)",
+                 [](const PlannerConfig&) -> std::unique_ptr<Planner> {
+                   return std::make_unique<OrcaPlanner>();
                  }},
     PlannerEntry{"oracle", "grid search teacher of the network (SPEC 5; ignores walls)",
                  [](const PlannerConfig&) -> std::unique_ptr<Planner> {
@@ -54,6 +60,22 @@ std::vector<std::string> planner_names() {
   std::vector<std::string> names;
   for (const PlannerEntry& entry : kRegistry) names.emplace_back(entry.name);
   return names;
+}
+
+Params planner_preset_params(Preset preset, const Planner& planner) {
+  Params params = preset_params(preset);
+  for (const ParamDefault& d : planner.param_defaults()) {
+    const nlohmann::json value =
+        nlohmann::json::parse(d.json_value, nullptr, /*allow_exceptions=*/false);
+    const std::string problem = value.is_discarded()
+                                    ? std::string("not JSON: ") + std::string(d.json_value)
+                                    : apply_param(params, d.name, value);
+    if (!problem.empty()) {
+      throw std::invalid_argument("planner " + std::string(planner.name()) + " declares " +
+                                  std::string(d.name) + ": " + problem);
+    }
+  }
+  return params;
 }
 
 std::string default_planner_name() {

@@ -27,16 +27,33 @@ struct PlanRequest {
   /// Paper input 2: signed angle from self's goal line to the line self -> critical [rad],
   /// in (-pi, pi], positive counter-clockwise.
   double angle_rad = 0.0;
-  /// Indices of the other robots near enough to matter (from the spatial index, never all pairs).
+  /// Indices of the other robots near enough to matter (from the spatial index, never all pairs):
+  /// every robot within neighbor_radius(params) (engine/critical.hpp), parked ones included.
   std::span<const int> neighbors;
+  /// The interval being planned (a seed for planners that randomise, e.g. ORCA's program order).
+  int interval = 0;
+  /// The arena [m] (walls on all four sides; 0: unknown, no walls).
+  double arena_w_m = 0.0, arena_h_m = 0.0;
 };
 
 /// A planner's answer (SPEC section 4).
 struct PlanCommand {
   /// New heading relative to the goal line [rad], in [-theta_max, theta_max], + counter-clockwise.
   double deviation_rad = 0.0;
-  /// Acceleration over the interval [m/s^2], in [a_min, a_max].
+  /// Acceleration over the interval [m/s^2], in [a_min, a_max] ([-b_max, a_max] for a planner
+  /// whose traits say it may brake).
   double accel = 0.0;
+};
+
+/// How coordination treats a planner (all false: the paper's planners, SPEC 3-4).
+struct PlannerTraits {
+  /// Ask the planner every interval for every moving robot outside final approach, not only for
+  /// robots with a critical robot: a velocity-obstacle planner keeps its guarantees only when
+  /// every robot applies its constraints at every decision [ours].
+  bool plans_every_interval = false;
+  /// The planner may answer down to -b_max (SPEC 0 lets coordination brake; a velocity planner
+  /// must be able to slow down) [ours].
+  bool may_brake = false;
 };
 
 class Planner {
@@ -45,7 +62,15 @@ class Planner {
   virtual std::string_view name() const = 0;
   /// Must be thread-safe and deterministic: the same request gives the same command.
   virtual PlanCommand plan(const PlanRequest& request) const = 0;
+  virtual PlannerTraits traits() const { return {}; }
+  /// Parameter defaults this planner needs over the preset's (e.g. ORCA's short decision period);
+  /// a scene's params and --param still override them (planner_params).
+  virtual std::span<const ParamDefault> param_defaults() const { return {}; }
 };
+
+/// The defaults a run starts from: the preset's, then the planner's declared defaults over them.
+/// Throws std::invalid_argument when a declared default is not a valid parameter value.
+Params planner_preset_params(Preset preset, const Planner& planner);
 
 /// Options a planner may need when it is made (e.g. the network file of `nn`).
 struct PlannerConfig {

@@ -144,6 +144,29 @@ constexpr std::array kDescriptors{
     ParamDescriptor{{"pfm_dead_ahead_deg", "deg", "[0, 45]",
                      "Half-width of the dead-ahead cone in which the robot keeps to the right."},
                     closed(&Params::pfm_dead_ahead_deg, 0, 45)},
+    ParamDescriptor{{"orca_time_horizon_s", "s", "[0.1, 100]",
+                     "ORCA: time horizon tau of the robot-robot velocity obstacles.", "orca"},
+                    closed(&Params::orca_time_horizon_s, 0.1, 100)},
+    ParamDescriptor{{"orca_obstacle_time_horizon_s", "s", "[0.1, 100]",
+                     "ORCA: time horizon of the walls' velocity obstacles.", "orca"},
+                    closed(&Params::orca_obstacle_time_horizon_s, 0.1, 100)},
+    ParamDescriptor{{"orca_neighbor_dist_m", "m", "[0, 100]",
+                     "ORCA: robots whose centres are farther than this are ignored.", "orca"},
+                    closed(&Params::orca_neighbor_dist_m, 0, 100)},
+    ParamDescriptor{{"orca_max_neighbors", "", "[0, 1000]",
+                     "ORCA: nearest neighbours that get a half-plane.", "orca"},
+                    IntField{&Params::orca_max_neighbors, 0, 1000}},
+    ParamDescriptor{{"orca_radius_margin_m", "m", "[0, 10]",
+                     "ORCA: added to the sum of the radii in every velocity obstacle, for the "
+                     "tracking error of a robot that cannot take ORCA's velocity at once.",
+                     "orca"},
+                    closed(&Params::orca_radius_margin_m, 0, 10)},
+    ParamDescriptor{{"orca_perturbation_speed", "m/s", "[0, 1]",
+                     "ORCA: largest random change of the preferred velocity, seeded per robot and "
+                     "interval, which breaks the exact symmetry in which robots stop facing "
+                     "each other.",
+                     "orca"},
+                    closed(&Params::orca_perturbation_speed, 0, 1)},
 };
 
 constexpr auto kInfos = [] {
@@ -417,9 +440,10 @@ std::string check_params(const Params& params) {
   return {};
 }
 
-nlohmann::json params_to_json(const Params& params) {
+nlohmann::json params_to_json(const Params& params, std::optional<std::string_view> planner) {
   nlohmann::json out = nlohmann::json::object();
   for (const ParamDescriptor& d : kDescriptors) {
+    if (planner && !d.info.planner.empty() && d.info.planner != *planner) continue;
     out[std::string(d.info.name)] =
         std::visit([&](const auto& field) { return get_field(params, field); }, d.field);
   }

@@ -94,6 +94,23 @@ struct Params {
   /// Half-width of the "dead ahead" cone in which the robot keeps to the right [deg], in [0, 45].
   double pfm_dead_ahead_deg = 5.0;
 
+  // --- ORCA baseline (issue 10; van den Berg et al. 2011) [ours: not in the paper or SPEC] ---
+  /// Time horizon tau of the robot-robot velocity obstacles [s], in [0.1, 100].
+  double orca_time_horizon_s = 5.0;
+  /// Time horizon of the walls' velocity obstacles [s], in [0.1, 100].
+  double orca_obstacle_time_horizon_s = 2.0;
+  /// Robots whose centres are farther than this are ignored [m], in [0, 100].
+  double orca_neighbor_dist_m = 6.0;
+  /// Nearest neighbours that get a half-plane, in [0, 1000].
+  int orca_max_neighbors = 10;
+  /// Added to the sum of the radii in every velocity obstacle, covering the tracking error of a
+  /// robot that cannot take ORCA's velocity at once [m], in [0, 10]. [ours]
+  double orca_radius_margin_m = 0.1;
+  /// Largest random change of the preferred velocity, seeded per robot and interval: breaks the
+  /// exact symmetry in which ORCA's robots stop facing each other (the reference library's
+  /// examples do the same) [m/s], in [0, 1].
+  double orca_perturbation_speed = 0.01;
+
   double theta_max_rad() const;
   double omega_max_rad_s() const;
   /// Sub-steps per interval: dt_s * physics_hz rounded up, so that each step is <= 1/physics_hz.
@@ -115,6 +132,15 @@ struct ParamInfo {
   std::string_view
       allowed;  ///< human-readable allowed values, e.g. "[0.1, 120]" or "tangent|sampled"
   std::string_view doc;
+  /// The one planner that reads it (e.g. "orca"); empty: the model or coordination, read by all.
+  std::string_view planner = {};
+};
+
+/// A default a planner declares over its preset's (planners/planner.hpp): a parameter name and its
+/// value as JSON text, applied by apply_param so that it is checked like any other value.
+struct ParamDefault {
+  std::string_view name;
+  std::string_view json_value;
 };
 
 /// Every parameter, in report order.
@@ -128,7 +154,10 @@ std::string apply_param(Params& params, std::string_view name, const nlohmann::j
 /// are in. Empty when consistent, else the first problem.
 std::string check_params(const Params& params);
 
-/// Every parameter as a JSON object (the report's "params").
-nlohmann::json params_to_json(const Params& params);
+/// Every parameter as a JSON object (the report's "params"). Given a planner name, parameters
+/// read only by another planner are left out, so adding a planner's parameters leaves the reports
+/// of the other planners as they were.
+nlohmann::json params_to_json(const Params& params,
+                              std::optional<std::string_view> planner = std::nullopt);
 
 }  // namespace multinav

@@ -63,6 +63,13 @@ void validate_scene(const Scene& scene, const Params& params, const std::string&
 /// SceneError.
 Params resolve_params(const Scene& scene, Preset preset, const std::string& source);
 
+/// The same from `defaults` instead of a bare preset: the one place where parameters are layered
+/// (preset, then the planner's declared defaults, planners/planner.hpp: planner_preset_params;
+/// then the scene's params). `defaults_name` names them in messages, e.g. "preset safe, planner
+/// orca". Throws SceneError.
+Params resolve_params(const Scene& scene, const Params& defaults, const std::string& defaults_name,
+                      const std::string& source);
+
 nlohmann::json scene_to_json(const Scene& scene);
 
 /// The same JSON as scene_to_json, laid out for people: keys in the documented order, one robot per

@@ -316,7 +316,13 @@ Scene parse_scene(const std::string& text, const std::string& source) {
 }
 
 Params resolve_params(const Scene& scene, Preset preset, const std::string& source) {
-  Params params = preset_params(preset);
+  return resolve_params(scene, preset_params(preset), "preset " + std::string(preset_name(preset)),
+                        source);
+}
+
+Params resolve_params(const Scene& scene, const Params& defaults, const std::string& defaults_name,
+                      const std::string& source) {
+  Params params = defaults;
   if (!scene.params.is_null()) {
     if (!scene.params.is_object()) {
       fail(source, "params", "expected an object, got " + type_text(scene.params));
@@ -328,7 +334,7 @@ Params resolve_params(const Scene& scene, Preset preset, const std::string& sour
   }
   const std::string problem = check_params(params);
   if (!problem.empty()) {
-    fail(source, "params", problem + " (preset " + std::string(preset_name(preset)) + ")");
+    fail(source, "params", problem + " (" + defaults_name + ")");
   }
   return params;
 }

@@ -64,11 +64,12 @@ int run_command(const RunArgs& args) {
   }
   const Preset preset = parse_preset_arg(args.preset);
   const LoadedScene loaded = load_scene_arg(args.scene);
-  const Params params = resolve_run_params(loaded, preset, parse_param_overrides(args.params));
   const std::string planner_name = args.planner.empty() ? default_planner_name() : args.planner;
   PlannerConfig config;
   config.net_path = args.net_path;
   const std::unique_ptr<Planner> planner = make_planner(planner_name, config);
+  const Params params =
+      resolve_run_params(loaded, preset, parse_param_overrides(args.params), planner.get());
   if (!args.report_path.empty()) check_writable(args.report_path);
   if (!args.plot_path.empty()) check_writable(args.plot_path);
   if (!args.svg_path.empty()) check_writable(args.svg_path);

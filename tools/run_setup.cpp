@@ -45,8 +45,13 @@ Preset parse_preset_arg(const std::string& name) {
 }
 
 Params resolve_run_params(const LoadedScene& loaded, Preset preset,
-                          const std::vector<std::pair<std::string, nlohmann::json>>& overrides) {
-  Params params = resolve_params(loaded.scene, preset, loaded.source);
+                          const std::vector<std::pair<std::string, nlohmann::json>>& overrides,
+                          const Planner* planner) {
+  Params params = planner ? resolve_params(loaded.scene, planner_preset_params(preset, *planner),
+                                           "preset " + std::string(preset_name(preset)) +
+                                               ", planner " + std::string(planner->name()),
+                                           loaded.source)
+                          : resolve_params(loaded.scene, preset, loaded.source);
   for (const auto& [name, value] : overrides) {
     const std::string problem = apply_param(params, name, value);
     if (!problem.empty()) throw UsageError("--param " + name + ": " + problem);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "planners/planner.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav::cli {
@@ -22,9 +23,11 @@ LoadedScene load_scene_arg(const std::string& arg);
 std::vector<std::pair<std::string, nlohmann::json>> parse_param_overrides(
     const std::vector<std::string>& args);
 
-/// Preset, then the scene's params, then the command line's; validates the scene against them.
+/// Preset, then the planner's declared defaults (when given), then the scene's params, then the
+/// command line's; validates the scene against them.
 Params resolve_run_params(const LoadedScene& loaded, Preset preset,
-                          const std::vector<std::pair<std::string, nlohmann::json>>& overrides);
+                          const std::vector<std::pair<std::string, nlohmann::json>>& overrides,
+                          const Planner* planner = nullptr);
 
 Preset parse_preset_arg(const std::string& name);
 

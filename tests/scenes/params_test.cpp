@@ -107,7 +107,13 @@ TEST(ParamTable, ListsEveryFieldInOrder) {
                                           "pfm_rho0_m",
                                           "pfm_eta",
                                           "pfm_k",
-                                          "pfm_dead_ahead_deg"};
+                                          "pfm_dead_ahead_deg",
+                                          "orca_time_horizon_s",
+                                          "orca_obstacle_time_horizon_s",
+                                          "orca_neighbor_dist_m",
+                                          "orca_max_neighbors",
+                                          "orca_radius_margin_m",
+                                          "orca_perturbation_speed"};
   std::vector<std::string> names;
   for (const ParamInfo& info : param_table()) {
     names.emplace_back(info.name);

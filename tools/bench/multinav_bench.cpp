@@ -19,6 +19,7 @@
 #include "engine/world.hpp"
 #include "planners/nn_file.hpp"
 #include "planners/planner.hpp"
+#include "scenes/rng.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav {
@@ -86,6 +87,51 @@ void BM_PlannerDecision(benchmark::State& state, const char* planner_name) {
 }
 BENCHMARK_CAPTURE(BM_PlannerDecision, nn, "nn");
 BENCHMARK_CAPTURE(BM_PlannerDecision, pfm, "pfm");
+
+// One ORCA decision against exactly 8 neighbours within orca_neighbor_dist_m (a ring 2-5 m away,
+// moving in assorted directions) near a wall: the issue-10 target is < 5 us.
+void BM_OrcaDecision8(benchmark::State& state) {
+  const std::unique_ptr<Planner> planner = make_planner("orca");
+  const Params params = planner_preset_params(Preset::safe, *planner);
+  Snapshot robots(9);
+  robots[0].id = 1;
+  robots[0].state = {Vec2(3.0, 10.0), 0.2, 0.25};
+  robots[0].goal = Vec2(17.0, 12.0);
+  Rng rng(5);
+  for (int k = 1; k <= 8; ++k) {
+    const double bearing = 2.0 * kPi * k / 8.0;
+    const Vec2 p = robots[0].state.p + rng.uniform(2.0, 5.0) * unit_vector(bearing);
+    robots[k].id = k + 1;
+    robots[k].state = {p, rng.uniform(-kPi, kPi), rng.uniform(0.0, params.v_max)};
+    robots[k].goal = Vec2(10.0, 10.0);
+  }
+  const std::vector<int> neighbors{1, 2, 3, 4, 5, 6, 7, 8};
+  PlanRequest request{params, robots, 0, 1, 0.0, 0.0, neighbors, 0, 19.95, 19.95};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(planner->plan(request));
+    ++request.interval;  // a new seed each decision, as in a run
+  }
+}
+BENCHMARK(BM_OrcaDecision8);
+
+// One interval of ORCA (with its own defaults: every moving robot plans every 0.2 s), Strategy 1.
+void BM_PlanIntervalOrca(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Crowd& c = crowd(n);
+  const std::unique_ptr<Planner> planner = make_planner("orca");
+  const Params params = planner_preset_params(Preset::safe, *planner);
+  const IntervalContext context{params,          *planner, Strategy::one, 0, c.scene.arena_w,
+                                c.scene.arena_h, {}};
+  std::vector<Decision> decisions;
+  for (auto _ : state) {
+    decisions.clear();
+    benchmark::DoNotOptimize(plan_interval(context, c.robots, c.memory, &decisions));
+  }
+  state.SetItemsProcessed(state.iterations() * n);
+  state.counters["per_robot"] = benchmark::Counter(
+      n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PlanIntervalOrca)->Arg(8)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 void BM_PlanInterval(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));

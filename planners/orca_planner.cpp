@@ -1,0 +1,173 @@
+#include "planners/orca_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "engine/critical.hpp"
+#include "scenes/rng.hpp"
+
+namespace multinav {
+namespace {
+
+// Coordination keeps plans this far from the walls (coordination/partial_coordination.cpp: Box2D's
+// edges have a skin); ORCA keeps the same gap so that its choices are not clipped there.
+constexpr double kWallGap = 0.05;
+
+}  // namespace
+
+HalfPlane orca_half_plane(const Vec2& relative_position, const Vec2& velocity_a,
+                          const Vec2& velocity_b, double combined_radius, double tau, double dt,
+                          double responsibility) {
+  const Vec2& p = relative_position;
+  const Vec2 x = velocity_a - velocity_b;  // relative velocity of A seen from B
+  const double dist2 = p.squaredNorm();
+  const double r = combined_radius, r2 = r * r;
+  Vec2 u, n;
+  if (dist2 > r2) {
+    // The truncated cone: apex at 0, legs tangent to the disk D(p, r), cut off by D(p/tau, r/tau).
+    const Vec2 w = x - p / tau;  // from the cut-off centre to x
+    const double w2 = w.squaredNorm();
+    const double wp = w.dot(p);
+    if (wp < 0.0 && wp * wp > r2 * w2) {
+      // x is nearest the cut-off circle: within the legs' angle of -p as seen from its centre.
+      const double wl = std::sqrt(w2);
+      n = w / wl;
+      u = (r / tau - wl) * n;
+    } else {
+      // x is nearest a leg: the side of p that w points to decides which.
+      const double leg = std::sqrt(dist2 - r2);
+      Vec2 d;
+      if (cross(p, w) > 0.0) {
+        d = Vec2(p.x() * leg - p.y() * r, p.x() * r + p.y() * leg) / dist2;  // p turned left
+        n = Vec2(-d.y(), d.x());
+      } else {
+        d = Vec2(p.x() * leg + p.y() * r, -p.x() * r + p.y() * leg) / dist2;  // p turned right
+        n = Vec2(d.y(), -d.x());
+      }
+      u = x.dot(d) * d - x;
+    }
+  } else {
+    // Already overlapping: leave the disk D(p/dt, r/dt), i.e. be apart by the next decision.
+    const Vec2 w = x - p / dt;
+    const double wl = w.norm();
+    if (wl > 1e-12) {
+      n = w / wl;
+    } else if (dist2 > 1e-24) {
+      n = -p / std::sqrt(dist2);
+    } else {
+      n = Vec2(1.0, 0.0);  // coincident centres: any direction separates them
+    }
+    u = (r / dt - wl) * n;
+  }
+  return {velocity_a + responsibility * u, n};
+}
+
+HalfPlane wall_half_plane(const Vec2& position, const Vec2& normal, double offset, double radius,
+                          double tau, double dt) {
+  // Free distance before the disk touches the wall; the disk may close it at most within tau.
+  const double free = normal.dot(position) - offset - radius;
+  const double least_speed_in = free > 0.0 ? -free / tau : -free / dt;
+  return {normal * least_speed_in, normal};
+}
+
+Vec2 orca_preferred_velocity(const RobotView& robot, const Params& params) {
+  const Vec2 to_goal = robot.goal - robot.state.p;
+  const double d = to_goal.norm();
+  if (d < 1e-9) return Vec2::Zero();
+  const double speed = std::min(params.v_max, std::sqrt(2.0 * params.b_max * d));
+  return to_goal / d * speed;
+}
+
+PlanCommand orca_command(const RobotView& robot, const Vec2& target, const Params& params) {
+  const double dt = params.dt_s;
+  const double heading = robot.state.heading;
+  const double speed = target.norm();
+  const double desired = speed > 1e-9 ? heading_of(target) : heading;
+  const double goal = robot.goal_heading();
+  const double theta_max = params.theta_max_rad();
+  const double max_turn = params.omega_max_rad_s() * dt;
+  // Deviations from the goal line: now, wanted, and reachable within one decision.
+  const double now = wrap_angle(heading - goal);
+  const double wanted = now + wrap_angle(desired - heading);
+  const double lo = now - max_turn, hi = now + max_turn;
+  double deviation = std::clamp(wanted, lo, hi);
+  if (std::max(lo, -theta_max) <= std::min(hi, theta_max)) {
+    deviation = std::clamp(deviation, std::max(lo, -theta_max), std::min(hi, theta_max));
+  } else {
+    // Outside the theta_max window and unable to get back into it within one decision: turn back
+    // as fast as allowed (coordination then counts the violation).
+    deviation = now > theta_max ? lo : hi;
+  }
+  // Of the target velocity, only the part along the new heading can be followed [ours].
+  const double left = wrap_angle(desired - (goal + deviation));
+  const double target_speed = speed * std::max(0.0, std::cos(left));
+  const double accel = std::clamp((target_speed - robot.state.v) / dt, -params.b_max, params.a_max);
+  return {deviation, accel};
+}
+
+OrcaLpResult OrcaPlanner::velocity(const PlanRequest& request) const {
+  const Params& p = request.params;
+  const RobotView& self = request.robots[request.self];
+  const Vec2 position = self.state.p;
+  const Vec2 own = self.velocity();
+  const double dt = p.dt_s;
+
+  std::vector<HalfPlane> planes;
+  planes.reserve(4 + std::min<std::size_t>(request.neighbors.size(),
+                                           static_cast<std::size_t>(p.orca_max_neighbors)));
+  // The walls first: they are the hard constraints of the fallback program.
+  if (request.arena_w_m > 0.0 && request.arena_h_m > 0.0) {
+    const double r = p.radius_m + kWallGap;
+    const double tau = p.orca_obstacle_time_horizon_s;
+    const std::array<std::pair<Vec2, double>, 4> walls{{{Vec2(1.0, 0.0), 0.0},
+                                                        {Vec2(-1.0, 0.0), -request.arena_w_m},
+                                                        {Vec2(0.0, 1.0), 0.0},
+                                                        {Vec2(0.0, -1.0), -request.arena_h_m}}};
+    for (const auto& [normal, offset] : walls) {
+      const HalfPlane h = wall_half_plane(position, normal, offset, r, tau, dt);
+      // A wall that could not be reached at top speed within tau constrains nothing.
+      if (h.normal.dot(h.point) > -p.v_max) planes.push_back(h);
+    }
+  }
+  const int hard = static_cast<int>(planes.size());
+
+  // The nearest orca_max_neighbors within orca_neighbor_dist_m (ties: lower index).
+  std::vector<std::pair<double, int>> near;
+  near.reserve(request.neighbors.size());
+  const double range2 = p.orca_neighbor_dist_m * p.orca_neighbor_dist_m;
+  for (int j : request.neighbors) {
+    const double d2 = (request.robots[j].state.p - position).squaredNorm();
+    if (d2 <= range2) near.emplace_back(d2, j);
+  }
+  const std::size_t keep =
+      std::min(near.size(), static_cast<std::size_t>(std::max(0, p.orca_max_neighbors)));
+  std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(keep), near.end());
+  const double combined = 2.0 * p.radius_m + p.orca_radius_margin_m;
+  for (std::size_t k = 0; k < keep; ++k) {
+    const RobotView& other = request.robots[near[k].second];
+    // A robot parked, or braking along its committed final approach, does not react to us:
+    // we take the whole avoidance [ours; the paper's agents all react].
+    const double share = in_end_game(other, p) ? 1.0 : 0.5;
+    planes.push_back(orca_half_plane(other.state.p - position, own, other.velocity(), combined,
+                                     p.orca_time_horizon_s, dt, share));
+  }
+
+  const std::uint64_t seed = derive_seed(static_cast<std::uint64_t>(self.id),
+                                         static_cast<std::uint64_t>(request.interval));
+  Vec2 preferred = orca_preferred_velocity(self, p);
+  if (p.orca_perturbation_speed > 0.0) {
+    Rng rng(derive_seed(seed, 1));
+    const double angle = rng.uniform(-kPi, kPi);
+    preferred += rng.uniform01() * p.orca_perturbation_speed * unit_vector(angle);
+  }
+  OrcaLpScratch scratch;
+  return solve_orca_lp(planes, hard, p.v_max, preferred, seed, scratch);
+}
+
+PlanCommand OrcaPlanner::plan(const PlanRequest& request) const {
+  return orca_command(request.robots[request.self], velocity(request).velocity, request.params);
+}
+
+}  // namespace multinav
