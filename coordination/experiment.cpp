@@ -465,6 +465,34 @@ nlohmann::json json_number(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
 }
 
+/// The parameter defaults each planner of the spec declares over the presets
+/// (planners/planner.hpp), for the planners that declare any: the values that ran unless a scene or
+/// --param set them.
+std::vector<std::pair<std::string, std::vector<ParamDefault>>> planner_defaults(
+    const ExperimentSpec& spec) {
+  std::vector<std::pair<std::string, std::vector<ParamDefault>>> out;
+  for (const std::string& name : spec.planners) {
+    const std::unique_ptr<Planner> planner = make_planner(name, spec.planner_config);
+    const std::span<const ParamDefault> defaults = planner->param_defaults();
+    if (!defaults.empty()) out.emplace_back(name, std::vector(defaults.begin(), defaults.end()));
+  }
+  return out;
+}
+
+std::string planner_defaults_note(const ExperimentSpec& spec) {
+  std::string note;
+  for (const auto& [name, defaults] : planner_defaults(spec)) {
+    note += note.empty() ? "Planner defaults over the preset (a scene's params and --param "
+                           "override them): "
+                         : "; ";
+    note += name + ":";
+    for (const ParamDefault& d : defaults) {
+      note += " " + std::string(d.name) + "=" + std::string(d.json_value);
+    }
+  }
+  return note.empty() ? note : note + ".\n\n";
+}
+
 std::string json_output(const ExperimentSpec& spec, const std::vector<JobResult>& results,
                         const ExperimentSummary& sum, bool timings) {
   using nlohmann::json;
@@ -485,6 +513,14 @@ std::string json_output(const ExperimentSpec& spec, const std::vector<JobResult>
   json params = json::object();
   for (const auto& [name, value] : spec.overrides) params[name] = value;
   j["param_overrides"] = params;
+  // Only when a planner declares defaults, so that other comparisons stay byte-identical.
+  json declared = json::object();
+  for (const auto& [name, defaults] : planner_defaults(spec)) {
+    for (const ParamDefault& d : defaults) {
+      declared[name][std::string(d.name)] = json::parse(d.json_value);
+    }
+  }
+  if (!declared.empty()) j["planner_param_defaults"] = declared;
   json jobs = json::array();
   for (const JobResult& r : results) {
     json o;
@@ -559,7 +595,7 @@ std::string format_experiment(const ExperimentSpec& spec, const std::vector<JobR
         const Table t = paper_table(spec, results, g, r, output.timings, !md);
         if (md) {
           s += "### Travel times [s], " + config_label(spec, g, r) + " (" + executor + ")\n\n";
-          s += markdown(t) + "\n";
+          s += markdown(t) + "\n" + planner_defaults_note(spec);
         } else {
           s += "# " + config_label(spec, g, r) + "\n" + csv(t);
         }
@@ -575,6 +611,7 @@ std::string format_experiment(const ExperimentSpec& spec, const std::vector<JobR
        "scenes where the row's planner has the smaller total travel time T than the column's, "
        "out of the comparable scenes: those where both runs were collision-free and all robots "
        "arrived.\n\n";
+  s += planner_defaults_note(spec);
   for (const WinMatrix& w : sum.wins) {
     s += "#### Wins on T, " + config_label(spec, w.strategy, w.preset) + "\n\n";
     s += markdown(win_table(spec, w)) + "\n";

@@ -54,13 +54,17 @@ class OrcaPlanner final : public Planner {
   OrcaLpResult velocity(const PlanRequest& request) const;
 
  private:
+  // ORCA's preferred velocity brakes at b_max onto the goal; the shared final approach brakes
+  // uniformly from d_min instead (21 s for the last 3.2 m at top speed) unless the robot is slower
+  // than approach_min_speed: at v_max, ORCA's robots arrive the fastest way, as its own preferred
+  // velocity would (SPEC 0 allows that profile). A scene that lowers v_max must lower this too.
   // ORCA decides every 0.2 s (the reference library's examples use 0.25 s; a 2 s period lets robots
   // drive 0.6 m on a stale decision). The look-ahead of the critical test and of path checks
   // shrinks with it: ORCA needs neither, every robot being planned each period anyway. One
   // decision round: Strategy 2's extra rounds re-pick paths 3.2 m apart (path_clearance_m), which
   // ORCA's robots, passing 1.1 m apart, never are; with them robots that meet stop for good.
-  static constexpr std::array<ParamDefault, 3> kDefaults{
-      {{"dt_s", "0.2"}, {"horizon_s", "4"}, {"rounds", "1"}}};
+  static constexpr std::array<ParamDefault, 4> kDefaults{
+      {{"dt_s", "0.2"}, {"horizon_s", "4"}, {"rounds", "1"}, {"approach_min_speed", "0.3"}}};
 };
 
 }  // namespace multinav

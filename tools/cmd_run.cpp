@@ -33,9 +33,18 @@ struct RunArgs {
 };
 
 void print_table(const Scene& scene, const Params& params, const RunResult& result,
-                 const std::string& planner, const RunArgs& args) {
+                 const std::string& planner, std::span<const ParamDefault> defaults,
+                 const RunArgs& args) {
   std::printf("scene %s: %zu robots, planner %s, strategy %d, preset %s\n", scene.name.c_str(),
               scene.robots.size(), planner.c_str(), args.strategy, args.preset.c_str());
+  if (!defaults.empty()) {
+    std::string text;
+    for (const ParamDefault& d : defaults) {
+      text += " " + std::string(d.name) + "=" + std::string(d.json_value);
+    }
+    std::printf("planner defaults over the preset (scene params and --param override them):%s\n",
+                text.c_str());
+  }
   std::printf("%6s %8s %10s %10s %9s %10s\n", "robot", "reached", "travel_s", "straight_s",
               "intervals", "violations");
   for (const RobotResult& r : result.robots) {
@@ -103,7 +112,8 @@ int run_command(const RunArgs& args) {
       render::write_frames(view, frames, args.frames_dir, "");
     }
   }
-  if (!args.quiet) print_table(loaded.scene, params, result, planner_name, args);
+  if (!args.quiet)
+    print_table(loaded.scene, params, result, planner_name, planner->param_defaults(), args);
   return result.collision_free && result.all_reached ? 0 : 1;
 }
 
