@@ -472,7 +472,12 @@ std::vector<std::pair<std::string, std::vector<ParamDefault>>> planner_defaults(
     const ExperimentSpec& spec) {
   std::vector<std::pair<std::string, std::vector<ParamDefault>>> out;
   for (const std::string& name : spec.planners) {
-    const std::unique_ptr<Planner> planner = make_planner(name, spec.planner_config);
+    std::unique_ptr<Planner> planner;
+    try {
+      planner = make_planner(name, spec.planner_config);
+    } catch (const std::invalid_argument&) {
+      continue;  // results formatted without running (tests) may name no registered planner
+    }
     const std::span<const ParamDefault> defaults = planner->param_defaults();
     if (!defaults.empty()) out.emplace_back(name, std::vector(defaults.begin(), defaults.end()));
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "coordination/experiment.hpp"
 #include "coordination/run.hpp"
 #include "scenes/scene.hpp"
 
@@ -132,6 +133,32 @@ TEST(OrcaDefaults, LayerOverThePresetAndUnderSceneAndOverrides) {
   // Reports of other planners do not list ORCA's parameters; ORCA's do.
   EXPECT_FALSE(params_to_json(safe, "pfm").contains("orca_time_horizon_s"));
   EXPECT_TRUE(params_to_json(safe, "orca").contains("orca_time_horizon_s"));
+}
+
+// compare runs orca with its defaults and says so; a comparison without orca says nothing new.
+TEST(OrcaDefaults, CompareRunsAndListsThem) {
+  ExperimentSpec spec;
+  spec.scenes = random_experiment_scenes(2, 8, 3);
+  spec.planners = {"pfm", "orca"};
+  spec.strategies = {Strategy::one};
+  spec.presets = {Preset::safe};
+  const ExperimentRun run = run_experiment(spec, 1);
+  ASSERT_TRUE(run.complete);
+  CompareOutput md;
+  md.timings = false;
+  const std::string text = format_experiment(spec, run.results, md);
+  EXPECT_NE(text.find("orca: dt_s=0.2 horizon_s=4"), std::string::npos) << text;
+  CompareOutput js = md;
+  js.format = CompareFormat::json;
+  const nlohmann::json j = nlohmann::json::parse(format_experiment(spec, run.results, js));
+  EXPECT_EQ(j.at("planner_param_defaults").at("orca").at("dt_s"), 0.2);
+  // orca plans every 0.2 s: far more planner calls than pfm on the same scenes.
+  EXPECT_GT(run.results[1].planner_calls, 5 * run.results[0].planner_calls);
+  spec.planners = {"pfm"};
+  const ExperimentRun alone = run_experiment(spec, 1);
+  EXPECT_FALSE(nlohmann::json::parse(format_experiment(spec, alone.results, js))
+                   .contains("planner_param_defaults"));
+  EXPECT_EQ(format_experiment(spec, alone.results, md).find("Planner defaults"), std::string::npos);
 }
 
 RunResult run_orca(const std::string& name, Strategy strategy) {
