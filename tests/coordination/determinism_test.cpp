@@ -89,7 +89,7 @@ struct RunCase {
 std::vector<RunCase> run_cases() {
   std::vector<RunCase> cases;
   for (const char* scene : {"crossing", "paper-3"}) {
-    for (const char* planner : {"nn", "pfm", "straight"}) {
+    for (const char* planner : {"nn", "pfm", "straight", "orca"}) {
       for (Strategy s : {Strategy::one, Strategy::two}) {
         for (Preset p : {Preset::safe, Preset::paper}) cases.push_back({scene, planner, s, p});
       }
@@ -100,9 +100,11 @@ std::vector<RunCase> run_cases() {
 
 std::string run_hash(const RunCase& c) {
   const Scene scene = builtin_scene(c.scene);
-  const Params params = resolve_params(scene, c.preset, c.scene);
-  validate_scene(scene, params, c.scene);
   const std::unique_ptr<Planner> planner = make_planner(c.planner);
+  // With the planner's declared defaults, as `multinav run` resolves them (none but orca's).
+  const Params params = resolve_params(scene, planner_preset_params(c.preset, *planner),
+                                       "preset " + std::string(preset_name(c.preset)), c.scene);
+  validate_scene(scene, params, c.scene);
   RunOptions options;
   options.strategy = c.strategy;  // Box2D, paths and decisions recorded: the full report
   const RunResult result = run_scene(scene, params, *planner, options);
