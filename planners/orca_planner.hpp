@@ -63,8 +63,15 @@ class OrcaPlanner final : public Planner {
   // shrinks with it: ORCA needs neither, every robot being planned each period anyway. One
   // decision round: Strategy 2's extra rounds re-pick paths 3.2 m apart (path_clearance_m), which
   // ORCA's robots, passing 1.1 m apart, never are; with them robots that meet stop for good.
-  static constexpr std::array<ParamDefault, 4> kDefaults{
-      {{"dt_s", "0.2"}, {"horizon_s", "4"}, {"rounds", "1"}, {"approach_min_speed", "0.3"}}};
+  // Turning in place on a violation, also under the paper preset: with a 0.2 s period a robot
+  // turns at most 9 deg per decision, so one starting more than theta_max off its goal line
+  // violates for several decisions, and the paper's stop rule (stop, keep the heading) would hold
+  // it there forever.
+  static constexpr std::array<ParamDefault, 5> kDefaults{{{"dt_s", "0.2"},
+                                                          {"horizon_s", "4"},
+                                                          {"rounds", "1"},
+                                                          {"approach_min_speed", "0.3"},
+                                                          {"on_violation", "\"turn_in_place\""}}};
 };
 
 }  // namespace multinav

@@ -120,6 +120,8 @@ TEST(OrcaDefaults, LayerOverThePresetAndUnderSceneAndOverrides) {
   const Params paper = planner_preset_params(Preset::paper, orca);
   EXPECT_EQ(paper.dt_s, 0.2);
   EXPECT_EQ(paper.partial_coordination, PartialCoordination::tangent);
+  EXPECT_EQ(paper.on_violation, OnViolation::turn_in_place);
+  EXPECT_EQ(paper.approach_sees_others, false);  // the rest of the paper preset stays
   // A scene's params override the planner's defaults.
   Scene scene = builtin_scene("head-on");
   scene.params = nlohmann::json{{"dt_s", 0.25}};
