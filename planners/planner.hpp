@@ -64,7 +64,7 @@ class Planner {
   virtual PlanCommand plan(const PlanRequest& request) const = 0;
   virtual PlannerTraits traits() const { return {}; }
   /// Parameter defaults this planner needs over the preset's (e.g. ORCA's short decision period);
-  /// a scene's params and --param still override them (planner_params).
+  /// a scene's params and --param still override them (planner_preset_params below).
   virtual std::span<const ParamDefault> param_defaults() const { return {}; }
 };
 
