@@ -12,8 +12,13 @@ add_library(multinav_stb INTERFACE)
 target_include_directories(multinav_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
 target_link_libraries(multinav_stb INTERFACE ${STB_LIBRARY})
 
+# The report reader on its own, without OSMesa, so the HTML viewer (render/viewer) can use it.
+add_library(multinav_report report_view.cpp)
+target_include_directories(multinav_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(multinav_report PUBLIC multinav_scenes nlohmann_json::nlohmann_json
+                                      PRIVATE multinav_options)
+
 add_library(multinav_render
-  report_view.cpp
   display_list.cpp
   font.cpp
   rasterizer.cpp
@@ -25,9 +30,12 @@ add_library(multinav_render
   outputs.cpp)
 target_include_directories(multinav_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(multinav_render
-  PUBLIC multinav_scenes nlohmann_json::nlohmann_json
+  PUBLIC multinav_report multinav_scenes nlohmann_json::nlohmann_json
   PRIVATE multinav_options PkgConfig::OSMESA ZLIB::ZLIB multinav_stb Threads::Threads)
 
 # Timing table for the speed targets; not a test (run it by hand on a quiet machine).
 add_executable(render_bench bench.cpp)
 target_link_libraries(render_bench PRIVATE multinav_render multinav_options nlohmann_json::nlohmann_json)
+
+# The interactive HTML viewer (issue 11): no OSMesa, only the report reader.
+add_subdirectory(viewer)

@@ -57,6 +57,9 @@ struct RobotView {
   Vec2 goal = Vec2::Zero();
   bool reached = false;
   std::optional<double> travel_time_s;
+  /// The straight-line lower bound and the violation count (absent in older reports).
+  std::optional<double> straight_line_time_s;
+  std::optional<int> violations;
   /// Sorted by strictly increasing t; at least one sample.
   std::vector<PathSample> path;
 };
@@ -78,6 +81,8 @@ struct DecisionView {
   /// The robot's most critical robot, if any.
   std::optional<int> critical;
   Role role = Role::free;
+  /// The planner's inputs and the motion taken (null or absent when the report has none).
+  std::optional<double> distance_m, angle_deg, deviation_deg, accel;
 };
 
 struct ReportView {

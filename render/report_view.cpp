@@ -161,6 +161,12 @@ ReportView parse_report(const json& r, const std::string& source) {
     rb.goal = c.vec2(c.key(jr, w, "goal"), w + ".goal");
     rb.reached = c.boolean(c.key(jr, w, "reached"), w + ".reached");
     rb.travel_time_s = c.number_or_null(c.key(jr, w, "travel_time_s"), w + ".travel_time_s");
+    if (const auto it = jr.find("straight_line_time_s"); it != jr.end()) {
+      rb.straight_line_time_s = c.number_or_null(*it, w + ".straight_line_time_s");
+    }
+    if (const auto it = jr.find("violations"); it != jr.end()) {
+      rb.violations = c.integer(*it, w + ".violations");
+    }
     const std::string pw = w + ".path";
     const json& path = c.array(c.key(jr, w, "path"), pw);
     if (path.empty()) c.fail(pw, "needs at least one sample");
@@ -233,10 +239,15 @@ ReportView parse_report(const json& r, const std::string& source) {
     const json& crit = c.key(jd, w, "critical");
     if (!crit.is_null()) d.critical = robot_ref(crit, w + ".critical");
     d.role = parse_role(c, c.string(c.key(jd, w, "role"), w + ".role"), w + ".role");
-    for (const char* name : {"distance_m", "angle_deg", "deviation_deg", "accel"}) {
-      if (const auto it = jd.find(name); it != jd.end())
-        c.number_or_null(*it, Checker::sub(w, name));
-    }
+    auto optional_number = [&](const char* name) -> std::optional<double> {
+      const auto it = jd.find(name);
+      if (it == jd.end()) return std::nullopt;
+      return c.number_or_null(*it, Checker::sub(w, name));
+    };
+    d.distance_m = optional_number("distance_m");
+    d.angle_deg = optional_number("angle_deg");
+    d.deviation_deg = optional_number("deviation_deg");
+    d.accel = optional_number("accel");
     v.decisions.push_back(d);
   }
   return v;

@@ -14,6 +14,9 @@ target_link_libraries(multinav PRIVATE multinav_cli)
 target_sources(multinav_cli PRIVATE cmd_train.cpp)
 # multinav compare (issue 5).
 target_sources(multinav_cli PRIVATE cmd_compare.cpp)
+# multinav view and run --view (issue 11): the HTML viewer, which needs no OSMesa.
+target_sources(multinav_cli PRIVATE cmd_view.cpp)
+target_link_libraries(multinav_cli PUBLIC multinav_viewer)
 # Benchmarks (issue 5), not run by ctest.
 if(MULTINAV_BUILD_BENCH)
   add_subdirectory(bench)

@@ -7,6 +7,7 @@
 #include "coordination/run.hpp"
 #include "planners/planner.hpp"
 #include "render/render.hpp"
+#include "render/viewer/viewer.hpp"
 #include "scenes/file_io.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
@@ -28,6 +29,7 @@ struct RunArgs {
   bool no_timings = false;
   bool quiet = false;
   std::string plot_path, svg_path, frames_dir;
+  std::string view_path;
   double fps = 10.0;
   int size = 0;
 };
@@ -72,6 +74,7 @@ int run_command(const RunArgs& args) {
   if (!args.report_path.empty()) check_writable(args.report_path);
   if (!args.plot_path.empty()) check_writable(args.plot_path);
   if (!args.svg_path.empty()) check_writable(args.svg_path);
+  if (!args.view_path.empty()) check_writable(args.view_path);
   if (!args.frames_dir.empty()) {
     check_frames_dir(args.frames_dir);
     render::check_fps(args.fps);
@@ -87,6 +90,9 @@ int run_command(const RunArgs& args) {
   const ReportHeader header{planner_name, options.strategy, preset, !args.no_timings};
   const nlohmann::json report = report_to_json(loaded.scene, params, header, result);
   if (!args.report_path.empty()) write_file_atomic(args.report_path, report_text(report));
+  if (!args.view_path.empty()) {
+    viewer::write_viewer(render::parse_report(report, loaded.source), args.view_path);
+  }
   if (!args.plot_path.empty() || !args.svg_path.empty() || !args.frames_dir.empty()) {
     // Drawn from the report itself, exactly as `multinav render` would draw the saved file.
     const render::ReportView view = render::parse_report(report, loaded.source);
@@ -137,6 +143,8 @@ void register_run(CLI::App& app, int& exit_code) {
   run->add_flag("--quiet", args->quiet, "Print nothing (exit status and report only)");
   run->add_option("--plot", args->plot_path, "Also draw the path plot (PNG) here");
   run->add_option("--svg", args->svg_path, "Also draw the path plot as SVG here");
+  run->add_option("--view", args->view_path,
+                  "Also write the interactive HTML viewer here (docs/viewer.md)");
   run->add_option("--frames", args->frames_dir, "Also render frames into this existing folder");
   run->add_option("--fps", args->fps, "Frames per simulated second for --frames (default 10)");
   run->add_option("--size", args->size, "Image size [px] (default 1600 plot, 1024 frames)");
