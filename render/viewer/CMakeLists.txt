@@ -18,4 +18,4 @@ configure_file(viewer_assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cp
 
 add_library(multinav_viewer viewer.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
 target_include_directories(multinav_viewer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(multinav_viewer PUBLIC multinav_report PRIVATE multinav_options)
+target_link_libraries(multinav_viewer PUBLIC multinav_report PRIVATE multinav_options ZLIB::ZLIB)

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
+#include <zlib.h>
 #include <nlohmann/json.hpp>
 
 #include "render/viewer/viewer_assets.hpp"
@@ -16,18 +18,58 @@ namespace {
 
 using nlohmann::json;
 
-/// Rounds to a multiple of `step`; nlohmann writes the shortest text that reads back the same
-/// double, so a rounded value costs only its significant digits.
-double round_to(double v, double step) {
-  return std::round(v / step) * step;
+/// Rounds to `decimals` decimal places. Dividing by the power of ten (not multiplying by its
+/// inverse) gives the double nearest the decimal, which nlohmann writes as its shortest text, so a
+/// rounded value costs only its significant digits.
+double round_to(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(v * scale) / scale;
 }
 
-json rounded_or_null(const std::optional<double>& v, double step) {
-  return v ? json(round_to(*v, step)) : json(nullptr);
+json rounded_or_null(const std::optional<double>& v, int decimals) {
+  return v ? json(round_to(*v, decimals)) : json(nullptr);
 }
 
 json point(const Vec2& p) {
-  return json::array({round_to(p.x(), 1e-4), round_to(p.y(), 1e-4)});
+  return json::array({round_to(p.x(), 4), round_to(p.y(), 4)});
+}
+
+/// The coarsest time unit (1 s down to 1 us, the report's rounding) in which every kept sample
+/// time is a whole number: 0.01 s for the usual 0.25 s sampling.
+int time_decimals(const render::ReportView& report,
+                  const std::vector<std::vector<std::size_t>>& kept) {
+  for (int decimals = 0; decimals < 6; ++decimals) {
+    bool whole = true;
+    for (std::size_t r = 0; r < report.robots.size() && whole; ++r) {
+      for (const std::size_t i : kept[r]) {
+        const double t = report.robots[r].path[i].t_s;
+        if (std::abs(round_to(t, decimals) - t) > 1e-9) {
+          whole = false;
+          break;
+        }
+      }
+    }
+    if (whole) return decimals;
+  }
+  return 6;
+}
+
+/// Base64 (RFC 4648, with padding).
+std::string base64(const unsigned char* bytes, std::size_t size) {
+  static constexpr char kDigits[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  for (std::size_t i = 0; i < size; i += 3) {
+    const std::uint32_t n = (std::uint32_t{bytes[i]} << 16) |
+                            (i + 1 < size ? std::uint32_t{bytes[i + 1]} << 8 : 0u) |
+                            (i + 2 < size ? std::uint32_t{bytes[i + 2]} : 0u);
+    out += kDigits[(n >> 18) & 63];
+    out += kDigits[(n >> 12) & 63];
+    out += i + 1 < size ? kDigits[(n >> 6) & 63] : '=';
+    out += i + 2 < size ? kDigits[n & 63] : '=';
+  }
+  return out;
 }
 
 /// Whether every sample strictly between `first` and `last` lies, within the tolerances, where
@@ -60,6 +102,17 @@ void fill(std::string& text, std::string_view token, std::string_view value) {
 }
 
 }  // namespace
+
+std::string compressed_base64(std::string_view text) {
+  // zlib format, which the page inflates with the browser's DecompressionStream("deflate").
+  uLongf size = compressBound(static_cast<uLong>(text.size()));
+  std::vector<unsigned char> packed(size);
+  if (compress2(packed.data(), &size, reinterpret_cast<const Bytef*>(text.data()),
+                static_cast<uLong>(text.size()), Z_BEST_COMPRESSION) != Z_OK) {
+    throw std::runtime_error("viewer: zlib could not compress the page's data");
+  }
+  return base64(packed.data(), size);
+}
 
 std::vector<std::size_t> kept_samples(const std::vector<render::PathSample>& path) {
   // Greedy: from each kept sample, reach as far as interpolation stays exact. Stretches are capped
@@ -95,27 +148,37 @@ std::string viewer_data_json(const render::ReportView& report) {
   data["radius_m"] = report.radius_m;
   data["collision_free"] = report.collision_free;
   data["all_reached"] = report.all_reached;
-  data["total_travel_time_s"] = rounded_or_null(report.total_travel_time_s, 1e-3);
-  data["min_clearance_m"] = rounded_or_null(report.min_clearance_m, 1e-4);
+  data["total_travel_time_s"] = rounded_or_null(report.total_travel_time_s, 3);
+  data["min_clearance_m"] = rounded_or_null(report.min_clearance_m, 4);
   data["end_time_s"] = report.end_time_s;
 
+  std::vector<std::vector<std::size_t>> kept;
+  for (const render::RobotView& r : report.robots) kept.push_back(kept_samples(r.path));
+  // Paths as whole numbers of these units (time, metres, degrees), each sample the difference
+  // from the one before, flattened as t, x, y, heading: short numbers, few brackets.
+  const int t_decimals = time_decimals(report, kept);
+  data["path_decimals"] = {t_decimals, 4, 2};
   json robots = json::array();
-  for (const render::RobotView& r : report.robots) {
-    // Samples flattened as t, x, y, heading: a quarter of the brackets and commas.
+  for (std::size_t ri = 0; ri < report.robots.size(); ++ri) {
+    const render::RobotView& r = report.robots[ri];
     json samples = json::array();
-    for (const std::size_t i : kept_samples(r.path)) {
+    std::int64_t previous[4] = {0, 0, 0, 0};
+    for (const std::size_t i : kept[ri]) {
       const render::PathSample& s = r.path[i];
-      samples.push_back(round_to(s.t_s, 1e-6));
-      samples.push_back(round_to(s.pos.x(), 1e-4));
-      samples.push_back(round_to(s.pos.y(), 1e-4));
-      samples.push_back(round_to(s.heading_deg, 1e-2));
+      const std::int64_t now[4] = {std::llround(s.t_s * std::pow(10.0, t_decimals)),
+                                   std::llround(s.pos.x() * 1e4), std::llround(s.pos.y() * 1e4),
+                                   std::llround(s.heading_deg * 1e2)};
+      for (int k = 0; k < 4; ++k) {
+        samples.push_back(now[k] - previous[k]);
+        previous[k] = now[k];
+      }
     }
     robots.push_back({{"id", r.id},
                       {"start", point(r.start)},
                       {"goal", point(r.goal)},
                       {"reached", r.reached},
-                      {"travel_time_s", rounded_or_null(r.travel_time_s, 1e-3)},
-                      {"straight_line_time_s", rounded_or_null(r.straight_line_time_s, 1e-3)},
+                      {"travel_time_s", rounded_or_null(r.travel_time_s, 3)},
+                      {"straight_line_time_s", rounded_or_null(r.straight_line_time_s, 3)},
                       {"violations", r.violations ? json(*r.violations) : json(nullptr)},
                       {"path", std::move(samples)}});
   }
@@ -123,14 +186,14 @@ std::string viewer_data_json(const render::ReportView& report) {
 
   json contacts = json::array();
   for (const render::ContactView& c : report.contacts) {
-    contacts.push_back({round_to(c.t_s, 1e-4), c.a, c.b ? json(*c.b) : json(nullptr),
-                        round_to(c.point.x(), 1e-4), round_to(c.point.y(), 1e-4)});
+    contacts.push_back({round_to(c.t_s, 4), c.a, c.b ? json(*c.b) : json(nullptr),
+                        round_to(c.point.x(), 4), round_to(c.point.y(), 4)});
   }
   data["contacts"] = std::move(contacts);
   if (report.closest_approach) {
     const render::ContactView& c = *report.closest_approach;
-    data["closest_approach"] = {round_to(c.t_s, 1e-4), c.a, c.b ? json(*c.b) : json(nullptr),
-                                round_to(c.point.x(), 1e-4), round_to(c.point.y(), 1e-4)};
+    data["closest_approach"] = {round_to(c.t_s, 4), c.a, c.b ? json(*c.b) : json(nullptr),
+                                round_to(c.point.x(), 4), round_to(c.point.y(), 4)};
   } else {
     data["closest_approach"] = nullptr;
   }
@@ -141,8 +204,8 @@ std::string viewer_data_json(const render::ReportView& report) {
   for (const render::DecisionView& d : report.decisions) {
     decisions.push_back({d.interval, d.round, d.robot,
                          d.critical ? json(*d.critical) : json(nullptr),
-                         rounded_or_null(d.distance_m, 1e-3), rounded_or_null(d.angle_deg, 1e-2),
-                         rounded_or_null(d.deviation_deg, 1e-2), rounded_or_null(d.accel, 1e-4),
+                         rounded_or_null(d.distance_m, 2), rounded_or_null(d.angle_deg, 1),
+                         rounded_or_null(d.deviation_deg, 1), rounded_or_null(d.accel, 3),
                          static_cast<int>(d.role)});
   }
   data["decisions"] = std::move(decisions);
@@ -167,7 +230,7 @@ std::string viewer_html(const render::ReportView& report) {
   // The code first: the data may be large, and must not be searched for the other tokens.
   fill(page, "/*@viewer.css@*/", viewer_css());
   fill(page, "/*@viewer.js@*/", viewer_js());
-  fill(page, "@viewer-data@", viewer_data_json(report));
+  fill(page, "@viewer-data@", compressed_base64(viewer_data_json(report)));
   return page;
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "render/render.hpp"
@@ -21,6 +22,10 @@ inline constexpr double kHeadingTolerance_deg = 0.01;
 /// The data the page reads (a compact JSON text, "multinav-viewer-data/1"): the report's header,
 /// robots with decimated paths, contacts, closest approach and decisions as rows.
 std::string viewer_data_json(const render::ReportView& report);
+
+/// `text` compressed (zlib format) and base64-encoded: how the page carries its data, which the
+/// browser inflates (DecompressionStream) before parsing. Repetitive JSON shrinks about tenfold.
+std::string compressed_base64(std::string_view text);
 
 /// The whole page for this report.
 std::string viewer_html(const render::ReportView& report);

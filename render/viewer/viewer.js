@@ -1,10 +1,23 @@
-/* multinav viewer: draws a run report (inlined by `multinav view` as #report-data, format
- * "multinav-viewer-data/1", see render/viewer/viewer.cpp) on a canvas and explains its decisions.
+/* multinav viewer: draws a run report (inlined by `multinav view` as #report-data: JSON of format
+ * "multinav-viewer-data/1", see render/viewer/viewer.cpp, zlib-compressed and base64-encoded) on a
+ * canvas and explains its decisions.
  * Everything is drawn on one canvas, in batches of one path per colour, so 1000 robots stay
  * smooth; the DOM holds only the side panel and the controls. */
 'use strict';
 
-(function viewer() {
+/** The page's data: #report-data inflated (DecompressionStream, no network) and parsed. */
+async function readData() {
+  const node = document.getElementById('report-data');
+  const text = node.textContent.trim();
+  if (node.dataset.encoding !== 'deflate-base64') return JSON.parse(text);
+  const binary = atob(text);
+  const bytes = new Uint8Array(binary.length);
+  for (let i = 0; i < binary.length; i += 1) bytes[i] = binary.charCodeAt(i);
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate'));
+  return JSON.parse(await new Response(stream).text());
+}
+
+function viewer(data) {
   // The path plot's colours (render/plot_common.cpp robot_colour: Okabe-Ito without yellow); from
   // the 8th robot on they repeat with dashed, then dotted trails, as in the plot.
   const PALETTE = ['#0072b2', '#e69f00', '#009e73', '#cc79a7', '#56b4e9', '#d55e00', '#000000'];
@@ -16,7 +29,6 @@
   const CONTACT_WINDOW_S = 1;
   const EPS = 1e-9;
 
-  const data = JSON.parse(document.getElementById('report-data').textContent);
   const canvas = document.getElementById('arena');
   const ctx = canvas.getContext('2d', { alpha: false });
   const el = (id) => document.getElementById(id);
@@ -37,17 +49,21 @@
     return `rgb(${channel(0)},${channel(1)},${channel(2)})`;
   }
 
+  // Paths come as whole numbers of 10^-decimals units, each sample relative to the one before.
+  const [timeUnit, metreUnit, degreeUnit] = data.path_decimals.map((d) => 10 ** -d);
   const robots = data.robots.map((r, index) => {
     const n = r.path.length / 4;
     const t = new Float64Array(n);
     const x = new Float64Array(n);
     const y = new Float64Array(n);
     const h = new Float64Array(n);
+    const sum = [0, 0, 0, 0];
     for (let k = 0; k < n; k += 1) {
-      t[k] = r.path[4 * k];
-      x[k] = r.path[4 * k + 1];
-      y[k] = r.path[4 * k + 2];
-      h[k] = r.path[4 * k + 3];
+      for (let c = 0; c < 4; c += 1) sum[c] += r.path[4 * k + c];
+      t[k] = sum[0] * timeUnit;
+      x[k] = sum[1] * metreUnit;
+      y[k] = sum[2] * metreUnit;
+      h[k] = sum[3] * degreeUnit;
     }
     return {
       id: r.id, index, info: r, t, x, y, h,
@@ -536,9 +552,11 @@
     const table = document.createElement('table');
     table.id = 'decision-table';
     const head = table.createTHead().insertRow();
-    for (const name of ['k', 'round', 'critical', 'dist m', 'angle °', 'dev °', 'accel', 'role']) {
-      setText(head, 'th', name);
-    }
+    const columns = [['k', 'interval: t in [k ΔT, (k+1) ΔT)'], ['rd', 'decision round (0: the strategy)'],
+      ['crit', 'its critical robot'], ['dist', 'distance to it [m]'],
+      ['angle', 'angle from the goal line to it [°]'], ['dev', 'deviation taken [°]'],
+      ['accel', 'acceleration taken [m/s²]'], ['role', 'free, zero (keeps its plan), partial (yields)']];
+    for (const [name, meaning] of columns) setText(head, 'th', name).title = meaning;
     const body = table.createTBody();
     for (const d of own) {
       const tr = body.insertRow();
@@ -607,7 +625,8 @@
       [`${contacts.length - robotContacts} wall contacts`, contacts.length > robotContacts],
       [data.all_reached ? 'all reached' : 'NOT all reached', !data.all_reached],
       [`T = ${fmt(data.total_travel_time_s, 1)} s`],
-      [`min clearance ${fmt(data.min_clearance_m, 3)} m`],
+      [data.min_clearance_m === null ? `no two robots within ${data.d_min_m} m`
+        : `min clearance ${fmt(data.min_clearance_m, 3)} m`],
       [`ΔT = ${dt} s`],
     ];
     parts.forEach(([text, bad], i) => {
@@ -831,10 +850,16 @@
   window.multinavViewer = {
     state,
     stats,
+    robotCount: robots.length,
     toScreen: (x, y) => [sx(x), sy(y)],
     play,
     pause,
     seek,
     select: (id) => select(indexById.get(id) ?? -1),
   };
-}());
+}
+
+readData().then(viewer).catch((error) => {
+  document.getElementById('summary').textContent = `This page's data could not be read: ${error}`;
+  throw error;
+});

@@ -1,0 +1,380 @@
+// Browser test of the HTML viewer: writes pages with `multinav run --view`, opens them in headless
+// Chromium (the system's, driven by playwright-core) and checks from screenshots and the DOM that
+// robots are drawn where the report says, that selecting a robot shows its decisions, that clicking
+// a contact jumps there, that no console error is logged and that the page makes no request.
+//
+//   node browser_test.mjs MULTINAV_BINARY WORK_DIR [--screenshot FILE.png]
+//   node browser_test.mjs --measure PAGE.html [--seconds S]     (frame rate while playing)
+//
+// Exits 77 (ctest: skipped) with a message when Chromium or node_modules are missing.
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+import zlib from 'node:zlib';
+
+const SKIP = 77;
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+// The path plot's colours (render/plot_common.cpp robot_colour), which the page must use.
+const PALETTE = [[0, 114, 178], [230, 159, 0], [0, 158, 115], [204, 121, 167], [86, 180, 233],
+  [213, 94, 0], [0, 0, 0]];
+const VIEWPORT = { width: 1280, height: 760 };
+
+function skip(why) {
+  console.log(`SKIP: ${why}`);
+  process.exit(SKIP);
+}
+
+function loadPlaywright() {
+  if (!fs.existsSync(CHROMIUM)) skip(`no Chromium at ${CHROMIUM} (apt-get install chromium)`);
+  const require = createRequire(import.meta.url);
+  try {
+    return require('playwright-core');
+  } catch {
+    return skip('playwright-core is not installed (run `npm ci` in render/viewer)');
+  }
+}
+
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures += 1;
+}
+
+// --- A minimal PNG decoder (8-bit RGB/RGBA, not interlaced: what Chromium's screenshots are). ---
+function decodePng(buffer) {
+  let offset = 8;
+  let width = 0;
+  let height = 0;
+  let channels = 0;
+  const idat = [];
+  while (offset < buffer.length) {
+    const length = buffer.readUInt32BE(offset);
+    const type = buffer.toString('ascii', offset + 4, offset + 8);
+    const body = buffer.subarray(offset + 8, offset + 8 + length);
+    if (type === 'IHDR') {
+      width = body.readUInt32BE(0);
+      height = body.readUInt32BE(4);
+      const colourType = body[9];
+      if (body[8] !== 8 || body[12] !== 0 || (colourType !== 2 && colourType !== 6)) {
+        throw new Error('unsupported PNG layout');
+      }
+      channels = colourType === 6 ? 4 : 3;
+    } else if (type === 'IDAT') {
+      idat.push(body);
+    }
+    offset += 12 + length;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = width * channels;
+  const pixels = Buffer.alloc(stride * height);
+  for (let y = 0; y < height; y += 1) {
+    const filter = raw[y * (stride + 1)];
+    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let x = 0; x < stride; x += 1) {
+      const a = x >= channels ? pixels[y * stride + x - channels] : 0;
+      const b = y > 0 ? pixels[(y - 1) * stride + x] : 0;
+      const c = x >= channels && y > 0 ? pixels[(y - 1) * stride + x - channels] : 0;
+      let predictor = 0;
+      if (filter === 1) predictor = a;
+      else if (filter === 2) predictor = b;
+      else if (filter === 3) predictor = (a + b) >> 1;
+      else if (filter === 4) {
+        const p = a + b - c;
+        const pa = Math.abs(p - a);
+        const pb = Math.abs(p - b);
+        const pc = Math.abs(p - c);
+        predictor = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      pixels[y * stride + x] = (line[x] + predictor) & 255;
+    }
+  }
+  return {
+    width,
+    height,
+    at(x, y) {
+      const i = Math.round(y) * stride + Math.round(x) * channels;
+      return [pixels[i], pixels[i + 1], pixels[i + 2]];
+    },
+  };
+}
+
+const near = (a, b, tolerance) => a.every((v, i) => Math.abs(v - b[i]) <= tolerance);
+
+// --- The report, read here independently of the page. ---
+function positionAt(robot, t) {
+  const p = robot.path;
+  if (t <= p[0][0]) return p[0];
+  if (t >= p[p.length - 1][0]) return p[p.length - 1];
+  let k = 0;
+  while (p[k + 1][0] <= t) k += 1;
+  const f = (t - p[k][0]) / (p[k + 1][0] - p[k][0]);
+  let dh = (p[k + 1][3] - p[k][3]) % 360;
+  if (dh > 180) dh -= 360; else if (dh < -180) dh += 360;
+  return [t, p[k][1] + f * (p[k + 1][1] - p[k][1]), p[k][2] + f * (p[k + 1][2] - p[k][2]), p[k][3] + f * dh];
+}
+
+/** A time (a path sample time) in the middle of the run at which all robots are far apart. */
+function spreadOutTime(report) {
+  let best = { t: 0, gap: -1 };
+  for (const [t] of report.robots[0].path) {
+    if (t < 0.2 * report.end_time_s || t > 0.8 * report.end_time_s) continue;
+    const at = report.robots.map((r) => positionAt(r, t));
+    let gap = Infinity;
+    for (let i = 0; i < at.length; i += 1) {
+      for (let j = i + 1; j < at.length; j += 1) {
+        gap = Math.min(gap, Math.hypot(at[i][1] - at[j][1], at[i][2] - at[j][2]));
+      }
+    }
+    if (gap > best.gap) best = { t, gap };
+  }
+  return best.t;
+}
+
+function runMultinav(binary, args) {
+  const result = spawnSync(binary, args, { encoding: 'utf8' });
+  if (result.status !== 0 && result.status !== 1) {
+    throw new Error(`multinav ${args.join(' ')} failed (${result.status}): ${result.stderr}`);
+  }
+}
+
+// --- The browser. ---
+async function openBrowser() {
+  const { chromium } = loadPlaywright();
+  return chromium.launch({
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+}
+
+/** A page that records console errors, page errors and every request other than the page. */
+async function newPage(browser, problems) {
+  const page = await browser.newPage({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  page.on('request', (r) => {
+    const url = r.url();
+    if (!url.startsWith('file:')) problems.push(`network request: ${url}`);
+  });
+  return page;
+}
+
+async function open(page, file, hash) {
+  await page.goto(`${pathToFileURL(file).href}${hash}`);
+  await page.waitForFunction(() => window.multinavViewer !== undefined);
+  // Two animation frames: the first draw and the panel are done.
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+}
+
+/** Where the page draws arena point (x, y), in canvas pixels, and its pixels per metre. */
+const screenOf = (page, x, y) => page.evaluate(([a, b]) => window.multinavViewer.toScreen(a, b), [x, y]);
+const scaleOf = (page) => page.evaluate(() => {
+  const v = window.multinavViewer;
+  return v.toScreen(1, 0)[0] - v.toScreen(0, 0)[0];
+});
+
+async function canvasShot(page) {
+  const box = await page.locator('#arena').boundingBox();
+  return { image: decodePng(await page.screenshot()), box };
+}
+
+async function robotsDrawnAt(page, report, t, label) {
+  const { image, box } = await canvasShot(page);
+  const scale = await scaleOf(page);
+  const radiusPx = report.params.radius_m * scale;
+  let right = 0;
+  for (const [index, robot] of report.robots.entries()) {
+    const [, x, y, heading] = positionAt(robot, t);
+    const [px, py] = await screenOf(page, x, y);
+    // Half a radius behind the heading: inside the disk, clear of the white heading line.
+    const h = (heading * Math.PI) / 180;
+    const colour = image.at(box.x + px - 0.5 * radiusPx * Math.cos(h), box.y + py + 0.5 * radiusPx * Math.sin(h));
+    if (near(colour, PALETTE[index % PALETTE.length], 4)) right += 1;
+    else {console.log(`     robot ${robot.id} at (${px.toFixed(1)}, ${py.toFixed(1)}) px: got rgb(${colour}), `
+      + `expected rgb(${PALETTE[index % PALETTE.length]})`);}
+  }
+  check(right === report.robots.length, `${label}: ${right}/${report.robots.length} robots drawn in their colour `
+    + `where the report puts them at t = ${t} s`);
+}
+
+async function testPositionsAndSelection(browser, dir, binary, problems, screenshot) {
+  const reportFile = path.join(dir, 'crossing.json');
+  const pageFile = path.join(dir, 'crossing.html');
+  runMultinav(binary, ['run', 'crossing', '--report', reportFile, '--view', pageFile, '--no-timings', '--quiet']);
+  const report = JSON.parse(fs.readFileSync(reportFile, 'utf8'));
+  const page = await newPage(browser, problems);
+  const t = spreadOutTime(report);
+  await open(page, pageFile, `#t=${t}`);
+  check(Math.abs(Number(await page.locator('#clock').getAttribute('data-t')) - t) < 1e-9, `#t=${t} opens at that time`);
+  await robotsDrawnAt(page, report, t, 'crossing');
+
+  // The same pixels at the start: robots have moved, so most must now show something else.
+  await open(page, pageFile, '#t=0');
+  const { image, box } = await canvasShot(page);
+  let stillThere = 0;
+  for (const [index, robot] of report.robots.entries()) {
+    const [, x, y] = positionAt(robot, t);
+    const [px, py] = await screenOf(page, x, y);
+    if (near(image.at(box.x + px, box.y + py), PALETTE[index % PALETTE.length], 4)) stillThere += 1;
+  }
+  check(stillThere < report.robots.length / 2, `at t = 0 the robots are elsewhere (${stillThere} still there)`);
+
+  // Select the robot with the most decisions by clicking its disk.
+  const counts = new Map(report.robots.map((r) => [r.id, 0]));
+  for (const d of report.decisions) counts.set(d.robot, counts.get(d.robot) + 1);
+  const target = report.robots.reduce((a, b) => (counts.get(b.id) > counts.get(a.id) ? b : a));
+  await open(page, pageFile, `#t=${t}`);
+  const [, tx, ty] = positionAt(target, t);
+  const [cx, cy] = await screenOf(page, tx, ty);
+  const canvasBox = await page.locator('#arena').boundingBox();
+  await page.mouse.click(canvasBox.x + cx, canvasBox.y + cy);
+  await page.waitForTimeout(50);
+  check((await page.locator('#robot-panel h2').first().textContent()).includes(`Robot ${target.id}`),
+    `clicking robot ${target.id} selects it`);
+  const own = report.decisions.filter((d) => d.robot === target.id);
+  const rows = await page.locator('#decision-table tbody tr').evaluateAll((trs) =>
+    trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+  check(rows.length === own.length && own.length > 0,
+    `its decision table has ${rows.length} rows (report: ${own.length})`);
+  const roleNames = rows.map((r) => r[7]).join();
+  check(roleNames === own.map((d) => d.role).join(), 'the table\'s roles are the report\'s, in order');
+  const firstCritical = own.find((d) => d.critical !== null);
+  if (firstCritical) {
+    const row = rows[own.indexOf(firstCritical)];
+    check(row[0] === String(firstCritical.interval) && row[2] === String(firstCritical.critical)
+      && row[3] === firstCritical.distance_m.toFixed(2),
+    `a decision row reads interval ${row[0]}, critical ${row[2]}, distance ${row[3]} m`);
+  }
+  const travel = await page.locator('#robot-panel .facts').textContent();
+  check(travel.includes(target.travel_time_s.toFixed(2)) && travel.includes(target.straight_line_time_s.toFixed(2)),
+    'the panel gives its travel time and straight-line time');
+  await page.waitForTimeout(300); // the hash follows the selection after a short pause
+  check(page.url().includes(`robot=${target.id}`), `the URL hash names the selection (${new URL(page.url()).hash})`);
+
+  // #robot= opens with that robot selected.
+  await open(page, pageFile, `#t=${t}&robot=${report.robots[0].id}`);
+  check((await page.locator('#robot-panel h2').first().textContent()).includes(`Robot ${report.robots[0].id}`),
+    `#robot=${report.robots[0].id} opens with it selected`);
+
+  // Keyboard: End goes to the end, Home back, right arrow one interval on.
+  await page.locator('#arena').focus();
+  await page.keyboard.press('End');
+  const atEnd = Number(await page.locator('#clock').getAttribute('data-t'));
+  await page.keyboard.press('Home');
+  await page.keyboard.press('ArrowRight');
+  const afterStep = Number(await page.locator('#clock').getAttribute('data-t'));
+  check(Math.abs(atEnd - report.end_time_s) < 1e-9 && Math.abs(afterStep - report.params.dt_s) < 1e-9,
+    `End goes to ${atEnd} s, Home then right arrow to ${afterStep} s`);
+
+  if (screenshot) {
+    // For the README: the moment the chosen robot yields, selected.
+    const yielded = own.find((d) => d.role === 'partial') || own[0];
+    await open(page, pageFile, `#t=${(yielded.interval + 0.5) * report.params.dt_s}&robot=${target.id}`);
+    await page.screenshot({ path: screenshot });
+    console.log(`wrote ${screenshot}`);
+  }
+  await page.close();
+}
+
+async function testContacts(browser, dir, binary, problems) {
+  const reportFile = path.join(dir, 'head-on.json');
+  const pageFile = path.join(dir, 'head-on.html');
+  runMultinav(binary, ['run', 'head-on', '--planner', 'straight', '--strategy', '1', '--report', reportFile,
+    '--view', pageFile, '--no-timings', '--quiet']);
+  const report = JSON.parse(fs.readFileSync(reportFile, 'utf8'));
+  const contact = report.contacts.find((c) => c.b !== 'wall');
+  check(contact !== undefined, 'the head-on run without avoidance has a robot-robot contact');
+  if (!contact) return;
+  const page = await newPage(browser, problems);
+  await open(page, pageFile, '#t=0');
+  const items = page.locator('#events button', { hasText: 'contact at' });
+  const listed = await items.count();
+  check(listed === report.contacts.length, `${listed} contacts listed (report: ${report.contacts.length})`);
+  await items.nth(report.contacts.indexOf(contact)).click();
+  await page.waitForTimeout(50);
+  const t = Number(await page.locator('#clock').getAttribute('data-t'));
+  check(Math.abs(t - contact.t) < 1e-3, `clicking the contact jumps to t = ${t} s (report: ${contact.t} s)`);
+  const highlight = await page.evaluate(() => window.multinavViewer.state.highlight);
+  check(highlight && highlight.a === contact.a && highlight.b === contact.b,
+    `the pair ${contact.a} - ${contact.b} is highlighted`);
+  check((await page.locator('#robot-panel h2').first().textContent()).includes(`Robot ${contact.a}`),
+    `robot ${contact.a} is selected`);
+  // The red highlight ring, on the side of robot a away from robot b.
+  const robotA = report.robots.find((r) => r.id === contact.a);
+  const robotB = report.robots.find((r) => r.id === contact.b);
+  const [, ax, ay] = positionAt(robotA, contact.t);
+  const [, bx, by] = positionAt(robotB, contact.t);
+  const [pax, pay] = await screenOf(page, ax, ay);
+  const [pbx, pby] = await screenOf(page, bx, by);
+  const scale = await scaleOf(page);
+  const ringPx = Math.max(3, report.params.radius_m * scale) + 11;
+  const len = Math.hypot(pax - pbx, pay - pby) || 1;
+  const { image, box } = await canvasShot(page);
+  const ring = image.at(box.x + pax + ((pax - pbx) / len) * ringPx, box.y + pay + ((pay - pby) / len) * ringPx);
+  check(ring[0] > 150 && ring[1] < 90 && ring[2] < 90, `a red ring marks robot ${contact.a} (rgb(${ring}))`);
+  await page.close();
+}
+
+async function measure(file, seconds) {
+  const browser = await openBrowser();
+  const problems = [];
+  const page = await newPage(browser, problems);
+  await open(page, file, '#t=0');
+  const result = await page.evaluate(async (duration) => {
+    const viewer = window.multinavViewer;
+    viewer.state.speed = 4;
+    const before = { draws: viewer.stats.draws, ms: viewer.stats.drawMs };
+    let frames = 0;
+    const count = () => { frames += 1; requestAnimationFrame(count); };
+    viewer.play();
+    requestAnimationFrame(count);
+    const start = performance.now();
+    await new Promise((done) => setTimeout(done, duration * 1000));
+    const elapsed = (performance.now() - start) / 1000;
+    viewer.pause();
+    const draws = viewer.stats.draws - before.draws;
+    return { fps: frames / elapsed, draws, meanDrawMs: (viewer.stats.drawMs - before.ms) / Math.max(1, draws) };
+  }, seconds);
+  const robots = await page.evaluate(() => window.multinavViewer.robotCount);
+  const bytes = fs.statSync(file).size;
+  console.log(`${path.basename(file)}: ${robots} robots, ${bytes} bytes, ${result.fps.toFixed(1)} frames/s `
+    + `(requestAnimationFrame) while playing, ${result.draws} draws, ${result.meanDrawMs.toFixed(1)} ms per draw`);
+  for (const p of problems) console.log(`FAIL ${p}`);
+  await browser.close();
+  return problems.length === 0 ? 0 : 1;
+}
+
+async function main() {
+  const argv = process.argv.slice(2);
+  if (argv[0] === '--measure') {
+    const seconds = argv.includes('--seconds') ? Number(argv[argv.indexOf('--seconds') + 1]) : 5;
+    process.exit(await measure(path.resolve(argv[1]), seconds));
+  }
+  const [binary, dir] = argv;
+  if (!binary || !dir) {
+    console.error('usage: node browser_test.mjs MULTINAV_BINARY WORK_DIR [--screenshot FILE.png]');
+    process.exit(2);
+  }
+  const screenshot = argv.includes('--screenshot') ? path.resolve(argv[argv.indexOf('--screenshot') + 1]) : '';
+  fs.mkdirSync(dir, { recursive: true });
+  const browser = await openBrowser();
+  const problems = [];
+  try {
+    await testPositionsAndSelection(browser, dir, binary, problems, screenshot);
+    await testContacts(browser, dir, binary, problems);
+  } finally {
+    await browser.close();
+  }
+  for (const p of problems) console.log(`     ${p}`);
+  check(problems.length === 0, 'no console error, page error or network request');
+  console.log(failures === 0 ? 'all checks passed' : `${failures} check(s) failed`);
+  process.exit(failures === 0 ? 0 : 1);
+}
+
+main().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});

@@ -1,0 +1,198 @@
+// The HTML viewer without a browser: path decimation reproduces every dropped sample, the page
+// carries the data and code inline and names no network resource, a scene name cannot break out of
+// the data block, and `multinav view` rejects bad input with exit 2, writing nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "process_util.hpp"
+#include "render/render.hpp"
+#include "render/viewer/viewer.hpp"
+#include "render/viewer/viewer_assets.hpp"
+
+namespace multinav::test {
+namespace {
+
+using render::PathSample;
+
+/// Interpolates a decimated path at t as the page does (linear; headings the short way round).
+PathSample interpolate(const std::vector<PathSample>& path, const std::vector<std::size_t>& kept,
+                       double t) {
+  for (std::size_t k = 0; k + 1 < kept.size(); ++k) {
+    const PathSample& a = path[kept[k]];
+    const PathSample& b = path[kept[k + 1]];
+    if (t >= a.t_s && t <= b.t_s) {
+      const double f = (t - a.t_s) / (b.t_s - a.t_s);
+      PathSample s;
+      s.t_s = t;
+      s.pos = a.pos + f * (b.pos - a.pos);
+      s.heading_deg = a.heading_deg + f * std::remainder(b.heading_deg - a.heading_deg, 360.0);
+      return s;
+    }
+  }
+  return path[kept.back()];
+}
+
+TEST(ViewerDecimation, StraightSteadyStretchKeepsTwoSamples) {
+  std::vector<PathSample> path;
+  for (int i = 0; i <= 100; ++i) path.push_back({0.25 * i, Vec2(1.0 + 0.1 * i, 2.0), 0.0});
+  EXPECT_EQ(viewer::kept_samples(path), (std::vector<std::size_t>{0, 100}));
+}
+
+TEST(ViewerDecimation, EveryDroppedSampleIsReproducedWithinTheReportsRounding) {
+  // A straight run, a wait, a quarter circle, and a heading wrap at +-180 degrees.
+  std::vector<PathSample> path;
+  double t = 0.0;
+  for (int i = 0; i < 40; ++i, t += 0.25) path.push_back({t, Vec2(0.2 * i, 0.0), 0.0});
+  for (int i = 0; i < 20; ++i, t += 0.25) path.push_back({t, Vec2(8.0, 0.0), 0.0});
+  for (int i = 0; i < 40; ++i, t += 0.25) {
+    const double a = i * M_PI / 80;
+    path.push_back({t, Vec2(8.0 + 3.0 * std::sin(a), 3.0 - 3.0 * std::cos(a)), a * 180 / M_PI});
+  }
+  for (int i = 0; i < 10; ++i, t += 0.25) path.push_back({t, Vec2(12.0, 3.0), 175.0 + 1.0 * i});
+  const std::vector<std::size_t> kept = viewer::kept_samples(path);
+  ASSERT_EQ(kept.front(), 0u);
+  ASSERT_EQ(kept.back(), path.size() - 1);
+  EXPECT_LT(kept.size(), path.size() / 2) << "straight and waiting stretches must shrink";
+  EXPECT_GT(kept.size(), 10u) << "the curve must keep its samples";
+  for (const PathSample& s : path) {
+    const PathSample p = interpolate(path, kept, s.t_s);
+    EXPECT_LE((p.pos - s.pos).cwiseAbs().maxCoeff(), viewer::kPositionTolerance_m) << s.t_s;
+    EXPECT_LE(std::abs(std::remainder(p.heading_deg - s.heading_deg, 360.0)),
+              viewer::kHeadingTolerance_deg)
+        << s.t_s;
+  }
+}
+
+nlohmann::json small_report(const std::string& scene_name) {
+  nlohmann::json path = nlohmann::json::array();
+  for (int i = 0; i <= 8; ++i) path.push_back({0.5 * i, 1.0 + 0.5 * i, 1.0, 0.0});
+  nlohmann::json r = {{"format", "multinav-report/1"},
+                      {"scene", scene_name},
+                      {"planner", "pfm"},
+                      {"strategy", 2},
+                      {"preset", "safe"},
+                      {"arena", {10.0, 10.0}},
+                      {"params", {{"dt_s", 2.0}, {"d_min_m", 3.2}, {"radius_m", 0.5}}},
+                      {"collision_free", true},
+                      {"all_reached", true},
+                      {"end_time_s", 4.0},
+                      {"robots",
+                       {{{"id", 7},
+                         {"start", {1.0, 1.0}},
+                         {"goal", {5.0, 1.0}},
+                         {"reached", true},
+                         {"travel_time_s", 4.0},
+                         {"straight_line_time_s", 3.5},
+                         {"violations", 0},
+                         {"path", path}}}},
+                      {"contacts", nlohmann::json::array()},
+                      {"decisions",
+                       {{{"interval", 0},
+                         {"round", 0},
+                         {"robot", 7},
+                         {"critical", nullptr},
+                         {"distance_m", nullptr},
+                         {"angle_deg", nullptr},
+                         {"deviation_deg", 1.25},
+                         {"accel", 0.5},
+                         {"role", "free"}}}}};
+  return r;
+}
+
+TEST(ViewerPage, CarriesCodeAndDataInlineAndNamesNoNetworkResource) {
+  const render::ReportView report = render::parse_report(small_report("demo"), "demo.json");
+  const std::string page = viewer::viewer_html(report);
+  EXPECT_EQ(page.find("@viewer-data@"), std::string::npos);
+  EXPECT_EQ(page.find("/*@viewer.js@*/"), std::string::npos);
+  EXPECT_EQ(page.find("/*@viewer.css@*/"), std::string::npos);
+  EXPECT_NE(page.find(std::string(viewer::viewer_js()).substr(0, 200)), std::string::npos);
+  EXPECT_NE(page.find("default-src 'none'"), std::string::npos);
+  for (const char* remote : {"http:", "https:", "//cdn", "src=\"", "@import", "url("}) {
+    EXPECT_EQ(page.find(remote), std::string::npos) << remote;
+  }
+  // The inlined code must not end its own <script> or <style> element.
+  EXPECT_EQ(std::string(viewer::viewer_js()).find("</script"), std::string::npos);
+  EXPECT_EQ(std::string(viewer::viewer_css()).find("</style"), std::string::npos);
+}
+
+TEST(ViewerPage, DataKeepsTheDecisionsAndDecimatesThePath) {
+  const render::ReportView report = render::parse_report(small_report("demo"), "demo.json");
+  const nlohmann::json data = nlohmann::json::parse(viewer::viewer_data_json(report));
+  EXPECT_EQ(data["format"], "multinav-viewer-data/1");
+  ASSERT_EQ(data["robots"].size(), 1u);
+  EXPECT_EQ(data["robots"][0]["path"].size(), 8u) << "a straight, steady path keeps 2 samples";
+  EXPECT_EQ(data["robots"][0]["straight_line_time_s"], 3.5);
+  // Rounded to the table's precision (0.1 degree).
+  const nlohmann::json expected = {0, 0, 7, nullptr, nullptr, nullptr, 1.3, 0.5, 0};
+  EXPECT_EQ(data["decisions"][0], expected);
+}
+
+TEST(ViewerPage, ASceneNameCannotEndTheDataBlock) {
+  const render::ReportView report =
+      render::parse_report(small_report("</script><script>alert(1)</script>"), "x.json");
+  const std::string page = viewer::viewer_html(report);
+  EXPECT_EQ(page.find("<script>alert"), std::string::npos);
+  const std::string data = viewer::viewer_data_json(report);
+  EXPECT_EQ(data.find('<'), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(data)["scene"], "</script><script>alert(1)</script>");
+}
+
+class ViewCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    work_ = tmp_.path() / "work";
+    cap_ = tmp_.path() / "capture";
+    fs::create_directories(work_);
+    fs::create_directories(cap_);
+  }
+  ProcessResult view(const std::vector<std::string>& args) const {
+    std::vector<std::string> argv{MULTINAV_EXE, "view"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    ProcessOptions options;
+    options.cwd = work_.string();
+    return run_process(argv, cap_, options);
+  }
+  ProcessTempDir tmp_;
+  fs::path work_, cap_;
+};
+
+TEST_F(ViewCli, WritesOnePage) {
+  write_all(work_ / "r.json", small_report("demo").dump());
+  const ProcessResult r = view({"r.json", "--out", "run.html"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_all(work_ / "run.html").find("multinav-viewer-data/1"), std::string::npos);
+}
+
+TEST_F(ViewCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
+  write_all(work_ / "bad.json", "{\"format\": \"multinav-report/1\"");
+  write_all(work_ / "wrong.json", "{\"format\": \"something-else/1\"}");
+  write_all(work_ / "ok.json", small_report("demo").dump());
+  const auto before = snapshot(work_);
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {{"missing.json", "--out", "a.html"}, "missing.json: cannot open"},
+      {{"bad.json", "--out", "a.html"}, "bad.json: invalid JSON"},
+      {{"wrong.json", "--out", "a.html"}, "wrong.json: format"},
+      {{"ok.json", "--out", "no-such-folder/a.html"}, "no-such-folder"},
+      {{"ok.json", "--out", "."}, "."},
+  };
+  for (const Case& c : cases) {
+    const ProcessResult r = view(c.args);
+    EXPECT_EQ(r.status, 2) << c.args[0] << " " << c.args[2];
+    EXPECT_NE(r.err.find("multinav: error: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_EQ(snapshot(work_), before);
+}
+
+}  // namespace
+}  // namespace multinav::test
