@@ -245,20 +245,67 @@ function viewer(data) {
     });
   }
 
+  // Trails are the costly part with many robots (thousands of path points, dashed), so they are
+  // drawn up to the last whole second into an off-screen canvas, kept while time moves forward and
+  // the view stays; only the rest, since that second, is drawn anew every frame.
+  const trailCache = {
+    canvas: document.createElement('canvas'),
+    key: '',
+    upTo: -1,
+    baked: new Int32Array(robots.length), // per robot: the last path sample drawn into the cache
+  };
+  const trailWidth = 1.6;
+  const trailColours = robots.map((r) => tint(r.colour, 0.45));
+
+  function bakeTrails(t) {
+    const cache = trailCache;
+    const dpr = window.devicePixelRatio || 1;
+    const key = [state.view.scale, state.view.ox, state.view.oy, canvas.width, canvas.height, dpr].join();
+    const c = cache.canvas.getContext('2d');
+    if (cache.key !== key || t < cache.upTo) {
+      cache.canvas.width = canvas.width;
+      cache.canvas.height = canvas.height;
+      c.setTransform(dpr, 0, 0, dpr, 0, 0);
+      cache.baked.fill(0);
+      cache.key = key;
+      cache.upTo = 0;
+    }
+    if (t < cache.upTo + 1) return;
+    cache.upTo = Math.floor(t);
+    c.lineWidth = trailWidth;
+    c.lineJoin = 'round';
+    c.lineCap = 'round';
+    groups.forEach((members, g) => {
+      c.setLineDash(DASHES[Math.floor(g / PALETTE.length)]);
+      c.strokeStyle = trailColours[members[0].index];
+      c.beginPath();
+      for (const r of members) {
+        let k = cache.baked[r.index];
+        if (k + 1 >= r.t.length || r.t[k + 1] > cache.upTo) continue;
+        c.moveTo(sx(r.x[k]), sy(r.y[k]));
+        for (; k + 1 < r.t.length && r.t[k + 1] <= cache.upTo; k += 1) c.lineTo(sx(r.x[k + 1]), sy(r.y[k + 1]));
+        cache.baked[r.index] = k;
+      }
+      c.stroke();
+    });
+  }
+
   function drawTrails() {
-    const t = state.t;
-    ctx.lineWidth = 1.6;
+    bakeTrails(state.t);
+    ctx.drawImage(trailCache.canvas, 0, 0, cssWidth, cssHeight);
+    ctx.lineWidth = trailWidth;
+    ctx.lineCap = 'round';
     ctx.lineJoin = 'round';
     batched((g, r) => {
-      ctx.setLineDash(DASHES[Math.floor(g / PALETTE.length)]);
-      ctx.strokeStyle = tint(r.colour, 0.45);
+      ctx.strokeStyle = trailColours[r.index];
       ctx.stroke();
     }, (r) => {
-      ctx.moveTo(sx(r.x[0]), sy(r.y[0]));
-      for (let k = 1; k < r.t.length && r.t[k] <= t; k += 1) ctx.lineTo(sx(r.x[k]), sy(r.y[k]));
+      let k = trailCache.baked[r.index];
+      ctx.moveTo(sx(r.x[k]), sy(r.y[k]));
+      for (; k + 1 < r.t.length && r.t[k + 1] <= state.t; k += 1) ctx.lineTo(sx(r.x[k + 1]), sy(r.y[k + 1]));
       ctx.lineTo(sx(r.px), sy(r.py));
     });
-    ctx.setLineDash([]);
+    ctx.lineCap = 'butt';
   }
 
   function drawGoals() {
@@ -498,6 +545,8 @@ function viewer(data) {
     if (Number(slider.value) !== state.t) slider.value = String(state.t);
     if (k !== clockInterval) {
       clockInterval = k;
+      const now = el('robot-now');
+      if (now && state.selected >= 0) now.textContent = describeNow(state.selected, k);
       for (const row of document.querySelectorAll('#decision-table tbody tr')) {
         row.classList.toggle('now', Number(row.dataset.interval) === k);
       }
@@ -510,6 +559,15 @@ function viewer(data) {
     if (className) node.className = className;
     parent.appendChild(node);
     return node;
+  }
+
+  /** What the selected robot does in interval k, in words. */
+  function describeNow(index, k) {
+    const d = decisionsInForce(k)[index];
+    if (!d) return `interval ${k}: no decision (parked or done)`;
+    const towards = d.critical === null ? 'no critical robot' : `critical robot ${d.critical}`;
+    const role = ['free: not in a conflict', 'zero: keeps its plan', 'partial: yields'][d.role];
+    return `interval ${k}, round ${d.round}: ${role}; ${towards}`;
   }
 
   function showRobotPanel() {
@@ -548,6 +606,7 @@ function viewer(data) {
       tr.insertCell().textContent = value;
     }
     panel.appendChild(facts);
+    setText(panel, 'p', describeNow(state.selected, intervalAt(state.t))).id = 'robot-now';
 
     const table = document.createElement('table');
     table.id = 'decision-table';
@@ -672,6 +731,7 @@ function viewer(data) {
 
   function seek(t) {
     state.t = Math.min(Math.max(t, 0), endTime);
+    updateClock(); // now, not at the next frame: the clock is what scripts and tests read
     writeHash();
     requestDraw();
   }

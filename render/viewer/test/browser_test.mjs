@@ -4,7 +4,7 @@
 // a contact jumps there, that no console error is logged and that the page makes no request.
 //
 //   node browser_test.mjs MULTINAV_BINARY WORK_DIR [--screenshot FILE.png]
-//   node browser_test.mjs --measure PAGE.html [--seconds S]     (frame rate while playing)
+//   node browser_test.mjs --measure PAGE.html [--seconds S] [--no-trails]   (frame rate while playing)
 //
 // Exits 77 (ctest: skipped) with a message when Chromium or node_modules are missing.
 import { spawnSync } from 'node:child_process';
@@ -318,14 +318,15 @@ async function testContacts(browser, dir, binary, problems) {
   await page.close();
 }
 
-async function measure(file, seconds) {
+async function measure(file, seconds, trails) {
   const browser = await openBrowser();
   const problems = [];
   const page = await newPage(browser, problems);
   await open(page, file, '#t=0');
-  const result = await page.evaluate(async (duration) => {
+  const result = await page.evaluate(async ([duration, withTrails]) => {
     const viewer = window.multinavViewer;
     viewer.state.speed = 4;
+    viewer.state.trails = withTrails;
     const before = { draws: viewer.stats.draws, ms: viewer.stats.drawMs };
     let frames = 0;
     const count = () => { frames += 1; requestAnimationFrame(count); };
@@ -337,11 +338,12 @@ async function measure(file, seconds) {
     viewer.pause();
     const draws = viewer.stats.draws - before.draws;
     return { fps: frames / elapsed, draws, meanDrawMs: (viewer.stats.drawMs - before.ms) / Math.max(1, draws) };
-  }, seconds);
+  }, [seconds, trails]);
   const robots = await page.evaluate(() => window.multinavViewer.robotCount);
   const bytes = fs.statSync(file).size;
   console.log(`${path.basename(file)}: ${robots} robots, ${bytes} bytes, ${result.fps.toFixed(1)} frames/s `
-    + `(requestAnimationFrame) while playing, ${result.draws} draws, ${result.meanDrawMs.toFixed(1)} ms per draw`);
+    + `(requestAnimationFrame) while playing${trails ? '' : ' without trails'}, ${result.draws} draws, `
+    + `${result.meanDrawMs.toFixed(1)} ms per draw`);
   for (const p of problems) console.log(`FAIL ${p}`);
   await browser.close();
   return problems.length === 0 ? 0 : 1;
@@ -351,7 +353,8 @@ async function main() {
   const argv = process.argv.slice(2);
   if (argv[0] === '--measure') {
     const seconds = argv.includes('--seconds') ? Number(argv[argv.indexOf('--seconds') + 1]) : 5;
-    process.exit(await measure(path.resolve(argv[1]), seconds));
+    const trails = !argv.includes('--no-trails');
+    process.exit(await measure(path.resolve(argv[1]), seconds, trails));
   }
   const [binary, dir] = argv;
   if (!binary || !dir) {
