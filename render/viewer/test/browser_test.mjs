@@ -4,7 +4,8 @@
 // a contact jumps there, that no console error is logged and that the page makes no request.
 //
 //   node browser_test.mjs MULTINAV_BINARY WORK_DIR [--screenshot FILE.png]
-//   node browser_test.mjs --measure PAGE.html [--seconds S] [--no-trails]   (frame rate while playing)
+//   node browser_test.mjs --measure PAGE.html [--seconds S] [--at T] [--no-trails]
+//     (frame rate while playing at 4x from time T)
 //
 // Exits 77 (ctest: skipped) with a message when Chromium or node_modules are missing.
 import { spawnSync } from 'node:child_process';
@@ -318,11 +319,13 @@ async function testContacts(browser, dir, binary, problems) {
   await page.close();
 }
 
-async function measure(file, seconds, trails) {
+async function measure(file, seconds, trails, at) {
   const browser = await openBrowser();
   const problems = [];
   const page = await newPage(browser, problems);
-  await open(page, file, '#t=0');
+  const opening = Date.now();
+  await open(page, file, `#t=${at}`);
+  const openSeconds = (Date.now() - opening) / 1000;
   const result = await page.evaluate(async ([duration, withTrails]) => {
     const viewer = window.multinavViewer;
     viewer.state.speed = 4;
@@ -341,7 +344,9 @@ async function measure(file, seconds, trails) {
   }, [seconds, trails]);
   const robots = await page.evaluate(() => window.multinavViewer.robotCount);
   const bytes = fs.statSync(file).size;
-  console.log(`${path.basename(file)}: ${robots} robots, ${bytes} bytes, ${result.fps.toFixed(1)} frames/s `
+  console.log(`${path.basename(file)}: ${robots} robots, ${bytes} bytes, open in ${openSeconds.toFixed(1)} s, `
+    + `from t = ${at} s: `
+    + `${result.fps.toFixed(1)} frames/s `
     + `(requestAnimationFrame) while playing${trails ? '' : ' without trails'}, ${result.draws} draws, `
     + `${result.meanDrawMs.toFixed(1)} ms per draw`);
   for (const p of problems) console.log(`FAIL ${p}`);
@@ -354,7 +359,8 @@ async function main() {
   if (argv[0] === '--measure') {
     const seconds = argv.includes('--seconds') ? Number(argv[argv.indexOf('--seconds') + 1]) : 5;
     const trails = !argv.includes('--no-trails');
-    process.exit(await measure(path.resolve(argv[1]), seconds, trails));
+    const at = argv.includes('--at') ? Number(argv[argv.indexOf('--at') + 1]) : 0;
+    process.exit(await measure(path.resolve(argv[1]), seconds, trails, at));
   }
   const [binary, dir] = argv;
   if (!binary || !dir) {
