@@ -198,15 +198,23 @@ std::string viewer_data_json(const render::ReportView& report) {
     data["closest_approach"] = nullptr;
   }
 
-  // Rows [interval, round, robot, critical, distance, angle, deviation, accel, role], rounded to
-  // the precision the decision table shows; role 0 free, 1 zero, 2 partial.
-  json decisions = json::array();
+  // One array per field (interval, round, robot, critical, distance_m, angle_deg, deviation_deg,
+  // accel, role: 0 free, 1 zero, 2 partial), which compresses better than rows; numbers rounded
+  // to the precision the decision table shows.
+  json decisions = json::object();
+  const char* fields[] = {"interval",  "round",         "robot", "critical", "distance_m",
+                          "angle_deg", "deviation_deg", "accel", "role"};
+  for (const char* field : fields) decisions[field] = json::array();
   for (const render::DecisionView& d : report.decisions) {
-    decisions.push_back({d.interval, d.round, d.robot,
-                         d.critical ? json(*d.critical) : json(nullptr),
-                         rounded_or_null(d.distance_m, 2), rounded_or_null(d.angle_deg, 1),
-                         rounded_or_null(d.deviation_deg, 1), rounded_or_null(d.accel, 3),
-                         static_cast<int>(d.role)});
+    decisions["interval"].push_back(d.interval);
+    decisions["round"].push_back(d.round);
+    decisions["robot"].push_back(d.robot);
+    decisions["critical"].push_back(d.critical ? json(*d.critical) : json(nullptr));
+    decisions["distance_m"].push_back(rounded_or_null(d.distance_m, 2));
+    decisions["angle_deg"].push_back(rounded_or_null(d.angle_deg, 1));
+    decisions["deviation_deg"].push_back(rounded_or_null(d.deviation_deg, 1));
+    decisions["accel"].push_back(rounded_or_null(d.accel, 3));
+    decisions["role"].push_back(static_cast<int>(d.role));
   }
   data["decisions"] = std::move(decisions);
 

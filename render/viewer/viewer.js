@@ -78,9 +78,12 @@ function viewer(data) {
   const groups = new Array(PALETTE.length * DASHES.length);
   for (const r of robots) (groups[r.group] ||= []).push(r);
 
-  const decisions = data.decisions.map((row) => ({
-    interval: row[0], round: row[1], robot: row[2], critical: row[3], distance: row[4],
-    angle: row[5], deviation: row[6], accel: row[7], role: row[8],
+  // Decisions come as one array per field; role 0 free, 1 zero, 2 partial.
+  const columns = data.decisions;
+  const decisions = columns.robot.map((robot, i) => ({
+    interval: columns.interval[i], round: columns.round[i], robot, critical: columns.critical[i],
+    distance: columns.distance_m[i], angle: columns.angle_deg[i], deviation: columns.deviation_deg[i],
+    accel: columns.accel[i], role: columns.role[i],
   }));
   const decisionsByRobot = new Map(robots.map((r) => [r.id, []]));
   const decisionsByInterval = new Map();
@@ -564,7 +567,7 @@ function viewer(data) {
   /** What the selected robot does in interval k, in words. */
   function describeNow(index, k) {
     const d = decisionsInForce(k)[index];
-    if (!d) return `interval ${k}: no decision (parked or done)`;
+    if (!d) return `interval ${k}: no decision recorded (no critical robot: heading for its goal, or parked)`;
     const towards = d.critical === null ? 'no critical robot' : `critical robot ${d.critical}`;
     const role = ['free: not in a conflict', 'zero: keeps its plan', 'partial: yields'][d.role];
     return `interval ${k}, round ${d.round}: ${role}; ${towards}`;
@@ -611,11 +614,11 @@ function viewer(data) {
     const table = document.createElement('table');
     table.id = 'decision-table';
     const head = table.createTHead().insertRow();
-    const columns = [['k', 'interval: t in [k ΔT, (k+1) ΔT)'], ['rd', 'decision round (0: the strategy)'],
+    const headers = [['k', 'interval: t in [k ΔT, (k+1) ΔT)'], ['rd', 'decision round (0: the strategy)'],
       ['crit', 'its critical robot'], ['dist', 'distance to it [m]'],
       ['angle', 'angle from the goal line to it [°]'], ['dev', 'deviation taken [°]'],
       ['accel', 'acceleration taken [m/s²]'], ['role', 'free, zero (keeps its plan), partial (yields)']];
-    for (const [name, meaning] of columns) setText(head, 'th', name).title = meaning;
+    for (const [name, meaning] of headers) setText(head, 'th', name).title = meaning;
     const body = table.createTBody();
     for (const d of own) {
       const tr = body.insertRow();

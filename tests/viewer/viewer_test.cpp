@@ -127,9 +127,27 @@ TEST(ViewerPage, DataKeepsTheDecisionsAndDecimatesThePath) {
   ASSERT_EQ(data["robots"].size(), 1u);
   EXPECT_EQ(data["robots"][0]["path"].size(), 8u) << "a straight, steady path keeps 2 samples";
   EXPECT_EQ(data["robots"][0]["straight_line_time_s"], 3.5);
-  // Rounded to the table's precision (0.1 degree).
-  const nlohmann::json expected = {0, 0, 7, nullptr, nullptr, nullptr, 1.3, 0.5, 0};
-  EXPECT_EQ(data["decisions"][0], expected);
+  // One array per field; numbers rounded to the table's precision (0.1 degree).
+  const nlohmann::json& d = data["decisions"];
+  EXPECT_EQ(d["robot"], nlohmann::json({7}));
+  EXPECT_EQ(d["critical"], nlohmann::json({nullptr}));
+  EXPECT_EQ(d["deviation_deg"], nlohmann::json({1.3}));
+  EXPECT_EQ(d["accel"], nlohmann::json({0.5}));
+  EXPECT_EQ(d["role"], nlohmann::json({0}));
+}
+
+TEST(ViewerPage, TheDataBlockInflatesToTheDataJson) {
+  const render::ReportView report = render::parse_report(small_report("demo"), "demo.json");
+  const std::string page = viewer::viewer_html(report);
+  const std::string open = "data-encoding=\"deflate-base64\">";
+  const std::size_t begin = page.find(open);
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = page.find("</script>", begin);
+  ASSERT_NE(end, std::string::npos);
+  EXPECT_EQ(page.substr(begin + open.size(), end - begin - open.size()),
+            viewer::compressed_base64(viewer::viewer_data_json(report)));
+  // A zlib stream starts with the byte 0x78, whose base64 begins with 'e'.
+  EXPECT_EQ(page[begin + open.size()], 'e');
 }
 
 TEST(ViewerPage, ASceneNameCannotEndTheDataBlock) {
@@ -191,6 +209,17 @@ TEST_F(ViewCli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
     EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+  EXPECT_EQ(snapshot(work_), before);
+}
+
+TEST_F(ViewCli, RunChecksTheViewerPathBeforeRunning) {
+  const auto before = snapshot(work_);
+  const ProcessResult r =
+      run_process({MULTINAV_EXE, "run", "head-on", "--report", (work_ / "r.json").string(),
+                   "--view", (work_ / "no-such-folder" / "v.html").string()},
+                  cap_);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("no-such-folder"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(work_), before);
 }
 
