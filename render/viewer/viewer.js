@@ -499,6 +499,13 @@ function viewer(data) {
     ctx.stroke();
     ctx.setLineDash([]);
     ctx.globalAlpha = 1;
+  }
+
+  /** The selected robot's ring, drawn over the other robots (a white halo keeps it visible). */
+  function drawSelectionRing() {
+    if (state.selected < 0) return;
+    const r = robots[state.selected];
+    ringAround(r, robotRadiusPx() + 7, '#fff', 6);
     ringAround(r, robotRadiusPx() + 7, '#ffb000', 3.5);
   }
 
@@ -516,6 +523,7 @@ function viewer(data) {
     drawCriticalArrows(inForce);
     drawRoles(inForce);
     drawRobots();
+    drawSelectionRing();
     drawContacts();
     drawHighlight();
     stats.draws += 1;
@@ -633,8 +641,21 @@ function viewer(data) {
     panel.appendChild(table);
   }
 
+  /** Pans so robot `index` is on screen (at the current time), if it is not. */
+  function ensureVisible(index) {
+    const r = robots[index];
+    sampleInto(r, state.t);
+    const margin = 30;
+    const x = sx(r.px);
+    const y = sy(r.py);
+    if (x >= margin && x <= cssWidth - margin && y >= margin && y <= cssHeight - margin) return;
+    state.view.ox += cssWidth / 2 - x;
+    state.view.oy += cssHeight / 2 - y;
+  }
+
   function select(index, { scroll = true } = {}) {
     state.selected = index;
+    if (index >= 0) ensureVisible(index);
     el('robot-select').value = String(index);
     showRobotPanel();
     if (scroll && index >= 0) {
