@@ -270,6 +270,17 @@ async function testPositionsAndSelection(browser, dir, binary, problems, screens
   check(Math.abs(atEnd - report.end_time_s) < 1e-9 && Math.abs(afterStep - report.params.dt_s) < 1e-9,
     `End goes to ${atEnd} s, Home then right arrow to ${afterStep} s`);
 
+  // Space plays, at the chosen speed, and space pauses.
+  await page.locator('#speed').selectOption('8');
+  await page.locator('#arena').focus();
+  await page.keyboard.press('Space');
+  await page.waitForTimeout(600);
+  await page.keyboard.press('Space');
+  const played = Number(await page.locator('#clock').getAttribute('data-t')) - afterStep;
+  check(played > 1 && played < 20, `space plays at 8x and pauses: ${played.toFixed(2)} s of run in about 0.6 s`);
+  check(await page.locator('#speed option').evaluateAll((o) => o.map((x) => x.value).join()) ===
+    '0.25,0.5,1,2,4,8,16,32,64', 'speeds 0.25x to 64x');
+
   if (screenshot) {
     // For the README: the moment the chosen robot yields, selected.
     const yielded = own.find((d) => d.role === 'partial') || own[0];
