@@ -164,6 +164,8 @@ async function newPage(browser, problems) {
 }
 
 async function open(page, file, hash) {
+  // Through a blank page, so a new hash is a fresh load (not a same-document navigation).
+  await page.goto('about:blank');
   await page.goto(`${pathToFileURL(file).href}${hash}`);
   await page.waitForFunction(() => window.multinavViewer !== undefined);
   // Two animation frames: the first draw and the panel are done.
@@ -259,6 +261,11 @@ async function testPositionsAndSelection(browser, dir, binary, problems, screens
   await open(page, pageFile, `#t=${t}&robot=${report.robots[0].id}`);
   check((await page.locator('#robot-panel h2').first().textContent()).includes(`Robot ${report.robots[0].id}`),
     `#robot=${report.robots[0].id} opens with it selected`);
+
+  // Editing the hash of an open page moves it too.
+  await page.evaluate(() => { window.location.hash = '#t=5'; });
+  await page.waitForTimeout(100);
+  check(Number(await page.locator('#clock').getAttribute('data-t')) === 5, 'changing the hash to #t=5 moves to 5 s');
 
   // Keyboard: End goes to the end, Home back, right arrow one interval on.
   await page.locator('#arena').focus();
