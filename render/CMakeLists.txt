@@ -1,8 +1,10 @@
-# render: off-screen OSMesa drawing of saved reports (path plots, frames, training curves); the core never includes it.
+# render: off-screen OSMesa drawing (and cairo for PDF) of saved reports (path plots, frames, training curves); the core never includes it.
 # Link libOSMesa alone: it carries its own GL entry points, and adding libGL would make
 # glGetString and friends dispatch through GLX and silently return NULL.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# libcairo2-dev: vector PDF of the display list (cairo's PDF surface, text through FreeType).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-ft freetype2)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 # libstb-dev: headers in <stb/...>, implementations (stb_truetype, stb_image) in libstb.
@@ -19,14 +21,16 @@ add_library(multinav_render
   rasterizer.cpp
   png.cpp
   plot_common.cpp
+  figure.cpp
   path_plot.cpp
+  pdf.cpp
   frames.cpp
   training_plot.cpp
   outputs.cpp)
 target_include_directories(multinav_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(multinav_render
   PUBLIC multinav_scenes nlohmann_json::nlohmann_json
-  PRIVATE multinav_options PkgConfig::OSMESA ZLIB::ZLIB multinav_stb Threads::Threads)
+  PRIVATE multinav_options PkgConfig::OSMESA PkgConfig::CAIRO ZLIB::ZLIB multinav_stb Threads::Threads)
 
 # Timing table for the speed targets; not a test (run it by hand on a quiet machine).
 add_executable(render_bench bench.cpp)

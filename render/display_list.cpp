@@ -1,14 +1,23 @@
 #include "render/display_list.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
+
+#include "render/font.hpp"
 
 namespace multinav::render {
 namespace {
 
 /// Locale-independent number with at most 2 decimals (the C++ locale never leaks into SVG).
 void num(std::string& out, float v) {
-  char buf[32];
+  // Always a valid SVG number: non-finite values (nan, inf) and coordinates far off the canvas
+  // are clamped; anything beyond +-1e7 px is outside every image anyway.
+  constexpr float kFar = 1e7f;
+  if (std::isnan(v)) v = 0.0f;
+  v = std::clamp(v, -kFar, kFar);
+  char buf[48];
   const auto res =
       std::to_chars(buf, buf + sizeof buf, static_cast<double>(v), std::chars_format::fixed, 2);
   std::string_view s(buf, static_cast<std::size_t>(res.ptr - buf));
@@ -72,8 +81,9 @@ void points(std::string& out, const std::vector<Point>& pts) {
   out += '"';
 }
 
+/// Text as XML character data: markup characters escaped, anything XML does not allow replaced.
 void escaped(std::string& out, const std::string& text) {
-  for (char c : text) {
+  for (char c : valid_text(text)) {
     switch (c) {
       case '&':
         out += "&amp;";
@@ -95,18 +105,54 @@ void escaped(std::string& out, const std::string& text) {
 
 }  // namespace
 
-std::string to_svg(const DisplayList& list) {
+std::string valid_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char32_t cp : decode_utf8(text)) {
+    const bool allowed = cp == 0x9 || cp == 0xA || cp == 0xD || (cp >= 0x20 && cp <= 0xD7FF) ||
+                         (cp >= 0xE000 && cp <= 0xFFFD) || (cp >= 0x10000 && cp <= 0x10FFFF);
+    if (!allowed) cp = 0xFFFD;
+    if (cp < 0x80) {
+      out += static_cast<char>(cp);
+    } else if (cp < 0x800) {
+      out += static_cast<char>(0xC0 | (cp >> 6));
+      out += static_cast<char>(0x80 | (cp & 0x3F));
+    } else if (cp < 0x10000) {
+      out += static_cast<char>(0xE0 | (cp >> 12));
+      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (cp & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | (cp >> 18));
+      out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (cp & 0x3F));
+    }
+  }
+  return out;
+}
+
+std::string to_svg(const DisplayList& list, float px_per_pt) {
   std::string out;
   out.reserve(1 << 16);
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\"";
-  attr(out, "width", static_cast<float>(list.width));
-  attr(out, "height", static_cast<float>(list.height));
+  if (px_per_pt > 0) {
+    // Physical size, so that an editor or a browser shows it at the figure's size.
+    out += " width=\"";
+    num(out, static_cast<float>(list.width) / px_per_pt);
+    out += "pt\" height=\"";
+    num(out, static_cast<float>(list.height) / px_per_pt);
+    out += "pt\"";
+  } else {
+    attr(out, "width", static_cast<float>(list.width));
+    attr(out, "height", static_cast<float>(list.height));
+  }
   out += " viewBox=\"0 0 " + std::to_string(list.width) + ' ' + std::to_string(list.height) + "\"";
   out += " font-family=\"DejaVu Sans, Verdana, sans-serif\">\n";
   out += "<rect x=\"0\" y=\"0\" width=\"100%\" height=\"100%\"";
   paint(out, "fill", list.background);
   out += "/>\n";
+  int open_groups = 0;  // unbalanced lists still give a valid document
   for (const Command& c : list.commands) {
     if (const auto* pl = std::get_if<PolylineCmd>(&c)) {
       out += pl->closed ? "<polygon" : "<polyline";
@@ -139,6 +185,18 @@ std::string to_svg(const DisplayList& list) {
         stroke(out, *po->stroke);
       }
       out += "/>\n";
+    } else if (const auto* g = std::get_if<GroupCmd>(&c)) {
+      if (g->id.empty()) {
+        if (open_groups > 0) {
+          out += "</g>\n";
+          --open_groups;
+        }
+      } else {
+        out += "<g id=\"";
+        escaped(out, g->id);
+        out += "\">\n";
+        ++open_groups;
+      }
     } else if (const auto* tx = std::get_if<TextCmd>(&c)) {
       out += "<text";
       attr(out, "x", tx->pos.x);
@@ -159,6 +217,7 @@ std::string to_svg(const DisplayList& list) {
       out += "</text>\n";
     }
   }
+  for (; open_groups > 0; --open_groups) out += "</g>\n";
   out += "</svg>\n";
   return out;
 }

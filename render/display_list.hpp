@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -70,7 +71,13 @@ struct TextCmd {
   bool vertical = false;
 };
 
-using Command = std::variant<PolylineCmd, CircleCmd, PolygonCmd, TextCmd>;
+/// Opens (`id` not empty) or closes (`id` empty) a named group of the commands between: SVG
+/// writes <g id="...">; the raster and PDF back ends draw the commands and ignore the grouping.
+struct GroupCmd {
+  std::string id;
+};
+
+using Command = std::variant<PolylineCmd, CircleCmd, PolygonCmd, TextCmd, GroupCmd>;
 
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
@@ -103,13 +110,27 @@ struct DisplayList {
             std::optional<Stroke> stroke) {
     polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, fill, stroke);
   }
+  /// Groups nest; every begin_group needs its end_group. `id` must be a valid XML name.
+  void begin_group(std::string id) { commands.push_back(GroupCmd{std::move(id)}); }
+  void end_group() { commands.push_back(GroupCmd{}); }
   void text(std::string s, Point pos, float size, Rgba colour, Anchor anchor = Anchor::left,
             bool vertical = false) {
     commands.push_back(TextCmd{std::move(s), pos, size, colour, anchor, vertical});
   }
 };
 
-/// The display list as a standalone SVG document (text in DejaVu Sans, same coordinates).
-std::string to_svg(const DisplayList& list);
+/// The display list as a standalone SVG document (text in DejaVu Sans, same coordinates). With
+/// `px_per_pt` > 0 the width and height are given in points (the figure's physical size).
+std::string to_svg(const DisplayList& list, float px_per_pt = 0.0f);
+
+class Font;
+/// The display list as a one-page vector PDF (cairo): lines stay lines, text stays text (the
+/// font's file, embedded as a subset), the page `list.width / px_per_pt` by
+/// `list.height / px_per_pt` points.
+std::string to_pdf(const DisplayList& list, float px_per_pt, const Font& font);
+
+/// `text` as valid UTF-8 without characters XML 1.0 and PDF strings cannot carry: invalid bytes,
+/// control characters (U+0000 ...), surrogates, U+FFFE/U+FFFF all become U+FFFD.
+std::string valid_text(std::string_view text);
 
 }  // namespace multinav::render

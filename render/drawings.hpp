@@ -22,10 +22,13 @@ struct Viewport {
   }
 };
 
-/// The colour of the i-th robot of a report (Okabe-Ito, without yellow, which vanishes on white),
-/// and its line style: the palette repeats with dashes, then dots, so 21 robots stay distinct.
+/// The colour of the i-th robot of a drawing and its line style: kPaletteSize distinct colours
+/// (colour-blind safe first), then the palette repeats dashed, then dotted (36 distinct styles).
+inline constexpr std::size_t kPaletteSize = 12;
 Rgba robot_colour(std::size_t index);
 Dash robot_dash(std::size_t index);
+/// A sequential colour scale (viridis) at f in [0, 1] (clamped), for colour-by speed or time.
+Rgba scale_colour(double f);
 /// Contacts are the only pure red in any drawing.
 inline constexpr Rgba kContactRed{220, 0, 0, 255};
 
@@ -36,9 +39,16 @@ std::string tick_label(double value, double step);
 /// Fixed-point text with `digits` decimals (locale-independent).
 std::string fixed_text(double value, int digits);
 
-Viewport path_plot_viewport(const ReportView& report, int size);
+/// A preset's size, resolution, text sizes and line width (the one table of them).
+FigureSize figure_preset(FigurePreset preset);
+/// The path plot's arena mapping (the layout depends on text widths, hence the font).
+Viewport path_plot_viewport(const ReportView& report, const PlotOptions& options, const Font& font);
+/// The same for a `size` px wide page figure.
+Viewport path_plot_viewport(const ReportView& report, int size, const Font& font);
 /// Grid spacing of the path plot [m]: 1 m unless that would put lines closer than 6 px.
-double path_plot_grid_step(const ReportView& report, int size);
+double path_plot_grid_step(const ReportView& report, int size, const Font& font);
+DisplayList build_path_plot(const ReportView& report, const PlotOptions& options, const Font& font);
+/// A `size` px wide page figure with default options.
 DisplayList build_path_plot(const ReportView& report, int size, const Font& font);
 
 Viewport frame_viewport(const ReportView& report, int size);
@@ -49,6 +59,8 @@ double contact_window(double fps);
 DisplayList build_frame(const ReportView& report, int size, const Font& font, double t_s,
                         double contact_window_s = 1.0);
 
+/// Ticks at lo, lo + step, ... up to hi (at least 1, at most 1000, whatever the magnitudes).
+long training_tick_count(double lo, double hi, double step);
 DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font& font);
 
 }  // namespace multinav::render

@@ -61,7 +61,7 @@ DisplayList build_frame(const ReportView& report, int size, const Font& font, do
   const Viewport vp = frame_viewport(report, size);
   const float x0 = vp.left, x1 = vp.left + vp.scale * static_cast<float>(report.arena_w);
   const float y1 = vp.bottom, y0 = vp.bottom - vp.scale * static_cast<float>(report.arena_h);
-  const Marks marks(font, S * 1.3f);
+  const Marks marks = Marks::for_side(font, S * 1.3f);
 
   // Grid (1 m, or coarser when lines would crowd) and arena frame.
   const double grid = vp.scale >= 6.0f ? 1.0 : nice_step(6.0 / vp.scale, 1);

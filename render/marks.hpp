@@ -1,5 +1,5 @@
-// Markers shared by the drawings and their legends (start, goal, contact), sized relative to the
-// image side so the legend shows exactly what the plot shows.
+// Markers shared by the drawings and their legends (start, goal, contact), sized from one radius
+// so the legend shows exactly what the plot shows.
 #pragma once
 
 #include <algorithm>
@@ -19,18 +19,25 @@ inline float fit(const Font& font, const std::string& text, float size, float ma
 
 class Marks {
  public:
-  Marks(const Font& font, float side) : font_(font), s_(side), u_(std::max(0.5f, side / 1600.0f)) {}
+  /// Markers of radius `radius` [px] (the start disk; the others in proportion) drawn with lines
+  /// of `unit` [px] per width unit.
+  Marks(const Font& font, float radius, float unit) : font_(font), r_(radius), u_(unit) {}
+  /// Sized from an image side (the frames): radius 1.05 % of the side, unit 1 px at 1600 px.
+  static Marks for_side(const Font& font, float side) {
+    return Marks(font, 0.0105f * side, std::max(0.5f, side / 1600.0f));
+  }
+  float radius() const { return r_; }
 
   /// Filled disk in the robot's colour with its number in white.
   void start(DisplayList& dl, Point c, Rgba colour, const std::string& label) const {
-    const float r = 0.0105f * s_;
+    const float r = r_;
     dl.circle(c, r, colour, Stroke{Rgba{255, 255, 255, 255}, 1.5f * u_});
     number(dl, c, r, Rgba{255, 255, 255, 255}, label);
   }
 
   /// Open square (white inside) outlined in the robot's colour, number in that colour.
   void goal(DisplayList& dl, Point c, Rgba colour, const std::string& label) const {
-    const float h = 0.0100f * s_;
+    const float h = 0.952f * r_;
     dl.rect(c.x - h, c.y - h, c.x + h, c.y + h, Rgba{255, 255, 255, 255},
             Stroke{colour, 2.6f * u_});
     number(dl, c, h, colour, label);
@@ -38,7 +45,7 @@ class Marks {
 
   /// Black open diamond: where two robots came closest.
   void closest(DisplayList& dl, Point c) const {
-    const float a = 0.0110f * s_;
+    const float a = 1.048f * r_;
     const Rgba ink{0, 0, 0, 255};
     dl.polyline({{c.x, c.y - a}, {c.x + a, c.y}, {c.x, c.y + a}, {c.x - a, c.y}, {c.x, c.y - a}},
                 Stroke{Rgba{255, 255, 255, 220}, 5.5f * u_});
@@ -49,14 +56,14 @@ class Marks {
   /// Dashed black ring around a robot's footprint: it yielded (partial coordination) here, as the
   /// frames draw a yielding robot.
   void yielded(DisplayList& dl, Point c, float robot_px) const {
-    dl.circle(c, std::max(robot_px, 0.004f * s_) + 2.0f * u_, std::nullopt,
+    dl.circle(c, std::max(robot_px, 0.381f * r_) + 2.0f * u_, std::nullopt,
               Stroke{Rgba{0, 0, 0, 200}, 2.0f * u_, Dash::dashed});
   }
 
   /// Red cross in a red ring, with a white halo so it shows on top of any path.
   /// `intensity` in (0, 1] fades it (frames flash contacts around their time).
   void contact(DisplayList& dl, Point c, float intensity) const {
-    const float a = 0.0085f * s_;
+    const float a = 0.81f * r_;
     const auto alpha = static_cast<std::uint8_t>(std::clamp(intensity, 0.0f, 1.0f) * 255.0f);
     Rgba red = kContactRed;
     red.a = alpha;
@@ -71,12 +78,12 @@ class Marks {
  private:
   void number(DisplayList& dl, Point c, float half, Rgba colour, const std::string& label) const {
     if (label.empty()) return;
-    const float fs = fit(font_, label, 0.0105f * s_, 1.7f * half);
+    const float fs = fit(font_, label, r_, 1.7f * half);
     dl.text(label, {c.x, c.y + font_.cap_height(fs) / 2}, fs, colour, Anchor::centre);
   }
 
   const Font& font_;
-  float s_, u_;
+  float r_, u_;
 };
 
 }  // namespace multinav::render

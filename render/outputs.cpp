@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -81,7 +82,14 @@ class VideoPipe {
     std::vector<std::string> args = {ffmpeg, "-hide_banner", "-loglevel", "error", "-y",
                                      "-f",   "rawvideo",     "-pix_fmt",  "rgb24", "-s",
                                      dims,   "-r",           rate,        "-i",    "-",
-                                     "-an",  "-pix_fmt",     "yuv420p",   tmp_};
+                                     "-an",  "-pix_fmt",     "yuv420p"};
+    // MP4 and QuickTime: the index goes first, so a browser plays the video while it loads.
+    std::string ext = p.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".mp4" || ext == ".m4v" || ext == ".mov") {
+      args.insert(args.end(), {"-movflags", "+faststart"});
+    }
+    args.push_back(tmp_);
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -165,19 +173,69 @@ void check_fps(double fps) {
   }
 }
 
+void write_path_plot(const ReportView& report, const PlotOptions& options, const PlotOutputs& out) {
+  const FigureSize fig = resolve_figure(options);
+  check_robot_subset(report, options);
+  if (out.png.empty() && out.svg.empty() && out.pdf.empty()) {
+    throw RenderError("path plot: no output file given");
+  }
+  for (const std::string* p : {&out.png, &out.svg, &out.pdf}) {
+    if (!p->empty()) check_writable(*p);
+  }
+  const Font font(options.font_path);
+  const DisplayList dl = build_path_plot(report, options, font);
+  // Every file is made in memory first, then each is written atomically.
+  std::string png, svg, pdf;
+  if (!out.png.empty()) {
+    Rasterizer raster;
+    png = encode_png(raster.draw(dl, font, kPlotSupersample));
+  }
+  if (!out.svg.empty()) svg = to_svg(dl, fig.px_per_pt());
+  if (!out.pdf.empty()) pdf = to_pdf(dl, fig.px_per_pt(), font);
+  if (!out.png.empty()) write_file_atomic(out.png, png);
+  if (!out.svg.empty()) write_file_atomic(out.svg, svg);
+  if (!out.pdf.empty()) write_file_atomic(out.pdf, pdf);
+}
+
 void write_path_plot(const ReportView& report, const PlotOptions& options,
                      const std::string& png_path, const std::string& svg_path) {
-  check_size(options.size);
-  if (png_path.empty() && svg_path.empty()) throw RenderError("path plot: no output file given");
-  if (!png_path.empty()) check_writable(png_path);
-  if (!svg_path.empty()) check_writable(svg_path);
-  const Font font(options.font_path);
-  const DisplayList dl = build_path_plot(report, options.size, font);
-  if (!png_path.empty()) {
-    Rasterizer raster;
-    write_file_atomic(png_path, encode_png(raster.draw(dl, font, kPlotSupersample)));
+  PlotOutputs out;
+  out.png = png_path;
+  out.svg = svg_path;
+  write_path_plot(report, options, out);
+}
+
+PlotOutputs plot_outputs(const std::string& plot, const std::string& svg) {
+  PlotOutputs out;
+  std::string ext = std::filesystem::path(plot).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".pdf") {
+    out.pdf = plot;
+  } else if (ext == ".svg") {
+    out.svg = plot;
+  } else {
+    out.png = plot;
   }
-  if (!svg_path.empty()) write_file_atomic(svg_path, to_svg(dl));
+  if (!svg.empty()) {
+    if (!out.svg.empty()) throw RenderError("two SVG outputs (--plot " + plot + " and --svg)");
+    out.svg = svg;
+  }
+  return out;
+}
+
+bool check_frame_folder(const std::string& frames_dir) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(frames_dir, ec)) {
+    check_writable(frame_path(frames_dir, 0, 1));
+    return false;
+  }
+  if (std::filesystem::exists(frames_dir, ec)) {
+    throw FileError(frames_dir + ": exists and is not a folder");
+  }
+  std::string dir = frames_dir;  // "frames/" names the folder "frames"
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  check_writable(dir);  // its parent exists and is writable
+  return true;
 }
 
 long frame_count(const ReportView& report, double fps) {
@@ -238,14 +296,13 @@ long write_frames(const ReportView& report, const FrameOptions& options,
                       number_text(options.fps) + " fps would make more than " +
                       std::to_string(kMaxFrames) + " frames; lower --fps");
   }
-  if (!frames_dir.empty()) {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(frames_dir, ec)) {
-      throw FileError(frames_dir + ": frame folder does not exist (create it first)");
-    }
-    check_writable(frame_path(frames_dir, 0, count));
-  }
+  const bool create_dir = !frames_dir.empty() && check_frame_folder(frames_dir);
   const Font font(options.font_path);
+  if (create_dir) {
+    std::error_code ec;
+    std::filesystem::create_directory(frames_dir, ec);
+    if (ec) throw FileError(frames_dir + ": cannot create the frame folder: " + ec.message());
+  }
   Rasterizer raster;  // one GL context and glyph atlas for all frames
   std::unique_ptr<VideoPipe> video;
   if (!video_path.empty())
@@ -265,6 +322,7 @@ long write_frames(const ReportView& report, const FrameOptions& options,
         write_file_atomic(path, encode_png(*img));
       });
     }
+    if (options.progress) options.progress(k + 1, count);
   }
   if (pending.valid()) pending.get();
   if (video) video->finish();

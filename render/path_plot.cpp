@@ -1,8 +1,13 @@
 // The path plot (the paper's Figure 2): arena to scale, 1 m grid, every robot's path with start
-// and goal markers, its footprint at each planning-interval boundary, contacts, legend and title.
-// Sizes are fractions of the image side so that every size looks the same, only sharper.
+// and goal markers, footprints, contacts, legend and title. The figure has a physical size: text
+// sizes are in points (legible in print at the chosen width), the height follows the arena's
+// aspect ratio and the text, and margins are tight. Crowds stay readable: beyond kCrowdRobots
+// coloured robots paths get thinner, the legend drops per-robot entries and rings move to key
+// moments; a subset of robots can be highlighted, the others drawn faint.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <set>
 
 #include "render/drawings.hpp"
 #include "render/marks.hpp"
@@ -10,142 +15,194 @@
 namespace multinav::render {
 namespace {
 
-// Layout, as fractions of the image side.
-constexpr float kLeft = 0.072f;     // y tick labels and axis title
-constexpr float kRight = 0.215f;    // legend column and gap
-constexpr float kTitle = 0.085f;    // title block above the arena
-constexpr float kBelow = 0.062f;    // x tick labels and axis title below the arena
-constexpr float kLegendW = 0.185f;  // legend box width
-
 constexpr Rgba kInk{30, 30, 30, 255};
 constexpr Rgba kGrey{90, 90, 90, 255};
 constexpr Rgba kGridGrey{222, 222, 222, 255};
+constexpr Rgba kFaint{200, 200, 200, 255};
+constexpr Rgba kNeutral{110, 110, 110, 255};
+/// Colour-scale paths are split into runs of this many levels.
+constexpr int kScaleLevels = 48;
 
 std::string robot_time(const RobotView& r) {
   if (!r.reached || !r.travel_time_s) return "not reached";
   return fixed_text(*r.travel_time_s, 1) + " s";
 }
 
-}  // namespace
-
-Viewport path_plot_viewport(const ReportView& report, int size) {
-  const float s = static_cast<float>(size);
-  const float aw = s * (1.0f - kLeft - kRight);
-  const float ah = s * (1.0f - kTitle - kBelow - 0.03f);
-  const float scale =
-      std::min(aw / static_cast<float>(report.arena_w), ah / static_cast<float>(report.arena_h));
-  const float w = scale * static_cast<float>(report.arena_w);
-  const float h = scale * static_cast<float>(report.arena_h);
-  // Centre the title + arena + labels block vertically, the arena horizontally in its column.
-  const float block = s * kTitle + h + s * kBelow;
-  const float top = std::max(0.0f, (s - block) / 2) + s * kTitle;
-  Viewport v;
-  v.scale = scale;
-  v.left = s * kLeft + (aw - w) / 2;
-  v.bottom = top + h;
-  return v;
-}
-
-double path_plot_grid_step(const ReportView& report, int size) {
-  const double scale = path_plot_viewport(report, size).scale;
-  if (scale >= 6.0) return 1.0;
-  return nice_step(6.0 / scale, 1);
-}
-
-DisplayList build_path_plot(const ReportView& report, int size, const Font& font) {
-  const float S = static_cast<float>(size);
-  const float u = std::max(0.5f, S / 1600.0f);  // line-width unit: 1 px at 1600 px
-  DisplayList dl;
-  dl.width = dl.height = size;
-  const Viewport vp = path_plot_viewport(report, size);
-  const float x0 = vp.left, x1 = vp.left + vp.scale * static_cast<float>(report.arena_w);
-  const float y1 = vp.bottom, y0 = vp.bottom - vp.scale * static_cast<float>(report.arena_h);
-  const Marks marks(font, S);
-
-  // --- grid, frame, ticks -------------------------------------------------------------------
-  const double grid = path_plot_grid_step(report, size);
-  const Stroke grid_stroke{kGridGrey, std::max(1.0f, 1.0f * u)};
-  for (int i = 0; i * grid <= report.arena_w + 1e-9; ++i) {
-    const float x = vp.to_px({i * grid, 0.0}).x;
-    dl.line({x, y0}, {x, y1}, grid_stroke);
+/// `text` split at " · " into lines at most `width` wide (a part longer than that stays whole).
+std::vector<std::string> wrap(const Font& font, const std::string& text, float size, float width) {
+  static const std::string kSep = " \u00b7 ";
+  std::vector<std::string> parts;
+  for (std::size_t pos = 0;;) {
+    const std::size_t at = text.find(kSep, pos);
+    parts.push_back(text.substr(pos, at == std::string::npos ? std::string::npos : at - pos));
+    if (at == std::string::npos) break;
+    pos = at + kSep.size();
   }
-  for (int i = 0; i * grid <= report.arena_h + 1e-9; ++i) {
-    const float y = vp.to_px({0.0, i * grid}).y;
-    dl.line({x0, y}, {x1, y}, grid_stroke);
-  }
-  dl.rect(x0, y0, x1, y1, std::nullopt, Stroke{kGrey, 2.0f * u});
-
-  const float fs_tick = 0.0115f * S;
-  const float fs_axis = 0.013f * S;
-  const float tick_len = 0.005f * S;
-  const Stroke tick_stroke{kGrey, 1.5f * u};
-  // Labels no closer than ~3.5% of the image, on multiples of the grid step.
-  const double label_step = std::max(grid, nice_step(0.035 * S / vp.scale, 1));
-  for (int i = 0; i * label_step <= report.arena_w + 1e-9; ++i) {
-    const Point p = vp.to_px({i * label_step, 0.0});
-    dl.line({p.x, y1}, {p.x, y1 + tick_len}, tick_stroke);
-    dl.text(tick_label(i * label_step, label_step), {p.x, y1 + tick_len + 1.15f * fs_tick}, fs_tick,
-            kInk, Anchor::centre);
-  }
-  for (int i = 0; i * label_step <= report.arena_h + 1e-9; ++i) {
-    const Point p = vp.to_px({0.0, i * label_step});
-    dl.line({x0 - tick_len, p.y}, {x0, p.y}, tick_stroke);
-    dl.text(tick_label(i * label_step, label_step),
-            {x0 - tick_len - 0.004f * S, p.y + font.cap_height(fs_tick) / 2}, fs_tick, kInk,
-            Anchor::right);
-  }
-  dl.text("x [m]", {(x0 + x1) / 2, y1 + tick_len + 1.15f * fs_tick + 1.6f * fs_axis}, fs_axis, kInk,
-          Anchor::centre);
-  dl.text("y [m]", {x0 - 0.052f * S, (y0 + y1) / 2}, fs_axis, kInk, Anchor::centre, true);
-
-  // --- footprints, paths, markers -------------------------------------------------------------
-  const float robot_px = static_cast<float>(report.radius_m) * vp.scale;
-  for (std::size_t i = 0; i < report.robots.size(); ++i) {
-    const RobotView& r = report.robots[i];
-    Rgba c = robot_colour(i);
-    c.a = 100;
-    const double t_end = r.path.back().t_s;
-    // Keep pathological reports (tiny dT, long runs) bounded: at most 4000 footprints per robot.
-    const long n = static_cast<long>(std::floor(t_end / report.dt_s + 1e-9)) + 1;
-    const long every = std::max(1L, n / 4000 + 1);
-    for (long k = 0; k < n; k += every) {
-      const PathSample s = sample_at(r, static_cast<double>(k) * report.dt_s);
-      dl.circle(vp.to_px(s.pos), robot_px, std::nullopt, Stroke{c, std::max(1.0f, 1.3f * u)});
+  std::vector<std::string> lines;
+  for (const std::string& p : parts) {
+    if (!lines.empty() && font.text_width(lines.back() + kSep + p, size) <= width) {
+      lines.back() += kSep + p;
+    } else {
+      lines.push_back(p);
     }
   }
-  for (std::size_t i = 0; i < report.robots.size(); ++i) {
-    const RobotView& r = report.robots[i];
-    std::vector<Point> pts;
-    pts.reserve(r.path.size());
-    for (const PathSample& s : r.path) pts.push_back(vp.to_px(s.pos));
-    if (pts.size() == 1) pts.push_back(pts.front());
-    dl.polyline(std::move(pts), Stroke{robot_colour(i), 2.6f * u, robot_dash(i)});
-  }
-  for (std::size_t i = 0; i < report.robots.size(); ++i) {
-    const RobotView& r = report.robots[i];
-    marks.goal(dl, vp.to_px(r.goal), robot_colour(i), std::to_string(r.id));
-  }
-  for (std::size_t i = 0; i < report.robots.size(); ++i) {
-    const RobotView& r = report.robots[i];
-    marks.start(dl, vp.to_px(r.path.front().pos), robot_colour(i), std::to_string(r.id));
-  }
-  // Where robots yielded (Strategy 2's partial coordination), at the decision's interval start.
-  std::size_t yield_count = 0;
-  for (const DecisionView& d : report.decisions) {
-    if (d.role != Role::partial || d.round != 0) continue;
-    const int i = report.index_of(d.robot);
-    marks.yielded(dl, vp.to_px(sample_at(report.robots[i], d.interval * report.dt_s).pos),
-                  robot_px);
-    ++yield_count;
-  }
-  for (const ContactView& ct : report.contacts) marks.contact(dl, vp.to_px(ct.point), 1.0f);
-  if (report.closest_approach) marks.closest(dl, vp.to_px(report.closest_approach->point));
+  return lines;
+}
 
-  // --- title ---------------------------------------------------------------------------------
+enum class Swatch { line, palette, scale, start, goal, ring, yielded, contact, closest };
+
+struct LegendEntry {
+  Swatch swatch = Swatch::line;
+  std::string text;
+  Stroke stroke{};
+  bool header = false;
+};
+
+/// Everything the drawing needs, resolved once: sizes in px, who is coloured, the layout.
+struct Plan {
+  FigureSize fig;
+  float P = 1, u = 1;  // px per pt, line-width unit [px]
+  float fs_tick = 10, fs_label = 10, fs_title = 12, fs_sub = 10, fs_leg = 10;
+  float margin = 4, tick_len = 3;
+  int width = 0, height = 0;
+  Viewport vp;
+  double grid = 1, label_step = 1;
+  std::vector<std::string> title_lines, sub_lines;
+  float title_top = 0;
+  // Robots: colour slot (index into the palette) or -1 = faint.
+  std::vector<int> slot;
+  std::size_t coloured = 0;
+  bool crowd = false;
+  Rings rings = Rings::every_dt;
+  ColourBy colour_by = ColourBy::robot;
+  double scale_max = 1;  // colour-by: value at the top of the scale
+  float path_w = 2.6f, marker_r = 10;
+  bool numbers = true;
+  // Legend.
+  std::vector<LegendEntry> entries;
+  bool legend_right = true;
+  float leg_row = 12, leg_swatch = 30, leg_pad = 6, leg_entry_w = 100;
+  int leg_cols = 1;
+  float leg_x0 = 0, leg_y0 = 0, leg_w = 0, leg_h = 0, bar_h = 0;
+};
+
+std::string rings_text(Rings r) {
+  return r == Rings::every_dt ? "footprint every \u0394T"
+                              : "footprint at contacts, closest approach, stops";
+}
+
+std::string scale_title(ColourBy c) {
+  return c == ColourBy::speed ? "speed [m/s]" : "time [s]";
+}
+
+/// Segment speeds of a path [m/s] (one per pair of consecutive samples).
+double segment_speed(const PathSample& a, const PathSample& b) {
+  const double dt = b.t_s - a.t_s;
+  const double v = (b.pos - a.pos).norm() / dt;
+  return std::isfinite(v) ? v : 0.0;
+}
+
+Plan make_plan(const ReportView& report, const PlotOptions& options, const Font& font) {
+  Plan p;
+  p.fig = resolve_figure(options);
+  p.P = p.fig.px_per_pt();
+  p.u = static_cast<float>(p.fig.line_pt) * p.P;
+  p.fs_tick = static_cast<float>(p.fig.tick_pt) * p.P;
+  p.fs_label = static_cast<float>(p.fig.label_pt) * p.P;
+  p.fs_title = static_cast<float>(p.fig.title_pt) * p.P;
+  p.fs_sub = p.fs_tick;
+  p.fs_leg = static_cast<float>(p.fig.legend_pt) * p.P;
+  p.margin = 0.6f * p.fs_tick;
+  p.tick_len = 0.45f * p.fs_tick;
+  p.width = p.fig.width_px;
+  const float W = static_cast<float>(p.width);
+  const std::size_t n = report.robots.size();
+
+  // Who is drawn in colour.
+  const std::set<int> subset(options.robots.begin(), options.robots.end());
+  p.slot.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (subset.empty() || subset.count(report.robots[i].id)) {
+      p.slot[i] = static_cast<int>(p.coloured++);
+    }
+  }
+  p.crowd = p.coloured > kCrowdRobots;
+  p.colour_by = options.colour_by;
+  p.rings = options.rings;
+  if (p.rings == Rings::automatic) p.rings = p.crowd ? Rings::key_moments : Rings::every_dt;
+  if (p.colour_by == ColourBy::speed) {
+    double vmax = 0;
+    for (const RobotView& r : report.robots) {
+      for (std::size_t k = 1; k < r.path.size(); ++k) {
+        vmax = std::max(vmax, segment_speed(r.path[k - 1], r.path[k]));
+      }
+    }
+    p.scale_max = vmax > 0 ? vmax : 1.0;
+  } else if (p.colour_by == ColourBy::time) {
+    p.scale_max = report.end_time_s > 0 ? report.end_time_s : 1.0;
+  }
+  // Paths thin out with the number of coloured robots (area per robot shrinks).
+  p.path_w = 2.6f * p.u;
+  if (p.crowd) {
+    p.path_w *= std::max(
+        0.4f, std::sqrt(static_cast<float>(kCrowdRobots) / static_cast<float>(p.coloured)));
+  }
+
+  // Legend entries.
+  const bool by_robot = p.colour_by == ColourBy::robot;
+  if (by_robot && !p.crowd && p.coloured > 0) {
+    p.entries.push_back({Swatch::line, "Robot: travel time", {}, true});
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.slot[i] < 0) continue;
+      const auto s = static_cast<std::size_t>(p.slot[i]);
+      p.entries.push_back(
+          {Swatch::line, std::to_string(report.robots[i].id) + ": " + robot_time(report.robots[i]),
+           Stroke{robot_colour(s), p.path_w, robot_dash(s)}});
+    }
+  }
+  p.entries.push_back({Swatch::line, "Marks", {}, true});
+  if (by_robot && p.crowd) {
+    p.entries.push_back(
+        {Swatch::palette, "path of a robot (" + std::to_string(p.coloured) + ")", {}});
+  } else if (!by_robot) {
+    p.entries.push_back({Swatch::scale, "path, coloured by " + scale_title(p.colour_by), {}});
+  }
+  if (p.coloured < n) {
+    p.entries.push_back({Swatch::line, "other robots (" + std::to_string(n - p.coloured) + ")",
+                         Stroke{kFaint, 1.2f * p.u}});
+  }
+  p.entries.push_back({Swatch::start, "start (robot number)", {}});
+  p.entries.push_back({Swatch::goal, "goal", {}});
+  if (p.rings != Rings::none) p.entries.push_back({Swatch::ring, rings_text(p.rings), {}});
+  std::size_t yields = 0;
+  for (const DecisionView& d : report.decisions) yields += d.role == Role::partial && d.round == 0;
+  // Yield rings belong to the every-dT picture; in a crowd they bury the paths.
+  if (p.rings == Rings::every_dt) {
+    p.entries.push_back({Swatch::yielded, "yielded (" + std::to_string(yields) + ")", {}});
+  }
+  p.entries.push_back(
+      {Swatch::contact, "contact (" + std::to_string(report.contacts.size()) + ")", {}});
+  p.entries.push_back({Swatch::closest,
+                       report.closest_approach && report.min_clearance_m
+                           ? "closest: " + fixed_text(*report.min_clearance_m, 2) + " m, " +
+                                 std::to_string(report.closest_approach->a) + "\u2013" +
+                                 std::to_string(*report.closest_approach->b)
+                           : std::string("closest approach"),
+                       {}});
+  p.leg_row = 1.45f * p.fs_leg;
+  p.leg_swatch = 2.6f * p.fs_leg;
+  p.leg_pad = 0.6f * p.fs_leg;
+  float text_w = 0;
+  for (const LegendEntry& e : p.entries)
+    text_w = std::max(text_w, font.text_width(e.text, p.fs_leg));
+  p.leg_entry_w = p.leg_swatch + 0.5f * p.fs_leg + text_w;
+  p.bar_h = by_robot ? 0.0f : 0.8f * p.fs_leg + 1.3f * p.fs_leg + p.fs_leg * 1.4f;
+
+  // Title block.
   std::string title = "Scene " + report.scene + " \u00b7 planner " + report.planner +
                       " \u00b7 strategy " + std::to_string(report.strategy);
   if (!report.preset.empty()) title += " \u00b7 preset " + report.preset;
-  std::string sub = std::to_string(report.robots.size()) + " robots \u00b7 " +
+  std::string sub = std::to_string(n) + " robots \u00b7 " +
                     (report.collision_free ? "collision-free"
                                            : std::to_string(report.contacts.size()) + " contacts") +
                     " \u00b7 " + (report.all_reached ? "all reached" : "not all reached");
@@ -156,82 +213,391 @@ DisplayList build_path_plot(const ReportView& report, int size, const Font& font
     sub += " \u00b7 min clearance " + fixed_text(*report.min_clearance_m, 2) + " m";
   }
   sub += " \u00b7 \u0394T = " + tick_label(report.dt_s, 0.01) + " s";
-  const float title_y = y0 - kTitle * S + 0.030f * S;
-  dl.text(title, {S / 2, title_y}, fit(font, title, 0.020f * S, 0.94f * S), kInk, Anchor::centre);
-  dl.text(sub, {S / 2, title_y + 0.030f * S}, fit(font, sub, 0.0130f * S, 0.94f * S), kGrey,
+  const float text_span = W - 2 * p.margin;
+  p.title_lines = wrap(font, title, p.fs_title, text_span);
+  p.sub_lines = wrap(font, sub, p.fs_sub, text_span);
+  p.title_top = p.margin;
+  const float title_h = static_cast<float>(p.title_lines.size()) * 1.25f * p.fs_title +
+                        static_cast<float>(p.sub_lines.size()) * 1.25f * p.fs_sub +
+                        0.6f * p.fs_tick;
+
+  // Horizontal layout: y axis title, tick labels, arena, legend (right, or below when the arena
+  // would get less than 60 % of the width).
+  const double aw = report.arena_w, ah = report.arena_h;
+  auto left_block = [&](double step) {
+    float lw = 0;
+    for (int i = 0; i * step <= ah + 1e-9 && i < 1000; ++i) {
+      lw = std::max(lw, font.text_width(tick_label(i * step, step), p.fs_tick));
+    }
+    return p.margin + 1.25f * p.fs_label + 0.4f * p.fs_tick + lw + 0.3f * p.fs_tick + p.tick_len;
+  };
+  const float bottom_block =
+      p.tick_len + 1.25f * p.fs_tick + 0.45f * p.fs_tick + 1.05f * p.fs_label + p.margin;
+  const float leg_w_right = p.leg_entry_w + 2 * p.leg_pad;
+  double step = nice_step(std::max(aw, ah), 5);
+  float left = left_block(step), right = 0, scale = 1;
+  for (int pass = 0; pass < 2; ++pass) {
+    const float right_leg = leg_w_right + 0.8f * p.fs_tick + p.margin;
+    const float right_plain = p.margin + 0.6f * p.fs_tick;
+    p.legend_right = W - left - right_leg >= 0.6f * W;
+    right = p.legend_right ? right_leg : right_plain;
+    const float avail_w = std::max(8.0f, W - left - right);
+    // A tall arena is capped at 1.25 times the width (and the image at kMaxSize).
+    const float max_h = std::max(8.0f, std::min(1.25f * W, static_cast<float>(kMaxSize) * 0.6f));
+    scale = std::min(avail_w / static_cast<float>(aw), max_h / static_cast<float>(ah));
+    // Labels at least 3.5 label widths apart, on multiples of the grid step.
+    p.grid = scale >= 6.0f ? 1.0 : nice_step(6.0 / scale, 1);
+    const float label_px = 2.2f * font.text_width("00.0", p.fs_tick) + p.fs_tick;
+    p.label_step = std::max(p.grid, nice_step(label_px / scale, 1));
+    step = p.label_step;
+    left = left_block(step);
+  }
+  const float arena_w_px = scale * static_cast<float>(aw);
+  const float arena_h_px = scale * static_cast<float>(ah);
+  const float arena_top = p.title_top + title_h;
+  p.vp.scale = scale;
+  p.vp.left = left + (W - left - right - arena_w_px) / 2;
+  p.vp.bottom = arena_top + arena_h_px;
+
+  // Legend box.
+  const auto rows_in = [&](int cols) {
+    int rows = 0, in_section = 0;
+    for (const LegendEntry& e : p.entries) {
+      if (e.header) {
+        rows += (in_section + cols - 1) / cols + 1;
+        in_section = 0;
+      } else {
+        ++in_section;
+      }
+    }
+    return rows + (in_section + cols - 1) / cols;
+  };
+  float H = 0;
+  if (p.legend_right) {
+    p.leg_cols = 1;
+    p.leg_w = leg_w_right;
+    p.leg_h = static_cast<float>(rows_in(1)) * p.leg_row + 2 * p.leg_pad + p.bar_h;
+    p.leg_x0 = W - p.margin - p.leg_w;
+    p.leg_y0 = arena_top;
+    H = std::max(p.vp.bottom + bottom_block, p.leg_y0 + p.leg_h + p.margin);
+  } else {
+    const float span = W - 2 * p.margin - 2 * p.leg_pad;
+    p.leg_cols = std::max(1, static_cast<int>(span / (p.leg_entry_w + p.fs_leg)));
+    p.leg_w = W - 2 * p.margin;
+    p.leg_h = static_cast<float>(rows_in(p.leg_cols)) * p.leg_row + 2 * p.leg_pad + p.bar_h;
+    p.leg_x0 = p.margin;
+    p.leg_y0 = p.vp.bottom + bottom_block;
+    H = p.leg_y0 + p.leg_h + p.margin;
+  }
+  p.height = std::clamp(static_cast<int>(std::ceil(H)), kMinSize, kMaxSize);
+
+  // Markers: 4.2 pt, smaller when robots are many (at most a third of the space per robot);
+  // numbers only while they stay legible.
+  const float area = arena_w_px * arena_h_px;
+  const float per_robot = std::sqrt(area / static_cast<float>(std::max<std::size_t>(1, n)));
+  p.marker_r = std::max(1.2f * p.P, std::min(4.2f * p.P, 0.16f * per_robot));
+  p.numbers = p.marker_r >= 3.0f * p.P;
+  return p;
+}
+
+/// The colour slot's line style for robot i (palette), or the faint style.
+Stroke path_stroke(const Plan& p, std::size_t i) {
+  if (p.slot[i] < 0) return Stroke{kFaint, 1.2f * p.u};
+  const auto s = static_cast<std::size_t>(p.slot[i]);
+  return Stroke{robot_colour(s), p.path_w, robot_dash(s)};
+}
+
+Rgba marker_colour(const Plan& p, std::size_t i) {
+  if (p.slot[i] < 0) return kFaint;
+  if (p.colour_by != ColourBy::robot) return Rgba{60, 60, 60, 255};
+  return robot_colour(static_cast<std::size_t>(p.slot[i]));
+}
+
+void draw_path(DisplayList& dl, const Plan& p, const RobotView& r, std::size_t i) {
+  std::vector<Point> pts;
+  const Stroke base = path_stroke(p, i);
+  if (p.slot[i] < 0 || p.colour_by == ColourBy::robot || r.path.size() < 2) {
+    pts.reserve(r.path.size());
+    for (const PathSample& s : r.path) pts.push_back(p.vp.to_px(s.pos));
+    if (pts.size() == 1) pts.push_back(pts.front());
+    dl.polyline(std::move(pts), base);
+    return;
+  }
+  // Colour scale: runs of consecutive segments on the same level become one polyline.
+  auto level = [&](std::size_t k) {
+    const double v = p.colour_by == ColourBy::speed ? segment_speed(r.path[k - 1], r.path[k])
+                                                    : 0.5 * (r.path[k - 1].t_s + r.path[k].t_s);
+    const double f = std::clamp(v / p.scale_max, 0.0, 1.0);
+    return std::min(kScaleLevels - 1, static_cast<int>(f * kScaleLevels));
+  };
+  Stroke s = base;
+  s.dash = Dash::solid;
+  std::size_t k = 1;
+  while (k < r.path.size()) {
+    const int lv = level(k);
+    pts = {p.vp.to_px(r.path[k - 1].pos)};
+    while (k < r.path.size() && level(k) == lv) pts.push_back(p.vp.to_px(r.path[k++].pos));
+    s.colour = scale_colour((lv + 0.5) / kScaleLevels);
+    dl.polyline(std::move(pts), s);
+  }
+}
+
+void draw_rings(DisplayList& dl, const Plan& p, const ReportView& report, std::size_t i,
+                float robot_px) {
+  const RobotView& r = report.robots[i];
+  Rgba c = p.slot[i] < 0 ? kFaint : marker_colour(p, i);
+  c.a = 100;
+  const Stroke ring{c, std::max(0.6f * p.u, (p.crowd ? 1.0f : 1.3f) * p.u)};
+  if (p.rings == Rings::every_dt) {
+    const double t_end = r.path.back().t_s;
+    // Keep pathological reports (tiny dT, long runs) bounded: at most 4000 footprints per robot.
+    const long nk = static_cast<long>(std::floor(t_end / report.dt_s + 1e-9)) + 1;
+    const long every = std::max(1L, nk / 4000 + 1);
+    for (long k = 0; k < nk; k += every) {
+      const PathSample s = sample_at(r, static_cast<double>(k) * report.dt_s);
+      dl.circle(p.vp.to_px(s.pos), robot_px, std::nullopt, ring);
+    }
+  } else if (p.rings == Rings::key_moments) {
+    Stroke key = ring;
+    key.colour.a = 190;
+    for (const ContactView& ct : report.contacts) {
+      if (ct.a == r.id || (ct.b && *ct.b == r.id)) {
+        dl.circle(p.vp.to_px(sample_at(r, ct.t_s).pos), robot_px, std::nullopt, key);
+      }
+    }
+    if (const auto& ca = report.closest_approach; ca && (ca->a == r.id || *ca->b == r.id)) {
+      dl.circle(p.vp.to_px(sample_at(r, ca->t_s).pos), robot_px, std::nullopt, key);
+    }
+    if (!r.reached) dl.circle(p.vp.to_px(r.path.back().pos), robot_px, std::nullopt, key);
+  }
+}
+
+void draw_legend(DisplayList& dl, const Plan& p, const Font& font, const Marks& small,
+                 float robot_px) {
+  dl.begin_group("legend");
+  dl.rect(p.leg_x0, p.leg_y0, p.leg_x0 + p.leg_w, p.leg_y0 + p.leg_h, Rgba{255, 255, 255, 255},
+          Stroke{kGridGrey, 1.5f * p.u});
+  const float col_w = p.legend_right ? p.leg_entry_w : p.leg_entry_w + p.fs_leg;
+  float y = p.leg_y0 + p.leg_pad;
+  int col = 0;
+  auto baseline = [&](float top) { return top + p.leg_row / 2 + font.cap_height(p.fs_leg) / 2; };
+  for (const LegendEntry& e : p.entries) {
+    if (e.header) {
+      if (col > 0) y += p.leg_row;
+      col = 0;
+      dl.text(e.text, {p.leg_x0 + p.leg_pad, baseline(y)}, p.fs_leg, kInk);
+      y += p.leg_row;
+      continue;
+    }
+    const float x = p.leg_x0 + p.leg_pad + static_cast<float>(col) * col_w;
+    const float sw0 = x, sw1 = x + p.leg_swatch, cy = y + p.leg_row / 2;
+    const Point mid{(sw0 + sw1) / 2, cy};
+    switch (e.swatch) {
+      case Swatch::line:
+        dl.line({sw0, cy}, {sw1, cy}, e.stroke);
+        break;
+      case Swatch::palette:
+      case Swatch::scale:
+        for (int k = 0; k < 4; ++k) {
+          const float a = sw0 + (sw1 - sw0) * static_cast<float>(k) / 4;
+          const float b = sw0 + (sw1 - sw0) * static_cast<float>(k + 1) / 4;
+          const Rgba c = e.swatch == Swatch::palette ? robot_colour(static_cast<std::size_t>(k))
+                                                     : scale_colour((k + 0.5) / 4);
+          dl.line({a, cy}, {b, cy}, Stroke{c, std::max(p.path_w, 1.5f * p.u)});
+        }
+        break;
+      case Swatch::start:
+        small.start(dl, mid, kNeutral, "");
+        break;
+      case Swatch::goal:
+        small.goal(dl, mid, kNeutral, "");
+        break;
+      case Swatch::ring:
+        dl.circle(mid, std::min(p.leg_row * 0.42f, std::max(robot_px, 3.0f)), std::nullopt,
+                  Stroke{Rgba{110, 110, 110, 140}, 1.3f * p.u});
+        break;
+      case Swatch::yielded:
+        small.yielded(dl, mid, std::min(p.leg_row * 0.3f, std::max(robot_px, 3.0f)));
+        break;
+      case Swatch::contact:
+        small.contact(dl, mid, 0.8f);
+        break;
+      case Swatch::closest:
+        small.closest(dl, mid);
+        break;
+    }
+    dl.text(e.text, {sw1 + 0.5f * p.fs_leg, baseline(y)}, p.fs_leg, kInk);
+    if (++col >= p.leg_cols) {
+      col = 0;
+      y += p.leg_row;
+    }
+  }
+  if (col > 0) y += p.leg_row;
+  dl.end_group();
+  if (p.colour_by == ColourBy::robot) return;
+  // Colour bar: the scale from 0 to its maximum, with three labels and its title.
+  dl.begin_group("colour-bar");
+  const float bx0 = p.leg_x0 + p.leg_pad;
+  const float bx1 = std::min(p.leg_x0 + p.leg_w - p.leg_pad, bx0 + 30.0f * p.fs_leg);
+  const float by0 = y + 0.2f * p.fs_leg, by1 = by0 + 0.8f * p.fs_leg;
+  for (int k = 0; k < kScaleLevels; ++k) {
+    const float a = bx0 + (bx1 - bx0) * static_cast<float>(k) / kScaleLevels;
+    const float b = bx0 + (bx1 - bx0) * static_cast<float>(k + 1) / kScaleLevels;
+    dl.rect(a, by0, b + 0.5f, by1, scale_colour((k + 0.5) / kScaleLevels), std::nullopt);
+  }
+  dl.rect(bx0, by0, bx1, by1, std::nullopt, Stroke{kGrey, 0.8f * p.u});
+  const double step = nice_step(p.scale_max, 4);
+  const float ly = by1 + 1.2f * p.fs_leg;
+  for (int k = 0; k * step <= p.scale_max * (1 + 1e-9) && k < 100; ++k) {
+    const float x = bx0 + (bx1 - bx0) * static_cast<float>(k * step / p.scale_max);
+    dl.line({x, by1}, {x, by1 + 0.25f * p.fs_leg}, Stroke{kGrey, 0.8f * p.u});
+    dl.text(tick_label(k * step, step), {x, ly}, p.fs_leg, kInk, Anchor::centre);
+  }
+  dl.text(scale_title(p.colour_by), {(bx0 + bx1) / 2, ly + 1.3f * p.fs_leg}, p.fs_leg, kInk,
           Anchor::centre);
+  dl.end_group();
+}
+
+}  // namespace
+
+Viewport path_plot_viewport(const ReportView& report, const PlotOptions& options,
+                            const Font& font) {
+  return make_plan(report, options, font).vp;
+}
+
+Viewport path_plot_viewport(const ReportView& report, int size, const Font& font) {
+  PlotOptions o;
+  o.size = size;
+  return path_plot_viewport(report, o, font);
+}
+
+double path_plot_grid_step(const ReportView& report, int size, const Font& font) {
+  PlotOptions o;
+  o.size = size;
+  return make_plan(report, o, font).grid;
+}
+
+DisplayList build_path_plot(const ReportView& report, int size, const Font& font) {
+  PlotOptions o;
+  o.size = size;
+  return build_path_plot(report, o, font);
+}
+
+DisplayList build_path_plot(const ReportView& report, const PlotOptions& options,
+                            const Font& font) {
+  const Plan p = make_plan(report, options, font);
+  const Viewport& vp = p.vp;
+  const float u = p.u;
+  DisplayList dl;
+  dl.width = p.width;
+  dl.height = p.height;
+  const float W = static_cast<float>(p.width);
+  const float x0 = vp.left, x1 = vp.left + vp.scale * static_cast<float>(report.arena_w);
+  const float y1 = vp.bottom, y0 = vp.bottom - vp.scale * static_cast<float>(report.arena_h);
+  const Marks marks(font, p.marker_r, u);
+
+  // --- grid, frame, ticks -------------------------------------------------------------------
+  dl.begin_group("grid");
+  const Stroke grid_stroke{kGridGrey, std::max(0.5f, 1.0f * u)};
+  for (int i = 0; i * p.grid <= report.arena_w + 1e-9; ++i) {
+    const float x = vp.to_px({i * p.grid, 0.0}).x;
+    dl.line({x, y0}, {x, y1}, grid_stroke);
+  }
+  for (int i = 0; i * p.grid <= report.arena_h + 1e-9; ++i) {
+    const float y = vp.to_px({0.0, i * p.grid}).y;
+    dl.line({x0, y}, {x1, y}, grid_stroke);
+  }
+  dl.end_group();
+  dl.begin_group("axes");
+  dl.rect(x0, y0, x1, y1, std::nullopt, Stroke{kGrey, 2.0f * u});
+  const Stroke tick_stroke{kGrey, 1.5f * u};
+  const double ls = p.label_step;
+  for (int i = 0; i * ls <= report.arena_w + 1e-9; ++i) {
+    const Point q = vp.to_px({i * ls, 0.0});
+    dl.line({q.x, y1}, {q.x, y1 + p.tick_len}, tick_stroke);
+    dl.text(tick_label(i * ls, ls), {q.x, y1 + p.tick_len + 1.05f * p.fs_tick}, p.fs_tick, kInk,
+            Anchor::centre);
+  }
+  for (int i = 0; i * ls <= report.arena_h + 1e-9; ++i) {
+    const Point q = vp.to_px({0.0, i * ls});
+    dl.line({x0 - p.tick_len, q.y}, {x0, q.y}, tick_stroke);
+    dl.text(tick_label(i * ls, ls),
+            {x0 - p.tick_len - 0.3f * p.fs_tick, q.y + font.cap_height(p.fs_tick) / 2}, p.fs_tick,
+            kInk, Anchor::right);
+  }
+  dl.text("x [m]",
+          {(x0 + x1) / 2,
+           y1 + p.tick_len + 1.25f * p.fs_tick + 0.45f * p.fs_tick + font.cap_height(p.fs_label)},
+          p.fs_label, kInk, Anchor::centre);
+  dl.text("y [m]", {p.margin + font.cap_height(p.fs_label), (y0 + y1) / 2}, p.fs_label, kInk,
+          Anchor::centre, true);
+  dl.end_group();
+
+  // --- paths, footprints, markers: faint robots first, each robot its own group ---------------
+  const float robot_px = static_cast<float>(report.radius_m) * vp.scale;
+  const std::size_t n = report.robots.size();
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.slot[i] < 0) order.push_back(i);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.slot[i] >= 0) order.push_back(i);
+  }
+  dl.begin_group("robots");
+  for (std::size_t i : order) {
+    const RobotView& r = report.robots[i];
+    dl.begin_group("robot-" + std::to_string(r.id));
+    draw_rings(dl, p, report, i, robot_px);
+    draw_path(dl, p, r, i);
+    dl.end_group();
+  }
+  dl.end_group();
+  dl.begin_group("markers");
+  const Marks faint(font, 0.6f * p.marker_r, 0.6f * u);
+  for (std::size_t i : order) {
+    const RobotView& r = report.robots[i];
+    const bool shown = p.slot[i] >= 0;
+    const Marks& m = shown ? marks : faint;
+    const std::string label = shown && p.numbers ? std::to_string(r.id) : std::string();
+    dl.begin_group("robot-" + std::to_string(r.id) + "-markers");
+    m.goal(dl, vp.to_px(r.goal), marker_colour(p, i), label);
+    m.start(dl, vp.to_px(r.path.front().pos), marker_colour(p, i), label);
+    dl.end_group();
+  }
+  dl.end_group();
+  // Where robots yielded (Strategy 2's partial coordination), at the decision's interval start.
+  dl.begin_group("events");
+  for (const DecisionView& d : report.decisions) {
+    if (p.rings != Rings::every_dt) break;
+    if (d.role != Role::partial || d.round != 0) continue;
+    const int i = report.index_of(d.robot);
+    if (p.slot[static_cast<std::size_t>(i)] < 0) continue;
+    marks.yielded(dl, vp.to_px(sample_at(report.robots[i], d.interval * report.dt_s).pos),
+                  robot_px);
+  }
+  const Marks event_marks(font, std::max(p.marker_r, 3.0f * p.P), u);
+  for (const ContactView& ct : report.contacts) event_marks.contact(dl, vp.to_px(ct.point), 1.0f);
+  if (report.closest_approach) event_marks.closest(dl, vp.to_px(report.closest_approach->point));
+  dl.end_group();
+
+  // --- title ---------------------------------------------------------------------------------
+  dl.begin_group("title");
+  float ty = p.title_top;
+  for (const std::string& line : p.title_lines) {
+    ty += 1.25f * p.fs_title;
+    dl.text(line, {W / 2, ty - 0.3f * p.fs_title}, fit(font, line, p.fs_title, W - 2 * p.margin),
+            kInk, Anchor::centre);
+  }
+  for (const std::string& line : p.sub_lines) {
+    ty += 1.25f * p.fs_sub;
+    dl.text(line, {W / 2, ty - 0.3f * p.fs_sub}, fit(font, line, p.fs_sub, W - 2 * p.margin), kGrey,
+            Anchor::centre);
+  }
+  dl.end_group();
 
   // --- legend --------------------------------------------------------------------------------
-  const float lx0 = S * (1.0f - kLegendW - 0.02f), lx1 = S * (1.0f - 0.02f);
-  const float ltop = y0;
-  const std::size_t n_marks = 6;
-  float row = 0.024f * S;
-  float fs = 0.0115f * S;
-  // Shrink rows to fit all robots in the arena's height; below a legible size, list the first
-  // ones and say how many are left out.
-  const float avail = std::max(y1 - ltop, 0.3f * S) - 0.03f * S;
-  std::size_t shown = report.robots.size();
-  const float need = row * static_cast<float>(shown + n_marks + 3);
-  if (need > avail) {
-    const float f = std::max(0.5f, avail / need);
-    row *= f;
-    fs *= f;
-    const std::size_t fit_rows = static_cast<std::size_t>(avail / row);
-    if (fit_rows < shown + n_marks + 3) shown = fit_rows > n_marks + 4 ? fit_rows - n_marks - 4 : 0;
-  }
-  const bool truncated = shown < report.robots.size();
-  const std::size_t rows = shown + (truncated ? 1 : 0) + n_marks + 3;
-  const float lbottom = ltop + row * static_cast<float>(rows) + 0.4f * row;
-  dl.rect(lx0, ltop, lx1, lbottom, Rgba{255, 255, 255, 255}, Stroke{kGridGrey, 1.5f * u});
-  const float pad = 0.012f * S;
-  float y = ltop + row;
-  auto baseline = [&](float row_top) { return row_top + row / 2 + font.cap_height(fs) / 2; };
-  dl.text("Robot: travel time", {lx0 + pad, baseline(y - row * 0.6f)}, fs, kInk);
-  y += row * 0.4f;
-  const float sw0 = lx0 + pad, sw1 = lx0 + pad + 0.040f * S;
-  for (std::size_t i = 0; i < shown; ++i) {
-    const RobotView& r = report.robots[i];
-    const float cy = y + row / 2;
-    dl.line({sw0, cy}, {sw1, cy}, Stroke{robot_colour(i), 2.6f * u, robot_dash(i)});
-    dl.text(std::to_string(r.id) + ": " + robot_time(r), {sw1 + 0.008f * S, baseline(y)}, fs, kInk);
-    y += row;
-  }
-  if (truncated) {
-    dl.text("\u2026 and " + std::to_string(report.robots.size() - shown) + " more",
-            {sw1 + 0.008f * S, baseline(y)}, fs, kGrey);
-    y += row;
-  }
-  y += row * 0.5f;
-  dl.text("Marks", {lx0 + pad, baseline(y - row * 0.1f)}, fs, kInk);
-  y += row;
-  const Rgba neutral{110, 110, 110, 255};
-  const float mx = (sw0 + sw1) / 2;
-  const Marks small(font, S * std::min(1.0f, row / (0.024f * S)));
-  small.start(dl, {mx, y + row / 2}, neutral, "");
-  dl.text("start (robot number)", {sw1 + 0.008f * S, baseline(y)}, fs, kInk);
-  y += row;
-  small.goal(dl, {mx, y + row / 2}, neutral, "");
-  dl.text("goal", {sw1 + 0.008f * S, baseline(y)}, fs, kInk);
-  y += row;
-  const float fr = std::min(row * 0.42f, std::max(robot_px, 3.0f));
-  dl.circle({mx, y + row / 2}, fr, std::nullopt, Stroke{Rgba{110, 110, 110, 140}, 1.3f * u});
-  dl.text("footprint every \u0394T", {sw1 + 0.008f * S, baseline(y)}, fs, kInk);
-  y += row;
-  small.yielded(dl, {mx, y + row / 2}, fr);
-  dl.text("yielded (" + std::to_string(yield_count) + ")", {sw1 + 0.008f * S, baseline(y)}, fs,
-          kInk);
-  y += row;
-  small.contact(dl, {mx, y + row / 2}, 0.8f);
-  dl.text("contact (" + std::to_string(report.contacts.size()) + ")",
-          {sw1 + 0.008f * S, baseline(y)}, fs, kInk);
-  y += row;
-  small.closest(dl, {mx, y + row / 2});
-  const std::string closest_label = report.closest_approach && report.min_clearance_m
-                                        ? "closest: " + fixed_text(*report.min_clearance_m, 2) +
-                                              " m, " + std::to_string(report.closest_approach->a) +
-                                              "\u2013" + std::to_string(*report.closest_approach->b)
-                                        : std::string("closest approach");
-  dl.text(closest_label, {sw1 + 0.008f * S, baseline(y)}, fs, kInk);
+  const Marks small(font, std::min(p.leg_row * 0.42f, 4.2f * p.P), u);
+  draw_legend(dl, p, font, small, robot_px);
   return dl;
 }
 

@@ -298,6 +298,7 @@ struct Rasterizer::Impl {
   int atlas_w = 0, atlas_h = 0;
   GLuint atlas_tex = 0;
   float white_u = 0.0f, white_v = 0.0f;
+  std::size_t batch_vertices = kMaxBatchVertices;
 
   std::vector<Vertex> vertices;
   std::vector<std::uint8_t> readback;
@@ -467,6 +468,20 @@ Rasterizer::~Rasterizer() {
   }
 }
 
+std::vector<VertexRange> vertex_batches(std::size_t vertices, std::size_t max_batch) {
+  // Whole triangles per batch, at least one.
+  const std::size_t batch = std::max<std::size_t>(3, max_batch / 3 * 3);
+  std::vector<VertexRange> out;
+  for (std::size_t first = 0; first < vertices; first += batch) {
+    out.push_back({first, std::min(batch, vertices - first)});
+  }
+  return out;
+}
+
+void Rasterizer::set_batch_vertices(std::size_t max_batch) {
+  impl_->batch_vertices = std::clamp<std::size_t>(max_batch, 3, kMaxBatchVertices);
+}
+
 Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersample) {
   Impl& m = *impl_;
   if (list.width <= 0 || list.height <= 0) throw std::invalid_argument("empty image size");
@@ -543,11 +558,15 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
-    const auto* base = reinterpret_cast<const std::uint8_t*>(m.vertices.data());
-    glVertexPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, x));
-    glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, u));
-    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), base + offsetof(Vertex, r));
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.vertices.size()));
+    // One draw call per batch: llvmpipe's vertex fetch indexes with 32-bit byte offsets, so one
+    // call over ~10^8 vertices (150,000 robots) crashes inside its JIT.
+    for (const VertexRange& r : vertex_batches(m.vertices.size(), m.batch_vertices)) {
+      const auto* base = reinterpret_cast<const std::uint8_t*>(m.vertices.data() + r.first);
+      glVertexPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, x));
+      glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, u));
+      glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), base + offsetof(Vertex, r));
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.count));
+    }
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);

@@ -28,6 +28,18 @@ struct Image {
   }
 };
 
+/// Most vertices one draw call gets (a multiple of 3): larger arrays are drawn in batches, since
+/// llvmpipe's vertex fetch overflows a 32-bit byte offset beyond ~10^8 vertices (20-byte vertices).
+/// 2^22 vertices are 80 MiB, far inside that, and few enough calls not to cost time.
+inline constexpr std::size_t kMaxBatchVertices = (std::size_t{1} << 22) / 3 * 3;
+
+struct VertexRange {
+  std::size_t first = 0, count = 0;
+};
+/// `vertices` split into consecutive ranges of at most `max_batch` (rounded down to whole
+/// triangles, at least one triangle) vertices.
+std::vector<VertexRange> vertex_batches(std::size_t vertices, std::size_t max_batch);
+
 /// Owns one OSMesa context, its framebuffers and the glyph atlas; reuse it across frames (context
 /// creation and atlas baking are the expensive parts). Not thread-safe; one per thread.
 class Rasterizer {
@@ -41,6 +53,8 @@ class Rasterizer {
   /// Draws `list` at its size. `supersample` in [1, 4]: render that many times larger and
   /// box-filter down (lowered automatically for very large images to bound memory).
   Image draw(const DisplayList& list, const Font& font, int supersample = 1);
+  /// Lowers the batch size (tests: a drawing split into many batches looks the same).
+  void set_batch_vertices(std::size_t max_batch);
 
  private:
   struct Impl;

@@ -8,6 +8,7 @@
 // before rendering starts: every output path is checked first and every file is written atomically.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -39,6 +40,8 @@ inline constexpr int kMaxSize = 8192;
 inline constexpr double kMaxFps = 240.0;
 /// Frame sequences longer than this are refused (ask for a lower --fps instead).
 inline constexpr long kMaxFrames = 100000;
+/// Largest |x| or |y| of a position in a report [m] (arena sides are at most 1e6 m).
+inline constexpr double kMaxCoordinate = 1e9;
 /// Largest report or CSV file read [bytes].
 inline constexpr std::size_t kMaxInputBytes = 512u << 20;
 
@@ -117,11 +120,66 @@ PathSample sample_at(const RobotView& robot, double t_s);
 // ---------------------------------------------------------------------------------------------
 // Outputs.
 
+/// Figure presets: a physical width, a resolution and text sizes in points that are legible at
+/// that size (the table is in path_plot.cpp, figure_preset()).
+enum class FigurePreset { page, column, slide };
+/// Footprint rings on the path plot: at every interval boundary, only at key moments (contacts,
+/// closest approach, where robots that did not arrive stopped), none, or automatic (every dT up
+/// to kCrowdRobots robots drawn in colour, key moments beyond).
+enum class Rings { automatic, none, every_dt, key_moments };
+/// What a path's colour shows: the robot (a palette), its speed or the time (a colour scale with
+/// a colour bar).
+enum class ColourBy { robot, speed, time };
+
+/// Limits of the figure options (checked once, by check_plot_options).
+inline constexpr double kMinWidthIn = 1.0, kMaxWidthIn = 40.0;
+inline constexpr double kMinDpi = 30.0, kMaxDpi = 1200.0;
+/// Up to this many robots in colour: each its own colour and legend entry, rings every dT.
+inline constexpr std::size_t kCrowdRobots = 12;
+/// Most ids a --robots list may name.
+inline constexpr std::size_t kMaxRobotList = 1000000;
+
 struct PlotOptions {
-  /// Image width and height [px], in [kMinSize, kMaxSize].
-  int size = 1600;
+  /// Image width [px], in [kMinSize, kMaxSize]; 0 = width_in * dpi. The height follows the
+  /// arena's aspect ratio and the text (at most kMaxSize).
+  int size = 0;
+  FigurePreset figure = FigurePreset::page;
+  /// Physical width [in], in [kMinWidthIn, kMaxWidthIn]; 0 = the preset's (or size / dpi).
+  double width_in = 0.0;
+  /// Resolution [px per inch], in [kMinDpi, kMaxDpi]; 0 = the preset's (or size / width_in).
+  double dpi = 0.0;
+  Rings rings = Rings::automatic;
+  /// Robot ids drawn in colour, with legend entries; the others faint. Empty = all.
+  std::vector<int> robots;
+  ColourBy colour_by = ColourBy::robot;
   /// TrueType font; empty = DejaVu Sans in the usual system locations.
   std::string font_path;
+};
+
+/// A figure size resolved from PlotOptions: pixels, physical size and text sizes.
+struct FigureSize {
+  int width_px = 1600;
+  double width_in = 6.4, dpi = 250.0;
+  /// Text sizes [pt] and the base line width [pt] of the preset.
+  double tick_pt = 8, label_pt = 9, title_pt = 10, legend_pt = 8, line_pt = 0.29;
+  float px_per_pt() const { return static_cast<float>(dpi / 72.0); }
+};
+
+/// Resolves and validates the figure options: throws RenderError naming the option
+/// (--width-px, --width-in, --dpi) when a value or the resulting width is out of range.
+FigureSize resolve_figure(const PlotOptions& options);
+/// Parses "column", "page", "slide" / "none", "every-dt", "key-moments" / "robot", "speed",
+/// "time" / "1,4,7" or "1-20" (ids and ranges, comma-separated); RenderError otherwise.
+FigurePreset parse_figure_preset(const std::string& text);
+Rings parse_rings(const std::string& text);
+ColourBy parse_colour_by(const std::string& text);
+std::vector<int> parse_robot_list(const std::string& text);
+/// Throws RenderError when an id in options.robots is not in the report.
+void check_robot_subset(const ReportView& report, const PlotOptions& options);
+
+/// Where a path plot goes: any of the three may be empty, not all.
+struct PlotOutputs {
+  std::string png, svg, pdf;
 };
 
 struct FrameOptions {
@@ -131,6 +189,8 @@ struct FrameOptions {
   std::string font_path;
   /// The ffmpeg program (a name looked up in PATH, or a path) used for video output.
   std::string ffmpeg = "ffmpeg";
+  /// Called after each frame with (frames done, frame count); empty = silent.
+  std::function<void(long, long)> progress;
 };
 
 /// Throws RenderError unless the size / fps is in range. Called by the write_* functions too.
@@ -138,17 +198,27 @@ void check_size(int size);
 void check_fps(double fps);
 
 /// Draws the path plot (Figure 2 of the paper): arena with a 1 m grid, every robot's path, start
-/// and goal markers, footprints at interval boundaries, contacts, legend, title. Writes a PNG to
-/// `png_path` and/or an SVG of the same drawing to `svg_path` (either may be empty, not both).
+/// and goal markers, footprints, contacts, legend, title. Writes a PNG, an SVG (grouped per robot)
+/// and/or a vector PDF (cairo) of the same display list.
+void write_path_plot(const ReportView& report, const PlotOptions& options,
+                     const PlotOutputs& outputs);
+/// The same, PNG and/or SVG only (either may be empty, not both).
 void write_path_plot(const ReportView& report, const PlotOptions& options,
                      const std::string& png_path, const std::string& svg_path);
 
 /// Renders one frame per 1/fps simulated seconds from t = 0 to the report's end time. Writes each
 /// frame as `frames_dir`/frame_NNNNN.png (if `frames_dir` is not empty) and/or pipes them to ffmpeg
 /// to make `video_path` (if not empty). ffmpeg's presence, the folders and the frame count are
-/// checked before anything is drawn. Returns the number of frames.
+/// checked before anything is drawn; a missing frame folder is created (its parent must exist)
+/// just before the first frame is written. Returns the number of frames.
 long write_frames(const ReportView& report, const FrameOptions& options,
                   const std::string& frames_dir, const std::string& video_path);
+
+/// Outputs for a `--plot` file (PNG, or SVG / PDF by its extension) and an `--svg` file.
+PlotOutputs plot_outputs(const std::string& plot, const std::string& svg);
+/// Checks a frame folder: an existing writable folder (false), or one that can be created in an
+/// existing writable parent (true). Throws FileError otherwise.
+bool check_frame_folder(const std::string& frames_dir);
 
 /// The path of a frame in a frame folder (frame_00042.png, more digits beyond 99999 frames).
 std::string frame_path(const std::string& frames_dir, long index, long frame_count);

@@ -82,6 +82,20 @@ class Checker {
     if (!v.is_array() || v.size() != 2) fail(field, "expected [x, y]");
     return {number(v[0], field + "[0]"), number(v[1], field + "[1]")};
   }
+  /// A position in the arena's frame: finite, and within kMaxCoordinate (larger values are no
+  /// run's output and would overflow pixel coordinates).
+  double coordinate(const json& v, const std::string& field) const {
+    const double d = number(v, field);
+    if (std::abs(d) > kMaxCoordinate) {
+      fail(field,
+           "position " + json(d).dump() + " m is beyond +-" + json(kMaxCoordinate).dump() + " m");
+    }
+    return d;
+  }
+  Vec2 position(const json& v, const std::string& field) const {
+    if (!v.is_array() || v.size() != 2) fail(field, "expected [x, y]");
+    return {coordinate(v[0], field + "[0]"), coordinate(v[1], field + "[1]")};
+  }
 
  private:
   const std::string& source_;
@@ -157,8 +171,8 @@ ReportView parse_report(const json& r, const std::string& source) {
     rb.id = c.integer(c.key(jr, w, "id"), w + ".id");
     if (!ids.insert(rb.id).second)
       c.fail(w + ".id", "robot id " + std::to_string(rb.id) + " repeats");
-    rb.start = c.vec2(c.key(jr, w, "start"), w + ".start");
-    rb.goal = c.vec2(c.key(jr, w, "goal"), w + ".goal");
+    rb.start = c.position(c.key(jr, w, "start"), w + ".start");
+    rb.goal = c.position(c.key(jr, w, "goal"), w + ".goal");
     rb.reached = c.boolean(c.key(jr, w, "reached"), w + ".reached");
     rb.travel_time_s = c.number_or_null(c.key(jr, w, "travel_time_s"), w + ".travel_time_s");
     const std::string pw = w + ".path";
@@ -171,7 +185,7 @@ ReportView parse_report(const json& r, const std::string& source) {
       if (!s.is_array() || s.size() != 4) c.fail(sw, "expected [t_s, x_m, y_m, heading_deg]");
       PathSample ps;
       ps.t_s = c.number(s[0], sw + "[0]");
-      ps.pos = {c.number(s[1], sw + "[1]"), c.number(s[2], sw + "[2]")};
+      ps.pos = {c.coordinate(s[1], sw + "[1]"), c.coordinate(s[2], sw + "[2]")};
       ps.heading_deg = c.number(s[3], sw + "[3]");
       if (!rb.path.empty() && ps.t_s <= rb.path.back().t_s) {
         c.fail(sw + "[0]", "sample times must increase (" + std::to_string(ps.t_s) + " after " +
@@ -205,7 +219,7 @@ ReportView parse_report(const json& r, const std::string& source) {
     } else {
       ct.b = robot_ref(b, w + ".b");
     }
-    ct.point = c.vec2(c.key(jc, w, "point"), w + ".point");
+    ct.point = c.position(c.key(jc, w, "point"), w + ".point");
     v.contacts.push_back(ct);
   }
 
@@ -216,7 +230,7 @@ ReportView parse_report(const json& r, const std::string& source) {
     ca.t_s = c.number(c.key(jc, w, "t"), w + ".t");
     ca.a = robot_ref(c.key(jc, w, "a"), w + ".a");
     ca.b = robot_ref(c.key(jc, w, "b"), w + ".b");
-    ca.point = c.vec2(c.key(jc, w, "point"), w + ".point");
+    ca.point = c.position(c.key(jc, w, "point"), w + ".point");
     v.closest_approach = ca;
   }
 

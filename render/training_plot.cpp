@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "render/drawings.hpp"
 #include "render/marks.hpp"
@@ -41,11 +42,20 @@ struct Axis {
   float map(double v) const {
     const double a = log ? std::log10(lo) : lo, b = log ? std::log10(hi) : hi;
     const double x = log ? std::log10(v) : v;
-    return p0 + static_cast<float>((x - a) / (b - a)) * (p1 - p0);
+    // Halves first: x - a overflows for values near +-DBL_MAX.
+    return p0 + static_cast<float>((x / 2 - a / 2) / (b / 2 - a / 2)) * (p1 - p0);
   }
 };
 
 }  // namespace
+
+long training_tick_count(double lo, double hi, double step) {
+  if (!(step > 0) || !std::isfinite(step) || !std::isfinite(lo) || !std::isfinite(hi) || hi < lo) {
+    return 1;
+  }
+  const double n = std::floor((hi / 2 - lo / 2) / (step / 2) * (1 + 1e-9) + 1e-6) + 1;
+  return static_cast<long>(std::clamp(n, 1.0, 1000.0));
+}
 
 TrainingCurve parse_training_csv(std::string_view text, const std::string& source) {
   TrainingCurve curve;
@@ -135,10 +145,13 @@ DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font
     y.lo = std::pow(10.0, std::floor(std::log10(lo)));
     y.hi = std::pow(10.0, std::ceil(std::log10(hi)));
   } else {
-    const double span = hi > lo ? hi - lo : std::max(1.0, std::abs(hi));
-    ystep = nice_step(span * 1.1, 8);
-    y.lo = std::floor((lo - (hi > lo ? 0.0 : span / 2)) / ystep) * ystep;
-    y.hi = std::ceil((hi + (hi > lo ? 0.0 : span / 2)) / ystep) * ystep;
+    // Every quantity in halves: hi - lo overflows to inf for fitness near +-DBL_MAX (-9e307 and
+    // 9e307), which made the step 1.0 and the tick loop below never advance.
+    const double half_span = hi > lo ? hi / 2 - lo / 2 : std::max(0.5, std::abs(hi) / 2);
+    ystep = nice_step(half_span * 1.1, 4);  // = nice_step(span * 1.1, 8), without overflow
+    const double pad = hi > lo ? 0.0 : half_span;
+    y.lo = std::max(-std::numeric_limits<double>::max(), std::floor((lo - pad) / ystep) * ystep);
+    y.hi = std::min(std::numeric_limits<double>::max(), std::ceil((hi + pad) / ystep) * ystep);
     if (y.hi <= y.lo) y.hi = y.lo + ystep;
   }
 
@@ -146,7 +159,10 @@ DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font
   const Stroke grid{kGridGrey, std::max(1.0f, u)};
   // Vertical grid and generation ticks.
   const double xstep = std::max(1.0, nice_step(x.hi - x.lo, 10));
-  for (double g = std::ceil(x.lo / xstep) * xstep; g <= x.hi + 1e-9; g += xstep) {
+  const double g0 = std::ceil(x.lo / xstep) * xstep;
+  const long gn = training_tick_count(g0, x.hi, xstep);
+  for (long gi = 0; gi < gn; ++gi) {
+    const double g = g0 + static_cast<double>(gi) * xstep;
     const float p = x.map(g);
     dl.line({p, py0}, {p, py1}, grid);
     dl.text(tick_label(g, xstep), {p, py1 + 0.006f * S + 1.15f * fs_tick}, fs_tick, kInk,
@@ -176,8 +192,12 @@ DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font
       }
     }
   } else {
-    for (double v = y.lo; v <= y.hi + ystep * 1e-6; v += ystep)
+    // Counted, not accumulated: the loop ends whatever the magnitudes.
+    const long n = training_tick_count(y.lo, y.hi, ystep);
+    for (long i = 0; i < n; ++i) {
+      const double v = y.lo + static_cast<double>(i) * ystep;
       ytick(v, tick_label(v, ystep), true);
+    }
   }
   dl.rect(px0, py0, px1, py1, std::nullopt, Stroke{kGrey, 2.0f * u});
   dl.text("generation", {(px0 + px1) / 2, py1 + 0.006f * S + 1.15f * fs_tick + 1.7f * fs_axis},
@@ -227,13 +247,13 @@ DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font
 
 void write_training_plot(const TrainingCurve& curve, const PlotOptions& options,
                          const std::string& png_path, const std::string& svg_path) {
-  check_size(options.size);
+  const int size = resolve_figure(options).width_px;
   if (png_path.empty() && svg_path.empty())
     throw RenderError("training plot: no output file given");
   if (!png_path.empty()) check_writable(png_path);
   if (!svg_path.empty()) check_writable(svg_path);
   const Font font(options.font_path);
-  const DisplayList dl = build_training_plot(curve, options.size, font);
+  const DisplayList dl = build_training_plot(curve, size, font);
   if (!png_path.empty()) {
     Rasterizer raster;
     write_file_atomic(png_path, encode_png(raster.draw(dl, font)));

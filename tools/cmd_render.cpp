@@ -15,9 +15,11 @@ namespace multinav::cli {
 namespace {
 
 struct RenderArgs {
-  std::string report, plot, svg, frames, video;
+  std::string report, plot, svg, pdf, frames, video;
   double fps = 10.0;
-  int size = 0;
+  int size = 0, width_px = 0;
+  double width_in = 0.0, dpi = 0.0;
+  std::string figure = "page", rings = "auto", robots, colour_by = "robot";
 };
 
 struct TrainingArgs {
@@ -26,16 +28,28 @@ struct TrainingArgs {
 };
 
 void run_render(const RenderArgs& a, bool size_given, bool fps_given) {
-  if (a.plot.empty() && a.svg.empty() && a.frames.empty() && a.video.empty()) {
-    throw UsageError("render: nothing to do; give --plot, --svg, --frames or --video");
+  if (a.plot.empty() && a.svg.empty() && a.pdf.empty() && a.frames.empty() && a.video.empty()) {
+    throw UsageError("render: nothing to do; give --plot, --svg, --pdf, --frames or --video");
   }
   if (fps_given && a.frames.empty() && a.video.empty()) {
     throw UsageError("render: --fps applies to --frames and --video only");
   }
+  if (size_given && a.width_px != 0) {
+    throw UsageError("render: give --size or --width-px, not both");
+  }
+  // Every option value checked where it enters, before any file is read or written.
   render::PlotOptions plot;
   render::FrameOptions frames;
-  if (size_given) plot.size = frames.size = a.size;
-  render::check_size(plot.size);
+  if (size_given) frames.size = a.size;
+  plot.size = size_given ? a.size : a.width_px;
+  plot.width_in = a.width_in;
+  plot.dpi = a.dpi;
+  plot.figure = render::parse_figure_preset(a.figure);
+  plot.rings = render::parse_rings(a.rings);
+  plot.colour_by = render::parse_colour_by(a.colour_by);
+  if (!a.robots.empty()) plot.robots = render::parse_robot_list(a.robots);
+  render::resolve_figure(plot);
+  render::check_size(frames.size);
   render::check_fps(a.fps);
   frames.fps = a.fps;
   if (!a.video.empty() && render::find_program(frames.ffmpeg).empty()) {
@@ -44,10 +58,25 @@ void run_render(const RenderArgs& a, bool size_given, bool fps_given) {
         "`apt-get install ffmpeg` (or write PNG frames with --frames DIR)");
   }
   // All outputs checked before the first one is drawn.
-  if (!a.plot.empty()) check_writable(a.plot);
-  if (!a.svg.empty()) check_writable(a.svg);
+  render::PlotOutputs outputs = render::plot_outputs(a.plot, a.svg);
+  if (!a.pdf.empty()) {
+    if (!outputs.pdf.empty()) throw UsageError("render: two PDF outputs (--plot and --pdf)");
+    outputs.pdf = a.pdf;
+  }
+  for (const std::string* p : {&outputs.png, &outputs.svg, &outputs.pdf}) {
+    if (!p->empty()) check_writable(*p);
+  }
   if (!a.video.empty()) check_writable(a.video);
-  if (!a.frames.empty()) check_frames_dir(a.frames);
+  if (!a.frames.empty()) render::check_frame_folder(a.frames);
+  if (stderr_is_terminal()) {
+    frames.progress = [](long done, long total) {
+      if (done == total || done % 10 == 0) {
+        std::fprintf(stderr, "\rframe %ld / %ld", done, total);
+        if (done == total) std::fputc('\n', stderr);
+        std::fflush(stderr);
+      }
+    };
+  }
 
   const render::ReportView report = render::load_report(a.report);
   if (!a.frames.empty() || !a.video.empty()) {
@@ -58,10 +87,12 @@ void run_render(const RenderArgs& a, bool size_given, bool fps_given) {
                        std::to_string(render::kMaxFrames) + " frames; lower --fps");
     }
   }
-  if (!a.plot.empty() || !a.svg.empty()) {
-    render::write_path_plot(report, plot, a.plot, a.svg);
-    if (!a.plot.empty()) std::printf("wrote %s\n", a.plot.c_str());
-    if (!a.svg.empty()) std::printf("wrote %s\n", a.svg.c_str());
+  if (!outputs.png.empty() || !outputs.svg.empty() || !outputs.pdf.empty()) {
+    render::check_robot_subset(report, plot);
+    render::write_path_plot(report, plot, outputs);
+    for (const std::string* p : {&outputs.png, &outputs.svg, &outputs.pdf}) {
+      if (!p->empty()) std::printf("wrote %s\n", p->c_str());
+    }
   }
   if (!a.frames.empty() || !a.video.empty()) {
     const long n = render::write_frames(report, frames, a.frames, a.video);
@@ -95,15 +126,31 @@ void register_render(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Draw a saved run report: path plot (PNG/SVG), frames, video (docs/rendering.md)");
   cmd->add_option("report", args->report, "Report JSON written by `multinav run`")->required();
-  cmd->add_option("--plot", args->plot, "Path plot PNG (paths, footprints, contacts, legend)");
-  cmd->add_option("--svg", args->svg, "The same path plot as SVG");
-  cmd->add_option("--frames", args->frames, "Existing folder for frame_NNNNN.png, one per 1/fps s");
+  cmd->add_option("--plot", args->plot,
+                  "Path plot: PNG, or SVG / PDF when the name ends in .svg / .pdf");
+  cmd->add_option("--svg", args->svg, "The same path plot as SVG (grouped per robot)");
+  cmd->add_option("--pdf", args->pdf, "The same path plot as vector PDF");
+  cmd->add_option("--figure", args->figure,
+                  "Figure preset: page (6.4 in, 250 dpi), column (3.5 in, 300 dpi), slide (10 in, "
+                  "160 dpi); text sizes in points follow it (default page)");
+  cmd->add_option("--width-in", args->width_in, "Figure width [in], in [1, 40]");
+  cmd->add_option("--dpi", args->dpi, "Resolution [px per inch], in [30, 1200]");
+  cmd->add_option("--width-px", args->width_px, "Figure width [px], in [64, 8192]");
+  cmd->add_option("--rings", args->rings,
+                  "Footprint rings: every-dt, key-moments, none, auto (every dT up to 12 robots)");
+  cmd->add_option("--robots", args->robots,
+                  "Robots drawn in colour, e.g. 1,4,7 or 1-20 (the others faint)");
+  cmd->add_option("--colour-by,--color-by", args->colour_by,
+                  "Path colour: robot, speed or time (with a colour bar)");
+  cmd->add_option("--frames", args->frames,
+                  "Folder for frame_NNNNN.png, one per 1/fps s (created if missing)");
   CLI::Option* fps =
       cmd->add_option("--fps", args->fps, "Frames per simulated second, in (0, 240] (default 10)");
   cmd->add_option("--video", args->video,
                   "Video file made by ffmpeg from the frames (e.g. out.mp4)");
   CLI::Option* size = cmd->add_option(
-      "--size", args->size, "Image side in px, in [64, 8192] (default 1600 plot, 1024 frames)");
+      "--size", args->size,
+      "Plot width / frame side in px, in [64, 8192] (default 1600 plot, 1024 frames)");
   cmd->callback([args, fps, size, &exit_code] {
     run_render(*args, size->count() > 0, fps->count() > 0);
     exit_code = 0;

@@ -284,9 +284,9 @@ TEST_F(RenderTest, ImageIsTheRightWayUp) {
   EXPECT_NE(img.at(static_cast<int>(m.x - vp.scale * 0.5f), static_cast<int>(m.y)),
             robot_colour(0));
   // The path plot agrees: the start marker of a robot in the top-left corner is top left.
-  const Image plot = raster_->draw(build_path_plot(top, 400, *font_), *font_);
-  const Point p = path_plot_viewport(top, 400).to_px({5.0, 8.5});
-  EXPECT_LT(p.y, 200.0f);
+  const Image plot = raster_->draw(build_path_plot(top, 800, *font_), *font_);
+  const Point p = path_plot_viewport(top, 800, *font_).to_px({5.0, 8.5});
+  EXPECT_LT(p.y, 400.0f);
   EXPECT_EQ(plot.at(static_cast<int>(p.x) - 2, static_cast<int>(p.y) + 2), robot_colour(0));
 }
 
@@ -310,8 +310,8 @@ TEST_F(RenderTest, ContactAppearsRed) {
   // Far from the contact's time the frame shows no red at all.
   const Image later = raster_->draw(build_frame(v, 256, *font_, 4.0), *font_);
   EXPECT_EQ(red_near(later, c, 8), 0);
-  const Image plot = raster_->draw(build_path_plot(v, 400, *font_), *font_);
-  EXPECT_GT(red_near(plot, path_plot_viewport(v, 400).to_px({7.0, 7.0}), 5), 5);
+  const Image plot = raster_->draw(build_path_plot(v, 800, *font_), *font_);
+  EXPECT_GT(red_near(plot, path_plot_viewport(v, 800, *font_).to_px({7.0, 7.0}), 5), 5);
   // No robot colour passes for contact red.
   for (std::size_t i = 0; i < 21; ++i) EXPECT_FALSE(is_red(robot_colour(i))) << i;
 }
@@ -323,8 +323,8 @@ TEST_F(RenderTest, GridHasOneLinePerMetre) {
   const ReportView v = parse_report(j, "empty.json");
   const int size = 600;
   const Image img = raster_->draw(build_path_plot(v, size, *font_), *font_);
-  const Viewport vp = path_plot_viewport(v, size);
-  ASSERT_EQ(path_plot_grid_step(v, size), 1.0);
+  const Viewport vp = path_plot_viewport(v, size, *font_);
+  ASSERT_EQ(path_plot_grid_step(v, size, *font_), 1.0);
   // Along a row in the middle of the arena, between the frame lines, count grey runs.
   const int y = static_cast<int>(vp.to_px({0.0, 5.5}).y);
   const int xa = static_cast<int>(vp.to_px({0.0, 0.0}).x) + 4;
@@ -422,7 +422,8 @@ TEST_F(RenderTest, BadOutputsCreateNothing) {
   f.fps = 241;
   EXPECT_THROW(write_frames(v, f, dir.file(""), ""), RenderError);
   f.fps = 2;
-  EXPECT_THROW(write_frames(v, f, dir.file("missing"), ""), FileError);
+  // A missing frame folder is created, but only inside an existing folder.
+  EXPECT_THROW(write_frames(v, f, dir.file("missing/frames"), ""), FileError);
   f.ffmpeg = "multinav-no-such-ffmpeg";
   try {
     write_frames(v, f, dir.file(""), dir.file("out.mp4"));
