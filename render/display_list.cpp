@@ -105,6 +105,48 @@ void escaped(std::string& out, const std::string& text) {
 
 }  // namespace
 
+bool on_canvas(const Command& c, const DisplayList& list) {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0, pad = 0;
+  auto box = [&](const std::vector<Point>& pts) {
+    if (pts.empty()) return false;
+    x0 = x1 = pts[0].x;
+    y0 = y1 = pts[0].y;
+    for (const Point& p : pts) {
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+      y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    }
+    return true;
+  };
+  if (const auto* pl = std::get_if<PolylineCmd>(&c)) {
+    if (!box(pl->points)) return false;
+    pad = pl->stroke.width;
+  } else if (const auto* po = std::get_if<PolygonCmd>(&c)) {
+    if (!box(po->points)) return false;
+    pad = po->stroke ? po->stroke->width : 0.0f;
+  } else if (const auto* ci = std::get_if<CircleCmd>(&c)) {
+    const float r = ci->radius + (ci->stroke ? ci->stroke->width : 0.0f);
+    x0 = ci->centre.x - r, x1 = ci->centre.x + r, y0 = ci->centre.y - r, y1 = ci->centre.y + r;
+    // A ring that encloses the whole canvas draws nothing on it.
+    if (!ci->fill && ci->stroke) {
+      const float inner = ci->radius - ci->stroke->width;
+      const float dx = std::max(std::abs(ci->centre.x), std::abs(ci->centre.x - list.width));
+      const float dy = std::max(std::abs(ci->centre.y), std::abs(ci->centre.y - list.height));
+      if (inner > 0 && std::hypot(dx, dy) < inner - 2.0f) return false;
+    }
+  } else if (const auto* tx = std::get_if<TextCmd>(&c)) {
+    // Generous: text reaches at most about its size per character from its anchor.
+    const float reach = tx->size_px * (static_cast<float>(tx->text.size()) + 1.0f);
+    x0 = tx->pos.x - reach, x1 = tx->pos.x + reach, y0 = tx->pos.y - reach, y1 = tx->pos.y + reach;
+  } else {
+    return true;  // groups
+  }
+  pad += 2.0f;  // antialiasing feather
+  const bool finite =
+      std::isfinite(x0) && std::isfinite(x1) && std::isfinite(y0) && std::isfinite(y1);
+  return finite && x1 + pad >= 0 && y1 + pad >= 0 && x0 - pad <= static_cast<float>(list.width) &&
+         y0 - pad <= static_cast<float>(list.height);
+}
+
 std::string valid_text(std::string_view text) {
   std::string out;
   out.reserve(text.size());

@@ -3,6 +3,7 @@
 // either to the OpenGL rasterizer (PNG) or to the SVG writer, so both outputs show the same thing.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -86,6 +87,21 @@ using Command = std::variant<PolylineCmd, CircleCmd, PolygonCmd, TextCmd, GroupC
 /// Dash pattern (on, off) as multiples of the stroke width; shared by both backends.
 inline constexpr float kDashOn = 5.0f, kDashOff = 3.0f;
 inline constexpr float kDotOn = 1.0f, kDotOff = 1.6f;
+
+/// Most dash periods one stroke is cut into: a longer dashed stroke (a path or ring far larger
+/// than the image, in a pathological report) is drawn solid, which keeps the work bounded.
+inline constexpr float kMaxDashPeriods = 20000.0f;
+/// Whether stroke `s` is drawn dashed along `length` px (false: solid, or too many periods).
+inline bool draw_dashed(const Stroke& s, float length) {
+  if (s.dash == Dash::solid || !(s.width > 0.0f)) return false;
+  const float period = s.width * (s.dash == Dash::dashed ? kDashOn + kDashOff : kDotOn + kDotOff);
+  return std::isfinite(length) && length / period <= kMaxDashPeriods;
+}
+
+struct DisplayList;
+/// False when the command lies entirely outside the list's canvas (bounding box and stroke
+/// width); back ends skip such commands.
+bool on_canvas(const Command& c, const DisplayList& list);
 
 struct DisplayList {
   int width = 0, height = 0;

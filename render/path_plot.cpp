@@ -20,6 +20,11 @@ constexpr Rgba kGrey{90, 90, 90, 255};
 constexpr Rgba kGridGrey{222, 222, 222, 255};
 constexpr Rgba kFaint{200, 200, 200, 255};
 constexpr Rgba kNeutral{110, 110, 110, 255};
+/// Start-marker radius [pt] (robot numbers inside are as large), and the smallest radius at which
+/// the numbers are still drawn.
+constexpr float kMarkerPt = 5.0f, kMinNumberPt = 3.5f;
+/// Most footprint rings (every dT) in one plot.
+constexpr long kMaxFootprints = 8000;
 /// Colour-scale paths are split into runs of this many levels.
 constexpr int kScaleLevels = 48;
 
@@ -87,8 +92,7 @@ struct Plan {
 };
 
 std::string rings_text(Rings r) {
-  return r == Rings::every_dt ? "footprint every \u0394T"
-                              : "footprint at contacts, closest approach, stops";
+  return r == Rings::every_dt ? "footprint every \u0394T" : "footprint at contact, closest, stop";
 }
 
 std::string scale_title(ColourBy c) {
@@ -112,7 +116,7 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
   p.fs_title = static_cast<float>(p.fig.title_pt) * p.P;
   p.fs_sub = p.fs_tick;
   p.fs_leg = static_cast<float>(p.fig.legend_pt) * p.P;
-  p.margin = 0.6f * p.fs_tick;
+  p.margin = 0.4f * p.fs_tick;
   p.tick_len = 0.45f * p.fs_tick;
   p.width = p.fig.width_px;
   const float W = static_cast<float>(p.width);
@@ -291,12 +295,12 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
   }
   p.height = std::clamp(static_cast<int>(std::ceil(H)), kMinSize, kMaxSize);
 
-  // Markers: 4.2 pt, smaller when robots are many (at most a third of the space per robot);
-  // numbers only while they stay legible.
+  // Markers: kMarkerPt, smaller when robots are many (a sixth of the side of the square each
+  // robot has); their numbers (as large as the radius) only while they stay legible.
   const float area = arena_w_px * arena_h_px;
   const float per_robot = std::sqrt(area / static_cast<float>(std::max<std::size_t>(1, n)));
-  p.marker_r = std::max(1.2f * p.P, std::min(4.2f * p.P, 0.16f * per_robot));
-  p.numbers = p.marker_r >= 3.0f * p.P;
+  p.marker_r = std::max(1.2f * p.P, std::min(kMarkerPt * p.P, 0.16f * per_robot));
+  p.numbers = p.marker_r >= kMinNumberPt * p.P;
   return p;
 }
 
@@ -350,9 +354,14 @@ void draw_rings(DisplayList& dl, const Plan& p, const ReportView& report, std::s
   const Stroke ring{c, std::max(0.6f * p.u, (p.crowd ? 1.0f : 1.3f) * p.u)};
   if (p.rings == Rings::every_dt) {
     const double t_end = r.path.back().t_s;
-    // Keep pathological reports (tiny dT, long runs) bounded: at most 4000 footprints per robot.
-    const long nk = static_cast<long>(std::floor(t_end / report.dt_s + 1e-9)) + 1;
-    const long every = std::max(1L, nk / 4000 + 1);
+    // Keep pathological reports (tiny dT, long runs, huge robots) bounded: kMaxFootprints rings of
+    // up to 30 px radius in all (fewer when larger), shared by the robots (at least 20 each).
+    const double budget = kMaxFootprints * std::min(1.0, 30.0 / std::max(1.0f, robot_px));
+    const long per_robot =
+        std::max(20L, static_cast<long>(budget / static_cast<double>(report.robots.size())));
+    const double nk_d = std::floor(std::min(t_end / report.dt_s, 1e15) + 1e-9) + 1;
+    const long nk = static_cast<long>(nk_d);
+    const long every = std::max(1L, nk / per_robot + 1);
     for (long k = 0; k < nk; k += every) {
       const PathSample s = sample_at(r, static_cast<double>(k) * report.dt_s);
       dl.circle(p.vp.to_px(s.pos), robot_px, std::nullopt, ring);
@@ -596,7 +605,7 @@ DisplayList build_path_plot(const ReportView& report, const PlotOptions& options
   dl.end_group();
 
   // --- legend --------------------------------------------------------------------------------
-  const Marks small(font, std::min(p.leg_row * 0.42f, 4.2f * p.P), u);
+  const Marks small(font, std::min(p.leg_row * 0.42f, kMarkerPt * p.P), u);
   draw_legend(dl, p, font, small, robot_px);
   return dl;
 }

@@ -28,10 +28,10 @@ void source(cairo_t* cr, Rgba c) {
   cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0);
 }
 
-void stroke_with(cairo_t* cr, const Stroke& s) {
+void stroke_with(cairo_t* cr, const Stroke& s, float length) {
   source(cr, s.colour);
   cairo_set_line_width(cr, s.width);
-  if (s.dash == Dash::solid) {
+  if (!draw_dashed(s, length)) {
     cairo_set_dash(cr, nullptr, 0, 0);
   } else {
     const bool dashed = s.dash == Dash::dashed;
@@ -46,6 +46,14 @@ void stroke_with(cairo_t* cr, const Stroke& s) {
 double coord(float v) {
   if (!std::isfinite(v)) return std::isnan(v) ? 0.0 : (v > 0 ? 1e6 : -1e6);
   return std::clamp(static_cast<double>(v), -1e6, 1e6);
+}
+
+float length_of(const std::vector<Point>& pts) {
+  float l = 0.0f;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    l += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+  }
+  return l;
 }
 
 void path(cairo_t* cr, const std::vector<Point>& pts, bool closed) {
@@ -117,10 +125,11 @@ std::string to_pdf(const DisplayList& list, float px_per_pt, const Font& font) {
   cairo_fill(cr);
 
   for (const Command& c : list.commands) {
+    if (!on_canvas(c, list)) continue;
     if (const auto* pl = std::get_if<PolylineCmd>(&c)) {
       if (pl->points.size() < 2) continue;
       path(cr, pl->points, pl->closed);
-      stroke_with(cr, pl->stroke);
+      stroke_with(cr, pl->stroke, length_of(pl->points));
     } else if (const auto* ci = std::get_if<CircleCmd>(&c)) {
       cairo_new_path(cr);
       cairo_arc(cr, coord(ci->centre.x), coord(ci->centre.y), std::max(0.0, coord(ci->radius)), 0,
@@ -130,7 +139,7 @@ std::string to_pdf(const DisplayList& list, float px_per_pt, const Font& font) {
         source(cr, *ci->fill);
         cairo_fill_preserve(cr);
       }
-      if (ci->stroke) stroke_with(cr, *ci->stroke);
+      if (ci->stroke) stroke_with(cr, *ci->stroke, 2 * static_cast<float>(M_PI) * ci->radius);
     } else if (const auto* po = std::get_if<PolygonCmd>(&c)) {
       if (po->points.size() < 3) continue;
       path(cr, po->points, true);
@@ -138,7 +147,7 @@ std::string to_pdf(const DisplayList& list, float px_per_pt, const Font& font) {
         source(cr, *po->fill);
         cairo_fill_preserve(cr);
       }
-      if (po->stroke) stroke_with(cr, *po->stroke);
+      if (po->stroke) stroke_with(cr, *po->stroke, length_of(po->points));
     } else if (const auto* tx = std::get_if<TextCmd>(&c)) {
       const std::string text = valid_text(tx->text);
       if (text.empty()) continue;

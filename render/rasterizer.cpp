@@ -60,7 +60,11 @@ class Tessellator {
   void polyline(const std::vector<Point>& pts_in, const Stroke& s, bool closed) {
     std::vector<Point> pts = dedupe(pts_in, closed);
     if (pts.size() < 2 || s.width <= 0.0f) return;
-    if (s.dash == Dash::solid) {
+    float length = 0.0f;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      length += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+    }
+    if (!draw_dashed(s, length)) {
       solid(pts, s.width, s.colour, closed);
       return;
     }
@@ -120,7 +124,7 @@ class Tessellator {
         if (hin > 0) ring(c.centre, r1, col, c.radius + hin, col, a0, a1, m);
         ring(c.centre, c.radius + hin, col, c.radius + hout, clear(col), a0, a1, m);
       };
-      if (c.stroke->dash == Dash::solid) {
+      if (!draw_dashed(*c.stroke, full * c.radius)) {
         stroke_arc(0.0f, full, n);
       } else {
         const bool dashed = c.stroke->dash == Dash::dashed;
@@ -504,7 +508,9 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
   // Tessellate in display-list order (painter's algorithm) into one triangle array.
   m.vertices.clear();
   std::size_t estimate = 0;
-  for (const Command& c : list.commands) estimate += vertex_estimate(c, static_cast<float>(k));
+  for (const Command& c : list.commands) {
+    if (on_canvas(c, list)) estimate += vertex_estimate(c, static_cast<float>(k));
+  }
   m.vertices.reserve(estimate);
   Tessellator tess(m.vertices, m.white_u, m.white_v, static_cast<float>(k));
   const float kf = static_cast<float>(k);
@@ -514,6 +520,7 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
     return s;
   };
   for (const Command& c : list.commands) {
+    if (!on_canvas(c, list)) continue;
     if (const auto* pl = std::get_if<PolylineCmd>(&c)) {
       std::vector<Point> pts;
       pts.reserve(pl->points.size());

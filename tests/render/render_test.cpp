@@ -1,11 +1,17 @@
 // Tests of the render library on small synthetic reports: report validation, pixel placement and
 // colours, orientation, grid, text, PNG round trip, determinism, output safety, training CSVs.
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -539,6 +545,573 @@ TEST(TrainingCsvTest, WritesPlot) {
   EXPECT_EQ(w, 256);
   stbi_image_free(px);
   EXPECT_THROW(load_training_csv(dir.file("none.csv")), FileError);
+}
+
+TEST(TrainingCsvTest, HugeFitnessRangeEndsWithFewTicks) {
+  // -9e307 .. 9e307: hi - lo overflows to inf; the tick loop used to spin forever.
+  const Font font;
+  const TrainingCurve c = parse_training_csv(
+      "generation,best_fitness,mean_fitness\n0,-9e307,9e307\n1,9e307,-9e307\n", "huge.csv");
+  const DisplayList dl = build_training_plot(c, 400, font);
+  std::size_t texts = 0;
+  for (const Command& cmd : dl.commands) texts += std::holds_alternative<TextCmd>(cmd);
+  EXPECT_LT(texts, 40u);
+  EXPECT_GT(texts, 4u);
+  EXPECT_EQ(training_tick_count(0, 10, 1), 11);
+  EXPECT_EQ(training_tick_count(-1e308, 1e308, 5e307), 5);
+  EXPECT_EQ(training_tick_count(-9e307, 9e307, 1.0), 1000);  // bounded, even with a bad step
+  EXPECT_EQ(training_tick_count(0, 1, std::numeric_limits<double>::infinity()), 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Batched drawing (issue 14.1: one huge glDrawArrays crashed llvmpipe)
+
+TEST(VertexBatchTest, SplitsIntoWholeTriangles) {
+  const auto b = vertex_batches(10, 4);  // 4 -> 3 (whole triangles)
+  ASSERT_EQ(b.size(), 4u);
+  EXPECT_EQ(b[0].first, 0u);
+  EXPECT_EQ(b[0].count, 3u);
+  EXPECT_EQ(b[3].first, 9u);
+  EXPECT_EQ(b[3].count, 1u);
+  EXPECT_TRUE(vertex_batches(0, 99).empty());
+  EXPECT_EQ(vertex_batches(5, 0).size(), 2u);  // at least one triangle per batch
+  std::size_t total = 0;
+  for (const VertexRange& r : vertex_batches(1000003, kMaxBatchVertices)) {
+    EXPECT_LE(r.count, kMaxBatchVertices);
+    total += r.count;
+  }
+  EXPECT_EQ(total, 1000003u);
+  EXPECT_EQ(kMaxBatchVertices % 3, 0u);
+}
+
+TEST_F(RenderTest, BatchedDrawLooksTheSame) {
+  const ReportView v = parse_report(base_report(), "ok.json");
+  const DisplayList dl = build_path_plot(v, 300, *font_);
+  const Image one = raster_->draw(dl, *font_);
+  Rasterizer small;
+  small.set_batch_vertices(3 * 50);  // hundreds of draw calls
+  const Image many = small.draw(dl, *font_);
+  EXPECT_EQ(one.rgb, many.rgb);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Figures: physical sizes, presets, crowds, SVG groups, PDF
+
+/// A report of `n` robots moving on parallel lines in a 20 x 10 m arena.
+json crowd_report(int n) {
+  json r = base_report();
+  r["arena"] = {20.0, 10.0};
+  r["robots"] = json::array();
+  r["decisions"] = json::array();
+  for (int i = 0; i < n; ++i) {
+    const double y = 0.5 + 9.0 * i / std::max(1, n - 1);
+    r["robots"].push_back(robot_json(i + 1, {1, y}, {19, y}, 10, 0));
+  }
+  return r;
+}
+
+/// Checks that `text` is well-formed XML (a small strict parser: tags nest, attributes are
+/// quoted, entities known, no character XML forbids, valid UTF-8) and collects the group ids.
+struct XmlCheck {
+  bool ok = true;
+  std::string error;
+  std::vector<std::string> group_ids;
+};
+
+XmlCheck check_xml(const std::string& x) {
+  XmlCheck r;
+  auto fail = [&](const std::string& why, std::size_t at) {
+    if (r.ok) r.error = why + " at byte " + std::to_string(at);
+    r.ok = false;
+  };
+  if (valid_text(x) != x) fail("invalid UTF-8 or forbidden character", 0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const auto c = static_cast<unsigned char>(x[i]);
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') fail("control character", i);
+  }
+  auto entity_ok = [&](std::size_t at) {
+    for (const char* e : {"&amp;", "&lt;", "&gt;", "&quot;", "&apos;"}) {
+      if (x.compare(at, std::strlen(e), e) == 0) return true;
+    }
+    return false;
+  };
+  std::vector<std::string> stack;
+  std::size_t i = 0;
+  while (i < x.size() && r.ok) {
+    if (x[i] != '<') {
+      if (x[i] == '&' && !entity_ok(i)) fail("bad entity", i);
+      ++i;
+      continue;
+    }
+    if (x.compare(i, 2, "<?") == 0) {
+      i = x.find("?>", i);
+      if (i == std::string::npos) {
+        fail("unterminated <?", 0);
+        break;
+      }
+      i += 2;
+      continue;
+    }
+    const bool closing = x.compare(i, 2, "</") == 0;
+    const std::size_t j = i + (closing ? 2 : 1);
+    std::size_t k = j;
+    while (k < x.size() && (std::isalnum(static_cast<unsigned char>(x[k])) || x[k] == '-')) ++k;
+    const std::string name = x.substr(j, k - j);
+    if (name.empty()) fail("empty tag name", i);
+    if (closing) {
+      if (stack.empty() || stack.back() != name || k >= x.size() || x[k] != '>') {
+        fail("mismatched </" + name, i);
+      }
+      if (!stack.empty()) stack.pop_back();
+      i = k + 1;
+      continue;
+    }
+    std::string id;
+    while (r.ok) {
+      while (k < x.size() && std::isspace(static_cast<unsigned char>(x[k]))) ++k;
+      if (k >= x.size()) {
+        fail("unterminated tag", i);
+        break;
+      }
+      if (x[k] == '>' || x.compare(k, 2, "/>") == 0) break;
+      const std::size_t a = k;
+      while (k < x.size() && x[k] != '=' && !std::isspace(static_cast<unsigned char>(x[k]))) ++k;
+      const std::string attr = x.substr(a, k - a);
+      if (k + 1 >= x.size() || x[k] != '=' || x[k + 1] != '"') {
+        fail("unquoted attribute " + attr, k);
+        break;
+      }
+      const std::size_t end = x.find('"', k + 2);
+      if (end == std::string::npos) {
+        fail("unterminated attribute", k);
+        break;
+      }
+      const std::string value = x.substr(k + 2, end - k - 2);
+      if (value.find('<') != std::string::npos) fail("< in attribute", k);
+      for (std::size_t q = value.find('&'); q != std::string::npos; q = value.find('&', q + 1)) {
+        if (!entity_ok(k + 2 + q)) fail("bad entity in attribute", k);
+      }
+      if (value.find("inf") != std::string::npos || value.find("nan") != std::string::npos) {
+        fail("non-finite number in " + attr, k);
+      }
+      if (attr == "id") id = value;
+      k = end + 1;
+    }
+    if (!r.ok) break;
+    if (name == "g") r.group_ids.push_back(id);
+    if (x[k] == '>') {
+      stack.push_back(name);
+      i = k + 1;
+    } else {
+      i = k + 2;
+    }
+  }
+  if (r.ok && !stack.empty()) fail("unclosed <" + stack.back() + ">", x.size());
+  return r;
+}
+
+/// Smallest text size [px] of the texts outside marker groups (robot numbers), and the sizes of
+/// the tick labels "0" (x and y axes).
+struct TextSizes {
+  float smallest = 1e9f;
+  std::vector<float> zero_labels;
+};
+TextSizes text_sizes(const DisplayList& dl) {
+  TextSizes t;
+  std::vector<std::string> groups;
+  for (const Command& c : dl.commands) {
+    if (const auto* g = std::get_if<GroupCmd>(&c)) {
+      if (g->id.empty()) {
+        groups.pop_back();
+      } else {
+        groups.push_back(g->id);
+      }
+    } else if (const auto* tx = std::get_if<TextCmd>(&c)) {
+      const bool marker = !groups.empty() && groups.back().ends_with("-markers");
+      if (!marker) t.smallest = std::min(t.smallest, tx->size_px);
+      if (tx->text == "0" && !groups.empty() && groups.back() == "axes") {
+        t.zero_labels.push_back(tx->size_px);
+      }
+    }
+  }
+  return t;
+}
+
+TEST(FigureTest, PresetsAndSizesResolveAndAreChecked) {
+  PlotOptions o;
+  FigureSize f = resolve_figure(o);
+  EXPECT_EQ(f.width_px, 1600);  // the page preset keeps the old default width
+  o.figure = FigurePreset::column;
+  f = resolve_figure(o);
+  EXPECT_EQ(f.width_px, 1050);
+  EXPECT_DOUBLE_EQ(f.dpi, 300);
+  EXPECT_GE(f.tick_pt, 7.0);
+  o.width_in = 3.5;
+  o.dpi = 600;
+  EXPECT_EQ(resolve_figure(o).width_px, 2100);
+  o.size = 700;  // pixels and inches given: dpi follows
+  EXPECT_DOUBLE_EQ(resolve_figure(o).dpi, 200);
+  auto error = [](PlotOptions p) {
+    try {
+      resolve_figure(p);
+    } catch (const RenderError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  PlotOptions bad;
+  bad.width_in = 0.5;
+  EXPECT_NE(error(bad).find("--width-in"), std::string::npos);
+  bad.width_in = std::nan("");
+  EXPECT_NE(error(bad).find("--width-in"), std::string::npos);
+  bad = {};
+  bad.dpi = 5000;
+  EXPECT_NE(error(bad).find("--dpi"), std::string::npos);
+  bad = {};
+  bad.width_in = 40;
+  bad.dpi = 1200;  // 48000 px
+  EXPECT_NE(error(bad).find("px wide"), std::string::npos);
+  bad = {};
+  bad.size = 10;
+  EXPECT_NE(error(bad).find("out of range"), std::string::npos);
+  EXPECT_EQ(parse_figure_preset("slide"), FigurePreset::slide);
+  EXPECT_THROW(parse_figure_preset("poster"), RenderError);
+  EXPECT_EQ(parse_rings("key-moments"), Rings::key_moments);
+  EXPECT_THROW(parse_rings("some"), RenderError);
+  EXPECT_EQ(parse_colour_by("speed"), ColourBy::speed);
+  EXPECT_THROW(parse_colour_by("mood"), RenderError);
+  EXPECT_EQ(parse_robot_list("1,4,7"), (std::vector<int>{1, 4, 7}));
+  EXPECT_EQ(parse_robot_list("3-5,1"), (std::vector<int>{1, 3, 4, 5}));
+  EXPECT_EQ(parse_robot_list("-2--1"), (std::vector<int>{-2, -1}));
+  for (const char* t : {"", "1,", "a", "5-1", "1-99999999", "1.5"}) {
+    EXPECT_THROW(parse_robot_list(t), RenderError) << t;
+  }
+}
+
+TEST_F(RenderTest, TextSizesAreInPointsAtTheChosenSize) {
+  const ReportView v = parse_report(base_report(), "ok.json");
+  for (const FigurePreset preset : {FigurePreset::column, FigurePreset::page}) {
+    PlotOptions o;
+    o.figure = preset;
+    const FigureSize f = resolve_figure(o);
+    const DisplayList dl = build_path_plot(v, o, *font_);
+    EXPECT_EQ(dl.width, f.width_px);
+    const TextSizes t = text_sizes(dl);
+    ASSERT_EQ(t.zero_labels.size(), 2u);
+    for (float s : t.zero_labels) EXPECT_NEAR(s, f.tick_pt * f.dpi / 72.0, 0.01);
+    EXPECT_GE(t.smallest, 7.0 * f.dpi / 72.0 - 0.01);  // nothing but robot numbers below 7 pt
+  }
+  // 3.5 in wide at the page preset's text sizes (the issue's `--width-in 3.5`): still >= 7 pt.
+  PlotOptions o;
+  o.width_in = 3.5;
+  const FigureSize f = resolve_figure(o);
+  EXPECT_GE(text_sizes(build_path_plot(v, o, *font_)).smallest, 7.0 * f.dpi / 72.0 - 0.01);
+
+  // Pixels: a 7 pt digit at 300 dpi is 29.2 px (em); its ink is the digit height, ~0.73 em.
+  const float em = 7.0f * 300.0f / 72.0f;
+  DisplayList dl;
+  dl.width = dl.height = 80;
+  dl.text("0", {20.0f, 60.0f}, em, Rgba{0, 0, 0, 255});
+  const Image img = raster_->draw(dl, *font_);
+  int top = -1, bottom = -1;
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 80; ++x) {
+      if (img.at(x, y).r < 128) {
+        if (top < 0) top = y;
+        bottom = y;
+      }
+    }
+  }
+  ASSERT_GE(top, 0);
+  EXPECT_NEAR(static_cast<float>(bottom - top + 1), 0.73f * em, 2.0f);
+}
+
+TEST_F(RenderTest, HeightFollowsTheArenaWithTightMargins) {
+  const ReportView wide = parse_report(crowd_report(3), "wide.json");  // 20 x 10 m
+  PlotOptions o;
+  const DisplayList dl = build_path_plot(wide, o, *font_);
+  const Viewport vp = path_plot_viewport(wide, o, *font_);
+  EXPECT_GT(vp.scale, 0.0f);
+  EXPECT_LT(dl.height, dl.width);  // not square
+  const Image img = raster_->draw(dl, *font_);
+  auto blank_row = [&](int y) {
+    for (int x = 0; x < img.width; ++x) {
+      if (!is_background(img.at(x, y))) return false;
+    }
+    return true;
+  };
+  int blank_top = 0, blank_bottom = 0;
+  while (blank_top < img.height && blank_row(blank_top)) ++blank_top;
+  while (blank_bottom < img.height && blank_row(img.height - 1 - blank_bottom)) ++blank_bottom;
+  // The old square layout left about 18 % of the height blank.
+  EXPECT_LT(blank_top + blank_bottom, img.height * 0.05) << blank_top << " + " << blank_bottom;
+}
+
+TEST_F(RenderTest, PaletteHasTwelveDistinctColoursThenDashes) {
+  for (std::size_t i = 0; i < kPaletteSize; ++i) {
+    for (std::size_t j = 0; j < i; ++j) EXPECT_NE(robot_colour(i), robot_colour(j)) << i << j;
+    EXPECT_EQ(robot_dash(i), Dash::solid);
+    EXPECT_FALSE(is_red(robot_colour(i)));
+  }
+  EXPECT_GE(kPaletteSize, 12u);
+  EXPECT_EQ(robot_dash(kPaletteSize), Dash::dashed);
+  EXPECT_EQ(robot_colour(kPaletteSize), robot_colour(0));
+}
+
+TEST_F(RenderTest, CrowdsDropPerRobotLegendAndThinOut) {
+  auto legend_texts = [&](const DisplayList& dl) {
+    std::vector<std::string> out;
+    bool in_legend = false;
+    for (const Command& c : dl.commands) {
+      if (const auto* g = std::get_if<GroupCmd>(&c)) in_legend = g->id == "legend";
+      if (const auto* t = std::get_if<TextCmd>(&c); t && in_legend) out.push_back(t->text);
+    }
+    return out;
+  };
+  auto count_prefix = [](const std::vector<std::string>& v, const std::string& p) {
+    return std::count_if(v.begin(), v.end(),
+                         [&](const std::string& s) { return s.starts_with(p); });
+  };
+  auto path_width = [](const DisplayList& dl) {
+    for (const Command& c : dl.commands) {
+      if (const auto* pl = std::get_if<PolylineCmd>(&c); pl && pl->points.size() > 10) {
+        return pl->stroke.width;
+      }
+    }
+    return 0.0f;
+  };
+  const ReportView few = parse_report(crowd_report(5), "few.json");
+  const ReportView many = parse_report(crowd_report(100), "many.json");
+  PlotOptions o;
+  const DisplayList a = build_path_plot(few, o, *font_);
+  const DisplayList b = build_path_plot(many, o, *font_);
+  EXPECT_EQ(count_prefix(legend_texts(a), "3: "), 1);
+  EXPECT_EQ(count_prefix(legend_texts(b), "3: "), 0);
+  EXPECT_EQ(count_prefix(legend_texts(b), "path of a robot (100)"), 1);
+  EXPECT_LT(path_width(b), path_width(a));
+  // Rings: every dT for few robots, only key moments (none here) for many.
+  auto circles = [](const DisplayList& dl) {
+    return std::count_if(dl.commands.begin(), dl.commands.end(), [](const Command& c) {
+      const auto* ci = std::get_if<CircleCmd>(&c);
+      return ci && !ci->fill;
+    });
+  };
+  EXPECT_GE(circles(a), 5 * 6);  // 6 interval boundaries in 10 s at dT 2 s
+  EXPECT_LT(circles(b), 10);
+  o.rings = Rings::none;
+  EXPECT_LT(circles(build_path_plot(few, o, *font_)), 5);
+  // A subset: its robots in the legend, the rest one faint entry.
+  o.rings = Rings::automatic;
+  o.robots = parse_robot_list("1-3");
+  const auto texts = legend_texts(build_path_plot(many, o, *font_));
+  EXPECT_EQ(count_prefix(texts, "2: "), 1);
+  EXPECT_EQ(count_prefix(texts, "50: "), 0);
+  EXPECT_EQ(count_prefix(texts, "other robots (97)"), 1);
+  o.robots = {1000};
+  EXPECT_THROW(check_robot_subset(many, o), RenderError);
+  // Colour by speed: a colour bar with its title.
+  o.robots.clear();
+  o.colour_by = ColourBy::speed;
+  const DisplayList s = build_path_plot(few, o, *font_);
+  bool bar = false;
+  for (const Command& c : s.commands) {
+    if (const auto* t = std::get_if<TextCmd>(&c)) bar = bar || t->text == "speed [m/s]";
+  }
+  EXPECT_TRUE(bar);
+}
+
+TEST_F(RenderTest, SvgIsGroupedPerRobotAndValid) {
+  TempDir dir;
+  const ReportView v = parse_report(base_report(), "ok.json");
+  write_path_plot(v, PlotOptions{}, "", dir.file("p.svg"));
+  const XmlCheck x = check_xml(read_all(dir.file("p.svg")));
+  ASSERT_TRUE(x.ok) << x.error;
+  for (const char* id : {"robots", "robot-1", "robot-2", "robot-1-markers", "robot-2-markers",
+                         "legend", "title", "axes"}) {
+    EXPECT_NE(std::find(x.group_ids.begin(), x.group_ids.end(), id), x.group_ids.end()) << id;
+  }
+  EXPECT_NE(read_all(dir.file("p.svg")).find("width=\"460.8pt\""), std::string::npos);
+}
+
+TEST_F(RenderTest, SvgStaysValidForHostileNamesAndNumbers) {
+  // Issue 14.10: a scene name with U+0000 and other control characters, and invalid UTF-8.
+  json j = base_report();
+  j["scene"] = std::string("a\0b\x01<&>\"\x7f\xff", 10) + "\u00e9";
+  const ReportView v = parse_report(j, "ctl.json");
+  const std::string svg = to_svg(build_path_plot(v, 400, *font_));
+  const XmlCheck x = check_xml(svg);
+  EXPECT_TRUE(x.ok) << x.error;
+  EXPECT_NE(svg.find("Scene a\xef\xbf\xbd"
+                     "b\xef\xbf\xbd&lt;&amp;&gt;&quot;"),
+            std::string::npos);
+  // A sample at x = 1e308 (no run writes one) is refused, naming the field.
+  json far = base_report();
+  far["robots"][0]["path"][1][1] = 1e308;
+  EXPECT_NE(expect_report_error(far).find("robots[0].path[1][1]"), std::string::npos);
+  // And the SVG writer never writes a non-finite number, whatever the list holds.
+  DisplayList dl;
+  dl.width = dl.height = 10;
+  dl.polyline({{std::numeric_limits<float>::infinity(), std::nanf("")}, {1e30f, -1e30f}}, Stroke{});
+  dl.circle({0, 0}, std::numeric_limits<float>::infinity(), std::nullopt, Stroke{});
+  dl.begin_group("unbalanced");
+  EXPECT_TRUE(check_xml(to_svg(dl)).ok) << check_xml(to_svg(dl)).error;
+}
+
+/// Output of a shell command, and its exit status.
+std::pair<std::string, int> run_command(const std::string& cmd) {
+  std::string out;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return {"", -1};
+  char buf[4096];
+  while (const std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = ::pclose(p);
+  return {out, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
+TEST_F(RenderTest, PdfParsesWithTheRightPageSizeAndRealText) {
+  if (find_program("pdfinfo").empty() || find_program("pdftoppm").empty() ||
+      find_program("pdftotext").empty()) {
+    GTEST_SKIP() << "poppler-utils (pdfinfo, pdftoppm, pdftotext) not installed";
+  }
+  TempDir dir;
+  const ReportView v = parse_report(base_report(), "ok.json");
+  PlotOptions o;
+  o.width_in = 3.5;
+  PlotOutputs out;
+  out.pdf = dir.file("p.pdf");
+  out.png = dir.file("p.png");
+  write_path_plot(v, o, out);
+  const FigureSize f = resolve_figure(o);
+  const DisplayList dl = build_path_plot(v, o, *font_);
+  const auto [info, rc] = run_command("pdfinfo '" + out.pdf + "' 2>&1");
+  ASSERT_EQ(rc, 0) << info;
+  const std::size_t at = info.find("Page size:");
+  ASSERT_NE(at, std::string::npos) << info;
+  double w_pt = 0, h_pt = 0;
+  ASSERT_EQ(std::sscanf(info.c_str() + at, "Page size: %lf x %lf pts", &w_pt, &h_pt), 2) << info;
+  EXPECT_NEAR(w_pt, 3.5 * 72, 0.01);  // 3.5 in
+  EXPECT_NEAR(h_pt, dl.height / f.px_per_pt(), 0.01);
+  EXPECT_NE(info.find("Pages:           1"), std::string::npos);
+  // Text stays text: the reader extracts the title and tick labels.
+  const auto [text, rc2] = run_command("pdftotext '" + out.pdf + "' - 2>&1");
+  EXPECT_EQ(rc2, 0);
+  EXPECT_NE(text.find("Scene test"), std::string::npos) << text;
+  EXPECT_NE(text.find("x [m]"), std::string::npos);
+  // A real reader rasterizes it at the figure's resolution to the PNG's size.
+  const auto [ppm, rc3] = run_command("pdftoppm -png -r " + std::to_string(f.dpi) + " '" + out.pdf +
+                                      "' '" + dir.file("r") + "' 2>&1");
+  ASSERT_EQ(rc3, 0) << ppm;
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load(dir.file("r-1.png").c_str(), &w, &h, &n, 3);
+  ASSERT_NE(px, nullptr);
+  EXPECT_NEAR(w, dl.width, 1);
+  EXPECT_NEAR(h, dl.height, 1);
+  stbi_image_free(px);
+  // Same report, same bytes.
+  const std::string first = read_all(out.pdf);
+  write_path_plot(v, o, out);
+  EXPECT_EQ(read_all(out.pdf), first);
+}
+
+TEST_F(RenderTest, BadFigureOptionsWriteNothing) {
+  TempDir dir;
+  const ReportView v = parse_report(base_report(), "ok.json");
+  PlotOutputs out;
+  out.png = dir.file("p.png");
+  out.pdf = dir.file("p.pdf");
+  PlotOptions o;
+  o.dpi = 10;
+  EXPECT_THROW(write_path_plot(v, o, out), RenderError);
+  o = {};
+  o.robots = {99};
+  EXPECT_THROW(write_path_plot(v, o, out), RenderError);
+  o = {};
+  out.svg = dir.file("nodir/p.svg");
+  EXPECT_THROW(write_path_plot(v, o, out), FileError);
+  EXPECT_EQ(dir.entries(), 0u);
+  EXPECT_EQ(plot_outputs("a.PDF", "").pdf, "a.PDF");
+  EXPECT_EQ(plot_outputs("a.svg", "").svg, "a.svg");
+  EXPECT_EQ(plot_outputs("a.png", "b.svg").svg, "b.svg");
+  EXPECT_THROW(plot_outputs("a.svg", "b.svg"), RenderError);
+}
+
+TEST_F(RenderTest, FrameFolderIsCreatedAfterTheChecks) {
+  TempDir dir;
+  const ReportView v = parse_report(base_report(), "ok.json");
+  FrameOptions f;
+  f.size = 64;
+  f.fps = 0.5;
+  long calls = 0;
+  f.progress = [&](long done, long total) {
+    EXPECT_EQ(done, ++calls);
+    EXPECT_EQ(total, 6);
+  };
+  EXPECT_EQ(write_frames(v, f, dir.file("new/"), ""), 6);
+  EXPECT_EQ(calls, 6);
+  EXPECT_TRUE(fs::exists(dir.file("new/frame_00005.png")));
+  // A bad fps is found before the folder is made.
+  f.fps = 0;
+  EXPECT_THROW(write_frames(v, f, dir.file("other"), ""), RenderError);
+  EXPECT_FALSE(fs::exists(dir.file("other")));
+  std::ofstream(dir.file("file")) << "x";
+  f.fps = 1;
+  EXPECT_THROW(write_frames(v, f, dir.file("file"), ""), FileError);
+}
+
+TEST_F(RenderTest, VideoAsksForFaststartInMp4) {
+  TempDir dir;
+  const std::string fake = dir.file("fake-ffmpeg");
+  // Records its arguments, writes the output (the last argument).
+  std::ofstream(fake) << "#!/bin/sh\necho \"$@\" > '" << dir.file("args") << "'\n"
+                      << "for last; do :; done\ncat > \"$last\"\n";
+  ::chmod(fake.c_str(), 0755);
+  const ReportView v = parse_report(base_report(), "ok.json");
+  FrameOptions f;
+  f.size = 64;
+  f.fps = 0.5;
+  f.ffmpeg = fake;
+  write_frames(v, f, "", dir.file("out.mp4"));
+  EXPECT_NE(read_all(dir.file("args")).find("-movflags +faststart"), std::string::npos);
+  write_frames(v, f, "", dir.file("out.webm"));
+  EXPECT_EQ(read_all(dir.file("args")).find("-movflags"), std::string::npos);
+}
+
+// Property (issue 14): any report that parses renders to PNG, SVG (valid XML), PDF and frames;
+// anything else is refused with a ReportError (exit 2). Random reports with extreme but
+// parseable values: huge and tiny arenas, coordinates at the limits, hostile names.
+TEST_F(RenderTest, AnyParsedReportRendersEverywhere) {
+  std::mt19937 rng(12345);
+  auto pick = [&](std::initializer_list<double> v) {
+    return *(v.begin() + std::uniform_int_distribution<std::size_t>(0, v.size() - 1)(rng));
+  };
+  TempDir dir;
+  int rendered = 0, refused = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    json j = base_report();
+    j["arena"] = {pick({1e-6, 0.5, 10, 1e6}), pick({1e-3, 10, 1e6})};
+    j["params"]["dt_s"] = pick({1e-3, 2, 1e9});
+    j["params"]["radius_m"] = pick({0, 1, 1e6});
+    j["scene"] = trial % 2 ? std::string("n\0\x1f\xfe", 4) : std::string("ok");
+    j["robots"][0]["path"][1][1] = pick({-1e9, 0, 1e9, 2e9, 1e308});
+    j["robots"][1]["path"][0][2] = pick({-5, 3, 1e9});
+    j["end_time_s"] = pick({0, 10, 1e6});
+    ReportView v;
+    try {
+      v = parse_report(j, "random.json");
+    } catch (const ReportError&) {
+      ++refused;
+      continue;
+    }
+    PlotOptions o;
+    o.figure = trial % 3 == 0 ? FigurePreset::column : FigurePreset::page;
+    PlotOutputs out{dir.file("p.png"), dir.file("p.svg"), dir.file("p.pdf")};
+    ASSERT_NO_THROW(write_path_plot(v, o, out)) << j.dump();
+    EXPECT_TRUE(check_xml(read_all(out.svg)).ok) << check_xml(read_all(out.svg)).error;
+    EXPECT_NO_THROW(raster_->draw(build_frame(v, 96, *font_, v.end_time_s / 2), *font_));
+    ++rendered;
+  }
+  EXPECT_GT(rendered, 5);
+  EXPECT_GT(refused, 0);
 }
 
 }  // namespace
