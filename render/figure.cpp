@@ -50,7 +50,10 @@ FigureSize resolve_figure(const PlotOptions& o) {
     throw RenderError("--dpi " + num(o.dpi) + " is out of range [" + num(kMinDpi) + ", " +
                       num(kMaxDpi) + "] px per inch");
   }
-  if (o.size != 0) check_size(o.size);
+  if (o.size != 0 && (o.size < kMinSize || o.size > kMaxSize)) {
+    throw RenderError("--width-px (or --size) " + std::to_string(o.size) + " is out of range [" +
+                      std::to_string(kMinSize) + ", " + std::to_string(kMaxSize) + "] px");
+  }
   // Two of (pixels, inches, dpi) fix the third; what is not given comes from the preset, the
   // physical width first (the text is sized for it).
   if (o.size != 0) {

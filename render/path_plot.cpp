@@ -23,6 +23,8 @@ constexpr Rgba kNeutral{110, 110, 110, 255};
 /// Start-marker radius [pt] (robot numbers inside are as large), and the smallest radius at which
 /// the numbers are still drawn.
 constexpr float kMarkerPt = 5.0f, kMinNumberPt = 3.5f;
+/// Smallest spacing of grid lines [pt].
+constexpr float kGridPt = 4.0f;
 /// Most footprint rings (every dT) in one plot.
 constexpr long kMaxFootprints = 8000;
 /// Colour-scale paths are split into runs of this many levels.
@@ -179,7 +181,11 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
   p.entries.push_back({Swatch::goal, "goal", {}});
   if (p.rings != Rings::none) p.entries.push_back({Swatch::ring, rings_text(p.rings), {}});
   std::size_t yields = 0;
-  for (const DecisionView& d : report.decisions) yields += d.role == Role::partial && d.round == 0;
+  for (const DecisionView& d : report.decisions) {
+    const int i = report.index_of(d.robot);
+    yields += d.role == Role::partial && d.round == 0 && i >= 0 &&
+              p.slot[static_cast<std::size_t>(i)] >= 0;  // the coloured robots' yields are drawn
+  }
   // Yield rings belong to the every-dT picture; in a crowd they bury the paths.
   if (p.rings == Rings::every_dt) {
     p.entries.push_back({Swatch::yielded, "yielded (" + std::to_string(yields) + ")", {}});
@@ -250,7 +256,10 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
     const float max_h = std::max(8.0f, std::min(1.25f * W, static_cast<float>(kMaxSize) * 0.6f));
     scale = std::min(avail_w / static_cast<float>(aw), max_h / static_cast<float>(ah));
     // Labels at least 3.5 label widths apart, on multiples of the grid step.
-    p.grid = scale >= 6.0f ? 1.0 : nice_step(6.0 / scale, 1);
+    // Grid lines no closer than kGridPt (in print: a 1 m grid on a 70 m arena at 3.5 in would
+    // be a grey wash), on 1-2-5 steps.
+    const float min_gap = std::max(6.0f, kGridPt * p.P);
+    p.grid = scale >= min_gap ? 1.0 : nice_step(min_gap / scale, 1);
     const float label_px = 2.2f * font.text_width("00.0", p.fs_tick) + p.fs_tick;
     p.label_step = std::max(p.grid, nice_step(label_px / scale, 1));
     step = p.label_step;
@@ -295,11 +304,11 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
   }
   p.height = std::clamp(static_cast<int>(std::ceil(H)), kMinSize, kMaxSize);
 
-  // Markers: kMarkerPt, smaller when robots are many (a sixth of the side of the square each
+  // Markers: kMarkerPt, smaller when robots are many (an eighth of the side of the square each
   // robot has); their numbers (as large as the radius) only while they stay legible.
   const float area = arena_w_px * arena_h_px;
   const float per_robot = std::sqrt(area / static_cast<float>(std::max<std::size_t>(1, n)));
-  p.marker_r = std::max(1.2f * p.P, std::min(kMarkerPt * p.P, 0.16f * per_robot));
+  p.marker_r = std::max(1.2f * p.P, std::min(kMarkerPt * p.P, 0.125f * per_robot));
   p.numbers = p.marker_r >= kMinNumberPt * p.P;
   return p;
 }

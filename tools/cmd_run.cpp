@@ -70,10 +70,12 @@ int run_command(const RunArgs& args) {
   config.net_path = args.net_path;
   const std::unique_ptr<Planner> planner = make_planner(planner_name, config);
   if (!args.report_path.empty()) check_writable(args.report_path);
+  // --plot writes PNG, or SVG / PDF by its extension.
+  const render::PlotOutputs plot_out = render::plot_outputs(args.plot_path, args.svg_path);
   if (!args.plot_path.empty()) check_writable(args.plot_path);
   if (!args.svg_path.empty()) check_writable(args.svg_path);
   if (!args.frames_dir.empty()) {
-    check_frames_dir(args.frames_dir);
+    render::check_frame_folder(args.frames_dir);
     render::check_fps(args.fps);
   }
   if (args.size != 0) render::check_size(args.size);
@@ -93,7 +95,7 @@ int run_command(const RunArgs& args) {
     if (!args.plot_path.empty() || !args.svg_path.empty()) {
       render::PlotOptions plot;
       if (args.size != 0) plot.size = args.size;
-      render::write_path_plot(view, plot, args.plot_path, args.svg_path);
+      render::write_path_plot(view, plot, plot_out);
     }
     if (!args.frames_dir.empty()) {
       render::FrameOptions frames;
@@ -135,9 +137,11 @@ void register_run(CLI::App& app, int& exit_code) {
   run->add_flag("--no-timings", args->no_timings,
                 "Write CPU times as null, so identical runs give byte-identical reports");
   run->add_flag("--quiet", args->quiet, "Print nothing (exit status and report only)");
-  run->add_option("--plot", args->plot_path, "Also draw the path plot (PNG) here");
+  run->add_option("--plot", args->plot_path,
+                  "Also draw the path plot here (PNG; SVG or PDF by extension)");
   run->add_option("--svg", args->svg_path, "Also draw the path plot as SVG here");
-  run->add_option("--frames", args->frames_dir, "Also render frames into this existing folder");
+  run->add_option("--frames", args->frames_dir,
+                  "Also render frames into this folder (created if missing)");
   run->add_option("--fps", args->fps, "Frames per simulated second for --frames (default 10)");
   run->add_option("--size", args->size, "Image size [px] (default 1600 plot, 1024 frames)");
   run->callback([args, &exit_code] { exit_code = run_command(*args); });
