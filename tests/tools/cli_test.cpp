@@ -162,7 +162,8 @@ TEST_F(Cli, UnusableOutputLocations) {
                   {"nofolder", "does not exist"});
   expect_rejected({"train", "--out", work("a.json"), "--checkpoint", work("a.json")},
                   {"must be different files"});
-  expect_rejected({"render", in("r.json"), "--frames", work("nofolder")},
+  // A missing frame folder is created (issue 15), but not a missing parent.
+  expect_rejected({"render", in("r.json"), "--frames", work("nofolder/frames")},
                   {"nofolder", "does not exist"});
   // A folder without write permission (meaningless for root, who may write anywhere).
   fs::create_directories(work_ / "locked");
