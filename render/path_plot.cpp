@@ -308,7 +308,9 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
   // robot has); their numbers (as large as the radius) only while they stay legible.
   const float area = arena_w_px * arena_h_px;
   const float per_robot = std::sqrt(area / static_cast<float>(std::max<std::size_t>(1, n)));
-  p.marker_r = std::max(1.2f * p.P, std::min(kMarkerPt * p.P, 0.125f * per_robot));
+  // (Presets with large text, the slide, get markers in proportion.)
+  const float marker_pt = std::max(kMarkerPt, 0.6f * static_cast<float>(p.fig.tick_pt));
+  p.marker_r = std::max(1.2f * p.P, std::min(marker_pt * p.P, 0.125f * per_robot));
   p.numbers = p.marker_r >= kMinNumberPt * p.P;
   return p;
 }
