@@ -60,7 +60,11 @@ class Tessellator {
   void polyline(const std::vector<Point>& pts_in, const Stroke& s, bool closed) {
     std::vector<Point> pts = dedupe(pts_in, closed);
     if (pts.size() < 2 || s.width <= 0.0f) return;
-    if (s.dash == Dash::solid) {
+    float length = 0.0f;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      length += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+    }
+    if (!draw_dashed(s, length)) {
       solid(pts, s.width, s.colour, closed);
       return;
     }
@@ -120,7 +124,7 @@ class Tessellator {
         if (hin > 0) ring(c.centre, r1, col, c.radius + hin, col, a0, a1, m);
         ring(c.centre, c.radius + hin, col, c.radius + hout, clear(col), a0, a1, m);
       };
-      if (c.stroke->dash == Dash::solid) {
+      if (!draw_dashed(*c.stroke, full * c.radius)) {
         stroke_arc(0.0f, full, n);
       } else {
         const bool dashed = c.stroke->dash == Dash::dashed;
@@ -298,6 +302,7 @@ struct Rasterizer::Impl {
   int atlas_w = 0, atlas_h = 0;
   GLuint atlas_tex = 0;
   float white_u = 0.0f, white_v = 0.0f;
+  std::size_t batch_vertices = kMaxBatchVertices;
 
   std::vector<Vertex> vertices;
   std::vector<std::uint8_t> readback;
@@ -467,6 +472,20 @@ Rasterizer::~Rasterizer() {
   }
 }
 
+std::vector<VertexRange> vertex_batches(std::size_t vertices, std::size_t max_batch) {
+  // Whole triangles per batch, at least one.
+  const std::size_t batch = std::max<std::size_t>(3, max_batch / 3 * 3);
+  std::vector<VertexRange> out;
+  for (std::size_t first = 0; first < vertices; first += batch) {
+    out.push_back({first, std::min(batch, vertices - first)});
+  }
+  return out;
+}
+
+void Rasterizer::set_batch_vertices(std::size_t max_batch) {
+  impl_->batch_vertices = std::clamp<std::size_t>(max_batch, 3, kMaxBatchVertices);
+}
+
 Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersample) {
   Impl& m = *impl_;
   if (list.width <= 0 || list.height <= 0) throw std::invalid_argument("empty image size");
@@ -489,7 +508,9 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
   // Tessellate in display-list order (painter's algorithm) into one triangle array.
   m.vertices.clear();
   std::size_t estimate = 0;
-  for (const Command& c : list.commands) estimate += vertex_estimate(c, static_cast<float>(k));
+  for (const Command& c : list.commands) {
+    if (on_canvas(c, list)) estimate += vertex_estimate(c, static_cast<float>(k));
+  }
   m.vertices.reserve(estimate);
   Tessellator tess(m.vertices, m.white_u, m.white_v, static_cast<float>(k));
   const float kf = static_cast<float>(k);
@@ -499,6 +520,7 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
     return s;
   };
   for (const Command& c : list.commands) {
+    if (!on_canvas(c, list)) continue;
     if (const auto* pl = std::get_if<PolylineCmd>(&c)) {
       std::vector<Point> pts;
       pts.reserve(pl->points.size());
@@ -543,11 +565,15 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
-    const auto* base = reinterpret_cast<const std::uint8_t*>(m.vertices.data());
-    glVertexPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, x));
-    glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, u));
-    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), base + offsetof(Vertex, r));
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.vertices.size()));
+    // One draw call per batch: llvmpipe's vertex fetch indexes with 32-bit byte offsets, so one
+    // call over ~10^8 vertices (150,000 robots) crashes inside its JIT.
+    for (const VertexRange& r : vertex_batches(m.vertices.size(), m.batch_vertices)) {
+      const auto* base = reinterpret_cast<const std::uint8_t*>(m.vertices.data() + r.first);
+      glVertexPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, x));
+      glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, u));
+      glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), base + offsetof(Vertex, r));
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.count));
+    }
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);

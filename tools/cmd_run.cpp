@@ -7,6 +7,7 @@
 #include "coordination/run.hpp"
 #include "planners/planner.hpp"
 #include "render/render.hpp"
+#include "render/viewer/viewer.hpp"
 #include "scenes/file_io.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
@@ -28,6 +29,7 @@ struct RunArgs {
   bool no_timings = false;
   bool quiet = false;
   std::string plot_path, svg_path, frames_dir;
+  std::string view_path;
   double fps = 10.0;
   int size = 0;
 };
@@ -80,10 +82,13 @@ int run_command(const RunArgs& args) {
   const Params params =
       resolve_run_params(loaded, preset, parse_param_overrides(args.params), planner.get());
   if (!args.report_path.empty()) check_writable(args.report_path);
+  // --plot writes PNG, or SVG / PDF by its extension.
+  const render::PlotOutputs plot_out = render::plot_outputs(args.plot_path, args.svg_path);
   if (!args.plot_path.empty()) check_writable(args.plot_path);
   if (!args.svg_path.empty()) check_writable(args.svg_path);
+  if (!args.view_path.empty()) check_writable(args.view_path);
   if (!args.frames_dir.empty()) {
-    check_frames_dir(args.frames_dir);
+    render::check_frame_folder(args.frames_dir);
     render::check_fps(args.fps);
   }
   if (args.size != 0) render::check_size(args.size);
@@ -97,13 +102,16 @@ int run_command(const RunArgs& args) {
   const ReportHeader header{planner_name, options.strategy, preset, !args.no_timings};
   const nlohmann::json report = report_to_json(loaded.scene, params, header, result);
   if (!args.report_path.empty()) write_file_atomic(args.report_path, report_text(report));
+  if (!args.view_path.empty()) {
+    viewer::write_viewer(render::parse_report(report, loaded.source), args.view_path);
+  }
   if (!args.plot_path.empty() || !args.svg_path.empty() || !args.frames_dir.empty()) {
     // Drawn from the report itself, exactly as `multinav render` would draw the saved file.
     const render::ReportView view = render::parse_report(report, loaded.source);
     if (!args.plot_path.empty() || !args.svg_path.empty()) {
       render::PlotOptions plot;
       if (args.size != 0) plot.size = args.size;
-      render::write_path_plot(view, plot, args.plot_path, args.svg_path);
+      render::write_path_plot(view, plot, plot_out);
     }
     if (!args.frames_dir.empty()) {
       render::FrameOptions frames;
@@ -146,9 +154,13 @@ void register_run(CLI::App& app, int& exit_code) {
   run->add_flag("--no-timings", args->no_timings,
                 "Write CPU times as null, so identical runs give byte-identical reports");
   run->add_flag("--quiet", args->quiet, "Print nothing (exit status and report only)");
-  run->add_option("--plot", args->plot_path, "Also draw the path plot (PNG) here");
+  run->add_option("--plot", args->plot_path,
+                  "Also draw the path plot here (PNG; SVG or PDF by extension)");
   run->add_option("--svg", args->svg_path, "Also draw the path plot as SVG here");
-  run->add_option("--frames", args->frames_dir, "Also render frames into this existing folder");
+  run->add_option("--view", args->view_path,
+                  "Also write the interactive HTML viewer here (docs/viewer.md)");
+  run->add_option("--frames", args->frames_dir,
+                  "Also render frames into this folder (created if missing)");
   run->add_option("--fps", args->fps, "Frames per simulated second for --frames (default 10)");
   run->add_option("--size", args->size, "Image size [px] (default 1600 plot, 1024 frames)");
   run->callback([args, &exit_code] { exit_code = run_command(*args); });
