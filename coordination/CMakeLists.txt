@@ -3,7 +3,8 @@ add_library(multinav_coordination
   interval_planner.cpp
   partial_coordination.cpp
   run.cpp
-  report.cpp)
+  report.cpp
+  cost.cpp)
 target_include_directories(multinav_coordination PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(multinav_coordination PUBLIC multinav_planners)
 # Training of Approach 1's network (issue 3): fitness modes, GA driver, checkpoints.

@@ -102,8 +102,21 @@ void check_experiment(const ExperimentSpec& spec) {
   check_list(spec.strategies, "strategies");
   check_list(spec.presets, "presets");
   for (const std::string& name : spec.planners) make_planner(name, spec.planner_config);
+  // A network file is read and checked even when no nn planner uses it: a corrupt one is a mistake.
+  if (!spec.planner_config.net_path.empty()) make_planner("nn", spec.planner_config);
   for (const ExperimentScene& s : spec.scenes) {
-    for (Preset preset : spec.presets) experiment_params(s, preset, spec.overrides);
+    for (Preset preset : spec.presets) {
+      const Params params = experiment_params(s, preset, spec.overrides);
+      RunCostOptions cost;
+      cost.path_every_s = 0.0;  // as the jobs run
+      cost.report = false;
+      const std::string over =
+          check_run_cost(estimate_run_cost(s.scene, params, cost), spec.budget);
+      if (!over.empty()) {
+        throw std::invalid_argument(s.source + " (preset " + std::string(preset_name(preset)) +
+                                    "): " + over);
+      }
+    }
   }
 }
 
@@ -141,7 +154,14 @@ ExperimentRun run_experiment(const ExperimentSpec& spec, int threads,
         options.box2d = spec.box2d;
         options.path_every_s = 0.0;  // summaries need no paths: memory stays small
         options.record_decisions = false;
+        // A stop request also ends the runs in progress, at their next interval: one long run
+        // must not keep a signalled compare busy.
+        options.stop = [&] { return stopped.load() || (stop && stop()); };
         const RunResult run = run_scene(s.scene, params, *planners[job.planner], options);
+        if (run.stopped) {
+          stopped = true;
+          return;
+        }
         JobResult& out = results[i];
         out.job = job;
         for (const RobotResult& r : run.robots) {

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "coordination/cost.hpp"
 #include "coordination/interval_planner.hpp"
 #include "planners/planner.hpp"
 #include "scenes/scene.hpp"
@@ -40,6 +41,8 @@ struct ExperimentSpec {
   PlannerConfig planner_config;
   /// Box2D verification (true) or the planner-level analytic model.
   bool box2d = true;
+  /// Budget of each run (no paths are recorded); check_experiment refuses a scene past it.
+  RunBudget budget;
 };
 
 /// Random scenes of the paper's setting at its density (8 robots on 19.95 x 19.95 m, arena side
@@ -82,14 +85,17 @@ struct JobResult {
 };
 
 /// Checks the spec before anything runs: non-empty, duplicate-free lists, known planners, every
-/// scene valid under every preset with the overrides. Throws std::invalid_argument (lists,
+/// scene valid under every preset with the overrides and within the run budget (estimate_run_cost;
+/// std::invalid_argument naming the scene). Throws std::invalid_argument (lists,
 /// planners, overrides) or SceneError (a scene, naming its source).
 void check_experiment(const ExperimentSpec& spec);
 
 /// Progress: called after each job with (jobs done, jobs total), from worker threads but never
 /// concurrently.
 using ExperimentProgress = std::function<void(int done, int total)>;
-/// Polled before each job; when it returns true no further job starts (running ones finish).
+/// Polled before each job and before every interval of the running jobs; when it returns true no
+/// further job starts and the running ones end at their next interval. May be called from several
+/// worker threads at once.
 using ExperimentStop = std::function<bool()>;
 
 struct ExperimentRun {

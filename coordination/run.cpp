@@ -52,6 +52,10 @@ RunResult run_scene(const Scene& scene, const Params& params, const Planner& pla
   double t = 0.0;
   int parked = 0;
   for (int k = 0; parked < n && t < params.time_limit_s - 1e-9; ++k) {
+    if (options.stop && options.stop()) {
+      result.stopped = true;
+      break;
+    }
     context.interval = k;
     const double cpu0 = thread_cpu_seconds();
     std::vector<RobotPlan> plans = plan_interval(

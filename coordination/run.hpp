@@ -2,6 +2,7 @@
 // travel times, contacts and decisions until every robot is parked or the time limit.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct RunOptions {
   bool record_decisions = true;
   /// Optional observer of every planner call.
   PlanObserver observer;
+  /// Optional stop request (a signal), polled before every interval: when it returns true the run
+  /// ends there with RunResult::stopped set (its outcome is then incomplete, not a verdict).
+  std::function<bool()> stop;
 };
 
 /// One path sample.
@@ -61,6 +65,8 @@ struct RunResult {
   int planner_calls = 0;
   double planning_cpu_s = 0.0;
   double physics_cpu_s = 0.0;
+  /// RunOptions::stop asked the run to end early.
+  bool stopped = false;
 };
 
 /// Runs a validated scene with the parameters in force. Deterministic.

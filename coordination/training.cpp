@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <mutex>
 #include <stdexcept>
 
@@ -129,7 +130,8 @@ FitnessBreakdown finish(FitnessBreakdown b, const Network& net, const FitnessPen
 
 }  // namespace
 
-ImitationSet build_imitation_set(const TrainingOptions& options, int threads) {
+ImitationSet build_imitation_set(const TrainingOptions& options, int threads,
+                                 const TrainingStop& stop) {
   ImitationSet set;
   set.params = preset_params(options.preset);
   std::vector<std::vector<ImitationDecision>> per_scene(options.scenes);
@@ -150,7 +152,8 @@ ImitationSet build_imitation_set(const TrainingOptions& options, int threads) {
       std::lock_guard<std::mutex> lock(m);
       out.push_back(record_decision(req, cmd, scene.arena_w, scene.arena_h));
     };
-    run_scene(scene, set.params, oracle, ro);
+    ro.stop = stop;
+    if (run_scene(scene, set.params, oracle, ro).stopped) throw TrainingStopped();
   });
   set.scene_begin.push_back(0);
   for (const auto& v : per_scene) {
@@ -242,9 +245,11 @@ FitnessBreakdown imitation_fitness(const Network& net, const ImitationSet& set,
 }
 
 FitnessBreakdown travel_time_fitness(const Network& net, std::span<const Scene> scenes,
-                                     const Params& params, const FitnessPenalties& penalties) {
+                                     const Params& params, const FitnessPenalties& penalties,
+                                     const TrainingStop& stop) {
   const NnPlanner planner(net);
   RunOptions ro;
+  ro.stop = stop;
   ro.box2d = false;
   ro.path_every_s = 0.0;
   ro.record_decisions = false;
@@ -252,6 +257,7 @@ FitnessBreakdown travel_time_fitness(const Network& net, std::span<const Scene> 
   double total = 0.0;
   for (const Scene& scene : scenes) {
     const RunResult result = run_scene(scene, params, planner, ro);
+    if (result.stopped) throw TrainingStopped();
     total += result.total_travel_time_s;
     b.hits += result.robot_contacts;
     for (const RobotResult& robot : result.robots) b.violations += robot.violations;
@@ -261,8 +267,9 @@ FitnessBreakdown travel_time_fitness(const Network& net, std::span<const Scene> 
   return finish(b, net, penalties);
 }
 
-Trainer::Trainer(const TrainingOptions& options, int threads)
+Trainer::Trainer(const TrainingOptions& options, int threads, TrainingStop stop)
     : options_(options),
+      stop_(std::move(stop)),
       params_(preset_params(options.preset)),
       ga_(
           [&] {
@@ -276,7 +283,7 @@ Trainer::Trainer(const TrainingOptions& options, int threads)
           [](const BitString& g) { return canonical_genome(g); }, threads) {
   const int nthreads = resolve_threads(threads);
   if (options_.fitness == FitnessMode::imitation) {
-    set_ = build_imitation_set(options_, nthreads);
+    set_ = build_imitation_set(options_, nthreads, stop_);
   } else {
     scenes_.resize(options_.scenes);
     parallel_for(options_.scenes, nthreads,
@@ -285,9 +292,10 @@ Trainer::Trainer(const TrainingOptions& options, int threads)
 }
 
 FitnessBreakdown Trainer::evaluate(const BitString& genome) const {
+  if (stop_ && stop_()) throw TrainingStopped();
   const Network net = decode_genome(genome, options_.weights);
   if (options_.fitness == FitnessMode::imitation) return imitation_fitness(net, set_);
-  return travel_time_fitness(net, scenes_, params_);
+  return travel_time_fitness(net, scenes_, params_, {}, stop_);
 }
 
 NetworkFile trained_network_file(const TrainingOptions& o, const GaState& state) {
@@ -346,6 +354,16 @@ namespace {
   throw std::invalid_argument(source + ": " + field + ": " + problem);
 }
 
+/// Rejects keys `j` (an object) has beyond `known`, as the network reader does.
+void only_keys(const nlohmann::json& j, std::initializer_list<const char*> known,
+               const std::string& source, const std::string& prefix) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || it.key() == k;
+    if (!ok) bad(source, prefix + it.key(), "unknown key");
+  }
+}
+
 const nlohmann::json& need(const nlohmann::json& j, const char* key, const std::string& source,
                            const std::string& prefix) {
   auto it = j.find(key);
@@ -382,12 +400,18 @@ double prob(const nlohmann::json& v, const std::string& source, const std::strin
 
 Checkpoint parse_checkpoint(const std::string& text, const std::string& source) {
   nlohmann::json j;
+  // A NUL byte would end nlohmann's parse early and silently accept what follows it.
+  if (text.find('\0') != std::string::npos) {
+    throw std::invalid_argument(source + ": not valid JSON: NUL byte at offset " +
+                                std::to_string(text.find('\0')));
+  }
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
     throw std::invalid_argument(source + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) bad(source, "(top level)", "expected a JSON object");
+  only_keys(j, {"format", "options", "ga"}, source, "");
   const std::string format = text_of(need(j, "format", source, ""), source, "format");
   if (format != kCheckpointFormat) {
     bad(source, "format", "\"" + format + "\" is not \"" + std::string(kCheckpointFormat) + "\"");
@@ -395,6 +419,10 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   const nlohmann::json& o = need(j, "options", source, "");
   if (!o.is_object()) bad(source, "options", "expected an object");
   const std::string p = "options.";
+  only_keys(o,
+            {"fitness", "preset", "scenes", "robots", "seed", "weights", "population",
+             "generations", "crossover", "mutation", "tournament", "elitism", "out", "curve"},
+            source, p);
   Checkpoint c;
   TrainingOptions& t = c.options;
   const std::string fitness = text_of(need(o, "fitness", source, p), source, p + "fitness");

@@ -12,8 +12,10 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -96,9 +98,21 @@ struct ImitationSet {
   std::vector<int> scene_begin;
 };
 
+/// A stop request (a signal) polled during training: before every genome's evaluation and every
+/// interval of the training runs. When it returns true the work throws TrainingStopped.
+using TrainingStop = std::function<bool()>;
+
+/// Thrown when a TrainingStop asked training to end; the GaState being stepped is then
+/// incomplete and must not be saved (the previous checkpoint stays the one to resume from).
+class TrainingStopped : public std::runtime_error {
+ public:
+  TrainingStopped() : std::runtime_error("training stopped") {}
+};
+
 /// Runs every training scene once with the oracle (analytic executor, in parallel over scenes)
 /// and records its decisions. Deterministic for any thread count.
-ImitationSet build_imitation_set(const TrainingOptions& options, int threads);
+ImitationSet build_imitation_set(const TrainingOptions& options, int threads,
+                                 const TrainingStop& stop = {});
 
 /// The penalty checks of one imitation decision for a command.
 struct DecisionPenalty {
@@ -137,12 +151,13 @@ FitnessBreakdown imitation_fitness(const Network& net, const ImitationSet& set,
 /// the total travel time, plus 200 per robot-robot contact, 2000 per violation, 2000 for too few
 /// neurons.
 FitnessBreakdown travel_time_fitness(const Network& net, std::span<const Scene> scenes,
-                                     const Params& params, const FitnessPenalties& penalties = {});
+                                     const Params& params, const FitnessPenalties& penalties = {},
+                                     const TrainingStop& stop = {});
 
 /// The GA over genomes with the chosen fitness. Construction does the precomputation.
 class Trainer {
  public:
-  Trainer(const TrainingOptions& options, int threads);
+  Trainer(const TrainingOptions& options, int threads, TrainingStop stop = {});
   // The GA's fitness function refers to this object.
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
@@ -160,6 +175,7 @@ class Trainer {
 
  private:
   TrainingOptions options_;
+  TrainingStop stop_;
   Params params_;
   ImitationSet set_;
   std::vector<Scene> scenes_;

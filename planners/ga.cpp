@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <initializer_list>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -233,6 +234,16 @@ namespace {
   throw std::invalid_argument(source + ": " + field + ": " + problem);
 }
 
+/// Rejects keys `j` (an object) has beyond `known`, as the network reader does.
+void only_keys(const nlohmann::json& j, std::initializer_list<const char*> known,
+               const std::string& source, const std::string& prefix) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || it.key() == k;
+    if (!ok) bad(source, prefix + it.key(), "unknown key");
+  }
+}
+
 const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& source,
                             const std::string& prefix) {
   auto it = j.find(key);
@@ -244,6 +255,13 @@ double finite_number(const nlohmann::json& v, const std::string& source, const s
   if (!v.is_number()) bad(source, name, "expected a number");
   const double x = v.get<double>();
   if (!std::isfinite(x)) bad(source, name, "not finite");
+  return x;
+}
+
+/// A fitness: finite and >= 0 (both fitness modes sum non-negative terms; lower is better).
+double fitness_value(const nlohmann::json& v, const std::string& source, const std::string& name) {
+  const double x = finite_number(v, source, name);
+  if (x < 0.0) bad(source, name, "a fitness is >= 0");
   return x;
 }
 
@@ -264,6 +282,9 @@ GaState ga_state_from_json(const nlohmann::json& j, int bits, int population,
                            const std::string& source) {
   const std::string p = "ga.";
   if (!j.is_object()) bad(source, "ga", "expected an object");
+  only_keys(j,
+            {"generation", "rng_state", "best_fitness", "best", "curve", "fitness", "population"},
+            source, p);
   GaState s;
   const auto& gen = field(j, "generation", source, p);
   if (!gen.is_number_integer() || gen.get<long long>() < 0 || gen.get<long long>() > 1000000) {
@@ -276,7 +297,7 @@ GaState ga_state_from_json(const nlohmann::json& j, int bits, int population,
     bad(source, p + "rng_state", "expected 16 lowercase hexadecimal digits");
   }
   s.rng_state = std::stoull(rs.get<std::string>(), nullptr, 16);
-  s.best_fitness = finite_number(field(j, "best_fitness", source, p), source, p + "best_fitness");
+  s.best_fitness = fitness_value(field(j, "best_fitness", source, p), source, p + "best_fitness");
   s.best = bit_field(field(j, "best", source, p), bits, source, p + "best");
 
   const auto& curve = field(j, "curve", source, p);
@@ -290,8 +311,8 @@ GaState ga_state_from_json(const nlohmann::json& j, int bits, int population,
         row[0].get<long long>() != static_cast<long long>(r)) {
       bad(source, name, "expected [generation, best, mean] with generation " + std::to_string(r));
     }
-    s.curve.push_back({static_cast<int>(r), finite_number(row[1], source, name + "[1]"),
-                       finite_number(row[2], source, name + "[2]")});
+    s.curve.push_back({static_cast<int>(r), fitness_value(row[1], source, name + "[1]"),
+                       fitness_value(row[2], source, name + "[2]")});
   }
 
   const auto& fit = field(j, "fitness", source, p);
@@ -299,7 +320,29 @@ GaState ga_state_from_json(const nlohmann::json& j, int bits, int population,
     bad(source, p + "fitness", "expected an array of " + std::to_string(population) + " numbers");
   }
   for (std::size_t i = 0; i < fit.size(); ++i) {
-    s.fitness.push_back(finite_number(fit[i], source, p + "fitness[" + std::to_string(i) + "]"));
+    s.fitness.push_back(fitness_value(fit[i], source, p + "fitness[" + std::to_string(i) + "]"));
+  }
+  // What step() derives from the fitness values must agree with them: the last curve row is the
+  // population's best and mean, and best_fitness is the best of every generation's best.
+  double lowest = s.fitness[0], sum = 0.0;
+  for (double f : s.fitness) {
+    lowest = std::min(lowest, f);
+    sum += f;
+  }
+  const GaCurvePoint& last = s.curve.back();
+  if (last.best != lowest) {
+    bad(source, p + "curve[" + std::to_string(s.generation) + "][1]",
+        "is not the lowest of ga.fitness");
+  }
+  const double mean = sum / static_cast<double>(s.fitness.size());
+  if (std::abs(last.mean - mean) > 1e-9 * std::max(1.0, std::abs(mean))) {
+    bad(source, p + "curve[" + std::to_string(s.generation) + "][2]",
+        "is not the mean of ga.fitness");
+  }
+  double best_ever = s.curve[0].best;
+  for (const GaCurvePoint& c : s.curve) best_ever = std::min(best_ever, c.best);
+  if (s.best_fitness != best_ever) {
+    bad(source, p + "best_fitness", "is not the lowest best fitness in ga.curve");
   }
   const auto& pop = field(j, "population", source, p);
   if (!pop.is_array() || pop.size() != static_cast<std::size_t>(population)) {

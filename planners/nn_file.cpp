@@ -133,6 +133,11 @@ std::string format_network_file(const NetworkFile& file) {
 
 NetworkFile parse_network_file(const std::string& text, const std::string& source) {
   json j;
+  // A NUL byte would end nlohmann's parse early and silently accept what follows it.
+  if (text.find('\0') != std::string::npos) {
+    throw std::invalid_argument(source + ": not valid JSON: NUL byte at offset " +
+                                std::to_string(text.find('\0')));
+  }
   try {
     j = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999

@@ -2,13 +2,16 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 namespace multinav {
 namespace {
@@ -58,12 +61,15 @@ void check_writable(const std::string& path) {
   }
 }
 
-void write_file_atomic(const std::string& path, std::string_view data) {
-  check_writable(path);
+std::string temp_path_for(const std::string& path) {
   // Unique within the process and across processes: pid plus a counter.
   static std::atomic<unsigned> counter{0};
-  const std::string tmp =
-      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
+  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
+}
+
+void write_file_atomic(const std::string& path, std::string_view data) {
+  check_writable(path);
+  const std::string tmp = temp_path_for(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw FileError(path + ": cannot create temporary file: " + std::strerror(errno));
   std::size_t written = 0;
@@ -90,6 +96,180 @@ void write_file_atomic(const std::string& path, std::string_view data) {
     ::unlink(tmp.c_str());
     throw FileError(path + ": cannot replace: " + why);
   }
+}
+
+namespace {
+
+/// The file's identity when it exists, else its canonical path: two spellings of one file match.
+struct FileId {
+  bool exists = false;
+  dev_t dev = 0;
+  ino_t ino = 0;
+  std::string canonical;
+  bool operator==(const FileId& o) const {
+    return exists == o.exists && (exists ? dev == o.dev && ino == o.ino : canonical == o.canonical);
+  }
+};
+
+FileId file_id(const std::string& path) {
+  FileId id;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    id.exists = true;
+    id.dev = st.st_dev;
+    id.ino = st.st_ino;
+  }
+  std::error_code ec;
+  id.canonical =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec).string();
+  if (ec) id.canonical = path;
+  return id;
+}
+
+/// PID of a name "PREFIX.tmp.PID.N" made by temp_path_for (or the temporary file of such a name,
+/// "PREFIX.tmp.PID.N.tmp.PID.M", a staged output being written), or 0 if `name` is not one.
+long temp_owner(const std::string& name, const std::string& prefix) {
+  const std::string head = prefix + ".tmp.";
+  if (name.size() <= head.size() || name.compare(0, head.size(), head) != 0) return 0;
+  std::size_t i = head.size();
+  auto digits = [&](long* value) {
+    const std::size_t first = i;
+    long v = 0;
+    while (i < name.size() && name[i] >= '0' && name[i] <= '9' && i - first < 12) {
+      v = v * 10 + (name[i] - '0');
+      ++i;
+    }
+    if (value != nullptr) *value = v;
+    return i > first;
+  };
+  long pid = 0;
+  if (!digits(&pid) || i >= name.size() || name[i] != '.') return 0;
+  ++i;
+  if (!digits(nullptr)) return 0;
+  if (i == name.size() || name.compare(i, 5, ".tmp.") == 0) return pid;
+  return 0;
+}
+
+}  // namespace
+
+void check_outputs(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs) {
+  std::vector<FileId> ids;
+  for (const NamedPath& out : outputs) {
+    if (out.path.empty()) throw FileError(out.what + ": empty file name");
+    check_writable(out.path);
+    const FileId id = file_id(out.path);
+    for (const NamedPath& in : inputs) {
+      if (!in.path.empty() && file_id(in.path) == id) {
+        throw FileError(out.path + ": " + out.what + " would overwrite the input " + in.what + " " +
+                        in.path + "; choose another file name");
+      }
+    }
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      if (ids[k] == id) {
+        throw FileError(out.path + ": given as both " + outputs[k].what + " and " + out.what +
+                        "; every output needs its own file");
+      }
+    }
+    ids.push_back(id);
+  }
+}
+
+int sweep_temp_files(const std::string& path) {
+  if (path.empty()) return 0;
+  const std::filesystem::path p(path);
+  const std::string prefix = p.filename().string();
+  if (prefix.empty()) return 0;
+  std::error_code ec;
+  const std::filesystem::path folder = folder_of(path);
+  int removed = 0;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const long pid = temp_owner(name, prefix);
+    if (pid <= 0) continue;
+    // A running process (ours included) may still be writing it.
+    if (pid == static_cast<long>(::getpid()) || ::kill(static_cast<pid_t>(pid), 0) == 0 ||
+        errno != ESRCH) {
+      continue;
+    }
+    std::error_code rm;
+    if (std::filesystem::remove_all(it->path(), rm) > 0 && !rm) ++removed;
+  }
+  return removed;
+}
+
+std::uint64_t free_bytes(const std::string& path) {
+  struct statvfs vfs {};
+  if (::statvfs(folder_of(path).c_str(), &vfs) != 0) {
+    return std::numeric_limits<std::uint64_t>::max();
+  }
+  return static_cast<std::uint64_t>(vfs.f_bavail) * vfs.f_frsize;
+}
+
+StagedOutputs::~StagedOutputs() {
+  for (const Entry& e : entries_) {
+    std::error_code ec;
+    std::filesystem::remove_all(e.temp, ec);
+  }
+}
+
+std::string StagedOutputs::stage(const std::string& path) {
+  check_writable(path);
+  entries_.push_back({path, temp_path_for(path), false});
+  return entries_.back().temp;
+}
+
+std::string staged_folder_prefix(const std::string& dir) {
+  return (std::filesystem::path(dir) / "frames").string();
+}
+
+std::string StagedOutputs::stage_folder(const std::string& dir) {
+  const std::string temp = temp_path_for(staged_folder_prefix(dir));
+  std::error_code ec;
+  if (!std::filesystem::create_directory(temp, ec) || ec) {
+    throw FileError(dir + ": cannot create a temporary folder: " + ec.message());
+  }
+  entries_.push_back({dir, temp, true});
+  return temp;
+}
+
+std::string StagedOutputs::translate(std::string message) const {
+  for (const Entry& e : entries_) {
+    if (e.temp.empty()) continue;
+    for (auto at = message.find(e.temp); at != std::string::npos; at = message.find(e.temp, at)) {
+      message.replace(at, e.temp.size(), e.target);
+      at += e.target.size();
+    }
+  }
+  return message;
+}
+
+void StagedOutputs::write(const std::string& path, std::string_view data) {
+  write_file_atomic(stage(path), data);
+}
+
+void StagedOutputs::commit() {
+  for (const Entry& e : entries_) {
+    std::error_code ec;
+    if (!e.folder) {
+      std::filesystem::rename(e.temp, e.target, ec);
+      if (ec) throw FileError(e.target + ": cannot replace: " + ec.message());
+      continue;
+    }
+    for (std::filesystem::directory_iterator it(e.temp, ec), end; !ec && it != end;
+         it.increment(ec)) {
+      std::error_code mv;
+      std::filesystem::rename(it->path(), std::filesystem::path(e.target) / it->path().filename(),
+                              mv);
+      if (mv) throw FileError(e.target + ": cannot move a frame into place: " + mv.message());
+    }
+    if (ec) throw FileError(e.target + ": " + ec.message());
+  }
+  // Renamed files are gone from their temporary names; the destructor removes the folders.
+  for (Entry& e : entries_) {
+    if (!e.folder) e.temp.clear();
+  }
+  std::erase_if(entries_, [](const Entry& e) { return e.temp.empty(); });
 }
 
 }  // namespace multinav

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace multinav {
 
@@ -27,5 +29,62 @@ void write_file_atomic(const std::string& path, std::string_view data);
 /// Checks, before long work starts, that `path` could be written (its folder exists and is
 /// writable, and it is not a directory). Throws FileError otherwise. Creates nothing.
 void check_writable(const std::string& path);
+
+/// A file a command reads or writes, with the option or argument that named it (for messages).
+struct NamedPath {
+  std::string what;
+  std::string path;
+};
+
+/// Checks, before any work, that every output can be written (check_writable), that no two
+/// outputs are the same file, and that no output is one of the inputs (the same file by device
+/// and inode, or by canonical path when it does not exist yet). Throws FileError naming both.
+void check_outputs(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs);
+
+/// The temporary name write_file_atomic and StagedOutputs use for `path`: PATH.tmp.PID.N.
+std::string temp_path_for(const std::string& path);
+
+/// Removes this program's stale temporary files of `path`: entries PATH.tmp.PID.N in its folder
+/// (nothing else, nowhere else) whose process PID is not running (left by a SIGKILL). Returns how
+/// many were removed; errors are ignored (a sweep never fails a command).
+int sweep_temp_files(const std::string& path);
+
+/// Bytes an unprivileged writer may still write in the folder of `path` (UINT64_MAX if unknown).
+std::uint64_t free_bytes(const std::string& path);
+
+/// Several outputs that appear together or not at all: each is written to its temporary name,
+/// and commit() renames them all over their targets once every one was written. Destroyed
+/// without commit (an error, a full disk), it removes what it wrote: no target is created or
+/// changed. A staged folder (frames) is a temporary folder inside the target folder whose files
+/// are moved into it on commit.
+/// The name a staged folder's temporary folder is made from (DIR/frames, so DIR/frames.tmp.PID.N).
+std::string staged_folder_prefix(const std::string& dir);
+
+class StagedOutputs {
+ public:
+  StagedOutputs() = default;
+  StagedOutputs(const StagedOutputs&) = delete;
+  StagedOutputs& operator=(const StagedOutputs&) = delete;
+  ~StagedOutputs();
+
+  /// The temporary path to write `path`'s content to (by any writer, e.g. write_file_atomic).
+  std::string stage(const std::string& path);
+  /// Creates and returns a temporary folder inside the existing folder `dir` for files that
+  /// commit() moves into `dir`.
+  std::string stage_folder(const std::string& dir);
+  /// Writes `data` to `path`'s temporary file.
+  void write(const std::string& path, std::string_view data);
+  /// Renames everything staged over its targets. Throws FileError if a rename fails.
+  void commit();
+  /// `message` with every temporary name replaced by its target's (for errors of the writers).
+  std::string translate(std::string message) const;
+
+ private:
+  struct Entry {
+    std::string target, temp;
+    bool folder = false;
+  };
+  std::vector<Entry> entries_;
+};
 
 }  // namespace multinav

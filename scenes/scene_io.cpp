@@ -168,6 +168,12 @@ class StructureCheck final : public json::json_sax_t {
 };
 
 json parse_json(const std::string& text, const std::string& source) {
+  // nlohmann's lexer takes a NUL byte for the end of the input, so "{...}\0GARBAGE" would parse;
+  // JSON text never contains one (control characters in strings must be escaped).
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string::npos) {
+    throw SceneError(source + ": invalid JSON: NUL byte at offset " + std::to_string(nul));
+  }
   StructureCheck check(source);
   json::sax_parse(text, &check, json::input_format_t::json, /*strict=*/true,
                   /*ignore_comments=*/false);

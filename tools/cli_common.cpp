@@ -2,9 +2,12 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
+#include "render/render.hpp"
 #include "scenes/file_io.hpp"
 
 namespace multinav::cli {
@@ -15,6 +18,90 @@ void check_frames_dir(const std::string& dir) {
     throw FileError(dir + ": frame folder does not exist (create it first)");
   }
   check_writable((std::filesystem::path(dir) / "frame_00000.png").string());
+}
+
+namespace {
+
+std::optional<std::uint64_t> bytes_of(const std::string& text) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr == text.data()) return std::nullopt;
+  int shift = 0;
+  if (ptr != end) {
+    if (ptr + 1 != end) return std::nullopt;
+    switch (*ptr) {
+      case 'K':
+        shift = 10;
+        break;
+      case 'M':
+        shift = 20;
+        break;
+      case 'G':
+        shift = 30;
+        break;
+      case 'T':
+        shift = 40;
+        break;
+      default:
+        return std::nullopt;
+    }
+  }
+  if (value > (UINT64_MAX >> shift)) return std::nullopt;
+  return value << shift;
+}
+
+}  // namespace
+
+const CLI::Validator& seed_text() {
+  static const CLI::Validator v(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+        if (text.empty() || ptr != end || ec != std::errc()) {
+          return "seed " + text + " is not an integer in [0, 18446744073709551615]";
+        }
+        return {};
+      },
+      "SEED");
+  return v;
+}
+
+const CLI::Validator& file_name() {
+  static const CLI::Validator v(
+      [](std::string& text) -> std::string {
+        return text.empty() ? "empty file name" : std::string();
+      },
+      "FILE");
+  return v;
+}
+
+const CLI::Validator& byte_count() {
+  static const CLI::Validator v(
+      [](std::string& text) -> std::string {
+        const auto bytes = bytes_of(text);
+        if (!bytes || *bytes == 0) {
+          return text + " is not a positive byte count (a number with an optional K, M, G or T)";
+        }
+        return {};
+      },
+      "BYTES");
+  return v;
+}
+
+std::uint64_t parse_byte_count(const std::string& text) {
+  const auto bytes = bytes_of(text);
+  if (!bytes) throw UsageError(text + ": not a byte count");
+  return *bytes;
+}
+
+void check_frame_count(double end_time_s, long frames, double fps, const std::string& what) {
+  if (frames > render::kMaxFrames) {
+    throw UsageError(what + ": " + fixed(end_time_s, 1) + " s at " + fixed(fps, 2) +
+                     " fps is more than " + std::to_string(render::kMaxFrames) +
+                     " frames; lower --fps");
+  }
 }
 
 bool stderr_is_terminal() {

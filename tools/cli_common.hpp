@@ -1,8 +1,11 @@
 // Small helpers shared by the subcommands: errors, terminal detection, number formatting.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace multinav::cli {
 
@@ -17,6 +20,21 @@ bool stderr_is_terminal();
 
 /// Throws FileError unless `dir` is an existing, writable folder for frame files.
 void check_frames_dir(const std::string& dir);
+
+/// For --seed options: a decimal integer in [0, 2^64 - 1], checked on the text (CLI11 alone
+/// clamps -1, 2^64 and 1e23 to 2^64 - 1 without a word).
+const CLI::Validator& seed_text();
+
+/// For options naming a file: an empty name is an error, not "no output".
+const CLI::Validator& file_name();
+
+/// For --max-memory: a byte count with an optional binary suffix K, M, G or T (e.g. 8G).
+const CLI::Validator& byte_count();
+/// Parses what byte_count() accepted.
+std::uint64_t parse_byte_count(const std::string& text);
+
+/// Throws UsageError naming `what` if the report needs more than render::kMaxFrames at `fps`.
+void check_frame_count(double end_time_s, long frames, double fps, const std::string& what);
 
 /// Fixed-point formatting with `digits` decimals (locale-independent).
 std::string fixed(double value, int digits);

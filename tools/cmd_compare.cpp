@@ -3,9 +3,9 @@
 // in coordination/experiment; this file parses options, shows progress and writes the output.
 //
 // Exit status: 0 done (whatever the runs' outcomes: compare measures, it does not judge); 2 bad
-// options or input (nothing written); 130 / 143 stopped by SIGINT / SIGTERM: the jobs already
-// running finish, no new job starts, and nothing is written (a summary of a partial set would
-// look like a clean sample of fewer scenes).
+// options or input (nothing written); 130 / 143 stopped by SIGINT / SIGTERM: the runs in progress
+// end at their next interval, no new job starts, and nothing is written (a summary of a partial set
+// would look like a clean sample of fewer scenes).
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -25,7 +25,8 @@ namespace multinav::cli {
 namespace {
 
 // The one piece of global mutable state: the number of the signal that asked compare to stop
-// (0: none). Set by the handler, polled by the worker threads before each job; a lock-free atomic
+// (0: none). Set by the handler, polled by the worker threads before each job and each interval
+// of a run; a lock-free atomic
 // is safe in both roles (a volatile sig_atomic_t is not meant for other threads).
 std::atomic<int> g_compare_stop{0};
 static_assert(std::atomic<int>::is_always_lock_free);
@@ -48,6 +49,8 @@ struct CompareArgs {
   std::string net_path;
   std::vector<std::string> params;
   int threads = 0;
+  std::string max_memory;
+  std::uint64_t max_steps = kDefaultMaxPhysicsSteps;
   bool analytic = false;
   bool no_timings = false;
   bool quiet = false;
@@ -128,6 +131,8 @@ int compare_command(const CompareArgs& args) {
   spec.overrides = parse_param_overrides(args.params);
   spec.planner_config.net_path = args.net_path;
   spec.box2d = !args.analytic;
+  if (!args.max_memory.empty()) spec.budget.max_memory_bytes = parse_byte_count(args.max_memory);
+  spec.budget.max_physics_steps = args.max_steps;
 
   CompareOutput output;
   if (args.format == "md") {
@@ -157,7 +162,15 @@ int compare_command(const CompareArgs& args) {
 
   // Everything is checked before the first run: a typo fails now, not after an hour.
   check_experiment(spec);
-  if (!args.out.empty()) check_writable(args.out);
+  if (!args.out.empty()) {
+    std::vector<NamedPath> inputs;
+    for (std::size_t k = 0; k < args.scenes.size(); ++k) {
+      if (spec.scenes[k].source == args.scenes[k]) inputs.push_back({"scene", args.scenes[k]});
+    }
+    if (!args.net_path.empty()) inputs.push_back({"--net", args.net_path});
+    check_outputs({{"--out", args.out}}, inputs);
+    sweep_temp_files(args.out);
+  }
 
   g_compare_stop.store(0);
   std::signal(SIGINT, on_compare_signal);
@@ -201,7 +214,8 @@ void register_compare(CLI::App& app, int& exit_code) {
                   "Add N random scenes at the paper's density; scene k uses seed "
                   "derive_seed(--seed, k), k = 0..N-1");
   cmd->add_option("--robots", args->robots, "Robots per random scene (default 8)");
-  cmd->add_option("--seed", args->seed, "Base seed of the random scenes (default 1)");
+  cmd->add_option("--seed", args->seed, "Base seed of the random scenes (default 1)")
+      ->check(seed_text());
   cmd->add_option("--planners", args->planners,
                   "Comma-separated planners (default nn,pfm,straight)")
       ->allow_extra_args(false)
@@ -217,13 +231,21 @@ void register_compare(CLI::App& app, int& exit_code) {
   cmd->add_option("--format", args->format, "Output format: md (default), csv or json");
   cmd->add_option("--table", args->table,
                   "Layout: auto (default: paper for <= 8 scenes, else summary), paper, summary");
-  cmd->add_option("--out", args->out, "Write the output here (atomically) instead of stdout");
+  cmd->add_option("--out", args->out, "Write the output here (atomically) instead of stdout")
+      ->check(file_name());
   cmd->add_option("--threads", args->threads,
                   "Worker threads, in [0, 256] (0: all cores; results do not depend on it)");
-  cmd->add_option("--net", args->net_path, "Network file for the nn planner");
+  cmd->add_option("--net", args->net_path,
+                  "Network file for the nn planner (read and checked with any planner)")
+      ->check(file_name());
   cmd->add_option("--param", args->params,
                   "Override a parameter in every run, NAME=VALUE (repeatable)")
       ->allow_extra_args(false);
+  cmd->add_option("--max-memory", args->max_memory,
+                  "Memory budget of each run's estimate, e.g. 8G (default 4G)")
+      ->check(byte_count());
+  cmd->add_option("--max-steps", args->max_steps,
+                  "Budget of physics steps of each run (default 10000000)");
   cmd->add_flag("--analytic", args->analytic, "Planner-level model instead of Box2D");
   cmd->add_flag("--no-timings", args->no_timings,
                 "Leave CPU timings out, so identical comparisons give byte-identical output");

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "coordination/cost.hpp"
 #include "coordination/report.hpp"
 #include "coordination/run.hpp"
 #include "planners/planner.hpp"
@@ -30,6 +31,8 @@ struct RunArgs {
   std::string plot_path, svg_path, frames_dir;
   double fps = 10.0;
   int size = 0;
+  std::string max_memory;
+  std::uint64_t max_steps = kDefaultMaxPhysicsSteps;
 };
 
 void print_table(const Scene& scene, const Params& params, const RunResult& result,
@@ -69,14 +72,44 @@ int run_command(const RunArgs& args) {
   PlannerConfig config;
   config.net_path = args.net_path;
   const std::unique_ptr<Planner> planner = make_planner(planner_name, config);
-  if (!args.report_path.empty()) check_writable(args.report_path);
-  if (!args.plot_path.empty()) check_writable(args.plot_path);
-  if (!args.svg_path.empty()) check_writable(args.svg_path);
+  // A --net is read and checked even when no nn planner uses it: a corrupt file is a mistake.
+  if (!args.net_path.empty() && planner_name != "nn") make_planner("nn", config);
+
+  // Every output checked before the run: writable, distinct, and none of them an input.
+  const bool drawing =
+      !args.plot_path.empty() || !args.svg_path.empty() || !args.frames_dir.empty();
+  std::vector<NamedPath> outputs, inputs;
+  if (!args.report_path.empty()) outputs.push_back({"--report", args.report_path});
+  if (!args.plot_path.empty()) outputs.push_back({"--plot", args.plot_path});
+  if (!args.svg_path.empty()) outputs.push_back({"--svg", args.svg_path});
+  if (loaded.source == args.scene) inputs.push_back({"scene", args.scene});
+  if (!args.net_path.empty()) inputs.push_back({"--net", args.net_path});
+  check_outputs(outputs, inputs);
   if (!args.frames_dir.empty()) {
     check_frames_dir(args.frames_dir);
     render::check_fps(args.fps);
   }
   if (args.size != 0) render::check_size(args.size);
+
+  // The cost, estimated from the scene and options, against the budgets (coordination/cost.hpp).
+  const bool report_needed = !args.report_path.empty() || drawing;
+  RunCostOptions cost_options;
+  cost_options.path_every_s = args.path_every_s;
+  cost_options.report = report_needed;
+  const RunCost cost = estimate_run_cost(loaded.scene, params, cost_options);
+  RunBudget budget;
+  if (!args.max_memory.empty()) budget.max_memory_bytes = parse_byte_count(args.max_memory);
+  budget.max_physics_steps = args.max_steps;
+  if (report_needed) budget.max_report_bytes = render::kMaxInputBytes;
+  const std::string over = check_run_cost(cost, budget);
+  if (!over.empty()) throw UsageError(loaded.source + ": " + over);
+  if (!args.report_path.empty() && cost.report_bytes > free_bytes(args.report_path)) {
+    throw FileError(args.report_path + ": the report could reach " +
+                    format_bytes(cost.report_bytes) + " but only " +
+                    format_bytes(free_bytes(args.report_path)) + " are free there");
+  }
+  for (const NamedPath& out : outputs) sweep_temp_files(out.path);
+  if (!args.frames_dir.empty()) sweep_temp_files(staged_folder_prefix(args.frames_dir));
 
   RunOptions options;
   options.strategy = args.strategy == 1 ? Strategy::one : Strategy::two;
@@ -84,23 +117,36 @@ int run_command(const RunArgs& args) {
   options.path_every_s = args.path_every_s;
   const RunResult result = run_scene(loaded.scene, params, *planner, options);
 
+  // All outputs appear together or not at all (a full disk, too many frames: nothing is left).
+  StagedOutputs staged;
   const ReportHeader header{planner_name, options.strategy, preset, !args.no_timings};
   const nlohmann::json report = report_to_json(loaded.scene, params, header, result);
-  if (!args.report_path.empty()) write_file_atomic(args.report_path, report_text(report));
-  if (!args.plot_path.empty() || !args.svg_path.empty() || !args.frames_dir.empty()) {
-    // Drawn from the report itself, exactly as `multinav render` would draw the saved file.
-    const render::ReportView view = render::parse_report(report, loaded.source);
-    if (!args.plot_path.empty() || !args.svg_path.empty()) {
-      render::PlotOptions plot;
-      if (args.size != 0) plot.size = args.size;
-      render::write_path_plot(view, plot, args.plot_path, args.svg_path);
+  try {
+    if (drawing) {
+      // Drawn from the report itself, exactly as `multinav render` would draw the saved file.
+      const render::ReportView view = render::parse_report(report, loaded.source);
+      if (!args.frames_dir.empty()) {
+        check_frame_count(view.end_time_s, render::frame_count(view, args.fps), args.fps,
+                          "--frames");
+      }
+      if (!args.plot_path.empty() || !args.svg_path.empty()) {
+        render::PlotOptions plot;
+        if (args.size != 0) plot.size = args.size;
+        render::write_path_plot(view, plot,
+                                args.plot_path.empty() ? "" : staged.stage(args.plot_path),
+                                args.svg_path.empty() ? "" : staged.stage(args.svg_path));
+      }
+      if (!args.frames_dir.empty()) {
+        render::FrameOptions frames;
+        frames.fps = args.fps;
+        if (args.size != 0) frames.size = args.size;
+        render::write_frames(view, frames, staged.stage_folder(args.frames_dir), "");
+      }
     }
-    if (!args.frames_dir.empty()) {
-      render::FrameOptions frames;
-      frames.fps = args.fps;
-      if (args.size != 0) frames.size = args.size;
-      render::write_frames(view, frames, args.frames_dir, "");
-    }
+    if (!args.report_path.empty()) staged.write(args.report_path, report_text(report));
+    staged.commit();
+  } catch (const FileError& e) {
+    throw FileError(staged.translate(e.what()));  // name the file the user asked for
   }
   if (!args.quiet) print_table(loaded.scene, params, result, planner_name, args);
   return result.collision_free && result.all_reached ? 0 : 1;
@@ -124,8 +170,10 @@ void register_run(CLI::App& app, int& exit_code) {
       }() + " (default: the best available)");
   run->add_option("--strategy", args->strategy, "Coordination strategy: 1 or 2 (default 2)");
   run->add_option("--preset", args->preset, "Parameter preset: safe (default) or paper");
-  run->add_option("--report", args->report_path, "Write the report JSON here");
-  run->add_option("--net", args->net_path, "Network file for --planner nn");
+  run->add_option("--report", args->report_path, "Write the report JSON here")->check(file_name());
+  run->add_option("--net", args->net_path,
+                  "Network file for --planner nn (read and checked with any planner)")
+      ->check(file_name());
   run->add_option("--param", args->params,
                   "Override a parameter, NAME=VALUE (repeatable; overrides preset and scene)");
   run->add_option("--path-every", args->path_every_s,
@@ -135,11 +183,19 @@ void register_run(CLI::App& app, int& exit_code) {
   run->add_flag("--no-timings", args->no_timings,
                 "Write CPU times as null, so identical runs give byte-identical reports");
   run->add_flag("--quiet", args->quiet, "Print nothing (exit status and report only)");
-  run->add_option("--plot", args->plot_path, "Also draw the path plot (PNG) here");
-  run->add_option("--svg", args->svg_path, "Also draw the path plot as SVG here");
-  run->add_option("--frames", args->frames_dir, "Also render frames into this existing folder");
+  run->add_option("--plot", args->plot_path, "Also draw the path plot (PNG) here")
+      ->check(file_name());
+  run->add_option("--svg", args->svg_path, "Also draw the path plot as SVG here")
+      ->check(file_name());
+  run->add_option("--frames", args->frames_dir, "Also render frames into this existing folder")
+      ->check(file_name());
   run->add_option("--fps", args->fps, "Frames per simulated second for --frames (default 10)");
   run->add_option("--size", args->size, "Image size [px] (default 1600 plot, 1024 frames)");
+  run->add_option("--max-memory", args->max_memory,
+                  "Memory budget of the estimate made before the run, e.g. 8G (default 4G)")
+      ->check(byte_count());
+  run->add_option("--max-steps", args->max_steps,
+                  "Budget of physics steps (time_limit_s * physics_hz; default 10000000)");
   run->callback([args, &exit_code] { exit_code = run_command(*args); });
 }
 

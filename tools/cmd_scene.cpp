@@ -36,10 +36,10 @@ void register_scene(CLI::App& app, int& exit_code) {
   auto ra = std::make_shared<RandomArgs>();
   CLI::App* random = scene->add_subcommand("random", "Random scene of the paper's setting");
   random->add_option("--robots", ra->robots, "Number of robots (default 8)");
-  random->add_option("--seed", ra->seed, "Random seed (default 1)");
+  random->add_option("--seed", ra->seed, "Random seed (default 1)")->check(seed_text());
   random->add_option("--arena", ra->arena, "Arena width and height [m] (default: paper density)")
       ->expected(2);
-  random->add_option("--out", ra->out, "Write to this file instead of stdout");
+  random->add_option("--out", ra->out, "Write to this file instead of stdout")->check(file_name());
   random->callback([ra, &exit_code] {
     if (ra->robots < 1 || static_cast<std::size_t>(ra->robots) > kMaxRobots) {
       throw UsageError("--robots " + std::to_string(ra->robots) + ": must be in [1, " +
@@ -71,7 +71,7 @@ void register_scene(CLI::App& app, int& exit_code) {
   CLI::App* circle =
       scene->add_subcommand("circle", "Robots on a circle, each going to the antipode");
   circle->add_option("--robots", ca->robots, "Number of robots (default 8)");
-  circle->add_option("--out", ca->out, "Write to this file instead of stdout");
+  circle->add_option("--out", ca->out, "Write to this file instead of stdout")->check(file_name());
   circle->callback([ca, &exit_code] {
     if (ca->robots < 2 || static_cast<std::size_t>(ca->robots) > kMaxRobots) {
       throw UsageError("--robots " + std::to_string(ca->robots) + ": must be in [2, " +
@@ -86,7 +86,7 @@ void register_scene(CLI::App& app, int& exit_code) {
   auto show_out = std::make_shared<std::string>();
   CLI::App* show = scene->add_subcommand("show", "Print a built-in scene");
   show->add_option("name", *show_name, "Built-in scene name")->required();
-  show->add_option("--out", *show_out, "Write to this file instead of stdout");
+  show->add_option("--out", *show_out, "Write to this file instead of stdout")->check(file_name());
   show->callback([show_name, show_out, &exit_code] {
     if (!show_out->empty()) check_writable(*show_out);
     emit(builtin_scene(*show_name), *show_out);

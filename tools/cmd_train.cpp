@@ -3,10 +3,12 @@
 //
 // Exit status: 0 done; 2 bad options or input (nothing written); 130 / 143 stopped by SIGINT /
 // SIGTERM after the current generation (its checkpoint, if any, written).
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "coordination/training.hpp"
@@ -19,11 +21,14 @@ namespace multinav::cli {
 namespace {
 
 // The one piece of global mutable state: the number of the signal that asked training to stop
-// (0: none). A signal handler can do nothing else safely; the loop polls it between generations.
-volatile std::sig_atomic_t g_stop_signal = 0;
+// (0: none). Set by the handler; polled between generations and, through the Trainer's stop
+// callback, by the fitness threads before every genome and every interval of a training run (a
+// lock-free atomic is safe in both roles).
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
 
 extern "C" void on_stop_signal(int sig) {
-  g_stop_signal = sig;
+  g_stop_signal.store(sig);
 }
 
 struct TrainArgs {
@@ -151,14 +156,18 @@ int train_command(TrainArgs& args) {
     options = options_from_args(args);
   }
   if (args.out.empty()) args.out = "net.json";
-  if (args.out == args.checkpoint || (!args.curve.empty() && args.curve == args.out) ||
-      (!args.curve.empty() && args.curve == args.checkpoint)) {
-    throw UsageError("--out, --curve and --checkpoint must be different files");
-  }
   // Every output is checked before the (long) training starts: a typo fails now, not in an hour.
-  check_writable(args.out);
-  if (!args.curve.empty()) check_writable(args.curve);
-  if (!args.checkpoint.empty()) check_writable(args.checkpoint);
+  // The checkpoint may be the resumed file (it is rewritten), the network and curve may not.
+  std::vector<NamedPath> outputs{{"--out", args.out}};
+  if (!args.curve.empty()) outputs.push_back({"--curve", args.curve});
+  if (!args.checkpoint.empty()) outputs.push_back({"--checkpoint", args.checkpoint});
+  check_outputs(outputs, {});
+  if (!args.resume.empty()) {
+    const auto not_checkpoint = outputs.begin() + (args.curve.empty() ? 1 : 2);
+    check_outputs({outputs.begin(), not_checkpoint}, {{"--resume", args.resume}});
+  }
+  // A SIGKILL can leave temporary files of the outputs behind; start (or resume) without them.
+  for (const NamedPath& out : outputs) sweep_temp_files(out.path);
 
   const bool terminal = stderr_is_terminal();
   const auto t0 = std::chrono::steady_clock::now();
@@ -182,7 +191,32 @@ int train_command(TrainArgs& args) {
                  std::string(preset_name(options.preset)).c_str(), options.scenes,
                  options.ga.population, options.ga.generations);
   }
-  Trainer trainer(options, args.threads);
+  // Stopped by a signal at `generation` (-1: before the first one was complete).
+  auto report_stop = [&](int generation) {
+    const int sig = g_stop_signal.load();
+    if (terminal && !args.quiet) std::fputc('\n', stderr);
+    const std::string at = generation < 0 ? "before the first generation"
+                                          : "at generation " + std::to_string(generation);
+    if (args.checkpoint.empty() || (generation < 0 && !resuming)) {
+      std::fprintf(stderr,
+                   "multinav: stopped by signal %d %s; no checkpoint was written, so this "
+                   "training cannot be resumed\n",
+                   sig, at.c_str());
+    } else {
+      std::fprintf(stderr,
+                   "multinav: stopped by signal %d %s; resume with: multinav train --resume %s\n",
+                   sig, at.c_str(), args.checkpoint.c_str());
+    }
+    return 128 + sig;
+  };
+  const auto stop_requested = [] { return g_stop_signal.load() != 0; };
+  std::optional<Trainer> trainer_storage;
+  try {
+    trainer_storage.emplace(options, args.threads, stop_requested);
+  } catch (const TrainingStopped&) {
+    return report_stop(-1);
+  }
+  Trainer& trainer = *trainer_storage;
   if (!args.quiet && options.fitness == FitnessMode::imitation) {
     std::fprintf(stderr, "oracle decisions recorded: %zu (%.1f s)\n", trainer.decision_count(),
                  seconds_since(t0));
@@ -202,32 +236,27 @@ int train_command(TrainArgs& args) {
   if (resuming) {
     state = std::move(resumed);
   } else {
-    state = trainer.initial();
-    save(state);
-    progress(state, options, seconds_since(loop_start), ++done_here, terminal, args.quiet);
-  }
-  while (!trainer.done(state)) {
-    if (g_stop_signal != 0) break;
-    trainer.step(state);
-    save(state);
-    progress(state, options, seconds_since(loop_start), ++done_here, terminal, args.quiet);
-  }
-  if (g_stop_signal != 0 && !trainer.done(state)) {
-    const int sig = g_stop_signal;
-    if (terminal && !args.quiet) std::fputc('\n', stderr);
-    if (args.checkpoint.empty()) {
-      std::fprintf(stderr,
-                   "multinav: stopped by signal %d at generation %d; no --checkpoint was given, "
-                   "so this training cannot be resumed\n",
-                   sig, state.generation);
-    } else {
-      std::fprintf(stderr,
-                   "multinav: stopped by signal %d at generation %d; resume with: multinav train "
-                   "--resume %s\n",
-                   sig, state.generation, args.checkpoint.c_str());
+    try {
+      state = trainer.initial();
+    } catch (const TrainingStopped&) {
+      return report_stop(-1);
     }
-    return 128 + sig;
+    save(state);
+    progress(state, options, seconds_since(loop_start), ++done_here, terminal, args.quiet);
   }
+  try {
+    while (!trainer.done(state)) {
+      if (g_stop_signal != 0) break;
+      // Stopped inside a step, `state` is half-stepped and is not saved: the last checkpoint is
+      // that of the previous generation.
+      trainer.step(state);
+      save(state);
+      progress(state, options, seconds_since(loop_start), ++done_here, terminal, args.quiet);
+    }
+  } catch (const TrainingStopped&) {
+    return report_stop(state.generation);
+  }
+  if (g_stop_signal != 0 && !trainer.done(state)) return report_stop(state.generation);
   save(state);
   write_file_atomic(args.out, format_network_file(trained_network_file(options, state)));
   if (!args.quiet) {
@@ -265,7 +294,8 @@ void register_train(CLI::App& app, int& exit_code) {
   result_opt("--robots", cmd->add_option("--robots", args->robots,
                                          "Robots per training scene, in [1, 1000] (default 8)"));
   result_opt("--seed", cmd->add_option("--seed", args->seed,
-                                       "Seed of the training scenes and the GA (default 1)"));
+                                       "Seed of the training scenes and the GA (default 1)")
+                           ->check(seed_text()));
   result_opt("--crossover", cmd->add_option("--crossover", args->crossover,
                                             "Uniform crossover probability, in [0, 1] (0.5)"));
   result_opt("--mutation", cmd->add_option("--mutation", args->mutation,
@@ -278,12 +308,16 @@ void register_train(CLI::App& app, int& exit_code) {
                                                "Weights in [-1, 1] instead of the paper's [0, 1]"));
   cmd->add_option("--threads", args->threads,
                   "Fitness threads, in [0, 256] (0: all cores; results do not depend on it)");
-  cmd->add_option("--out", args->out, "Network file to write (default net.json)");
-  cmd->add_option("--curve", args->curve, "Write the CSV generation,best_fitness,mean_fitness");
+  cmd->add_option("--out", args->out, "Network file to write (default net.json)")
+      ->check(file_name());
+  cmd->add_option("--curve", args->curve, "Write the CSV generation,best_fitness,mean_fitness")
+      ->check(file_name());
   cmd->add_option("--checkpoint", args->checkpoint,
-                  "Write the GA state here after every generation (for --resume)");
+                  "Write the GA state here after every generation (for --resume)")
+      ->check(file_name());
   cmd->add_option("--resume", args->resume,
-                  "Continue an interrupted training from its checkpoint (same final network)");
+                  "Continue an interrupted training from its checkpoint (same final network)")
+      ->check(file_name());
   cmd->add_flag("--quiet", args->quiet, "No progress output");
   cmd->callback([args, &exit_code] { exit_code = train_command(*args); });
 }

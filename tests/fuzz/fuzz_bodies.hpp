@@ -4,6 +4,7 @@
 // sanitizer report, an exception of an unexpected type, a broken round trip) is a finding.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -11,7 +12,11 @@
 #include <stdexcept>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "coordination/training.hpp"
 #include "planners/nn_file.hpp"
+#include "render/render.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav::fuzz {
@@ -50,6 +55,63 @@ inline void network_one(const std::uint8_t* data, std::size_t size) {
     const NetworkFile again = parse_network_file(formatted, "formatted.json");
     if (format_network_file(again) != formatted) finding("network file round trip differs");
   } catch (const std::invalid_argument&) {
+    // rejected with a message: fine
+  }
+}
+
+/// Report text -> JSON -> parse_report, as `multinav render` reads it; an accepted report must give
+/// finite sample positions at any time and a frame count. Bad input may only throw nlohmann's
+/// exceptions (turned into ReportError by load_report) or ReportError.
+inline void report_one(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    return;
+  }
+  try {
+    const render::ReportView view = render::parse_report(j, "fuzz.json");
+    for (const render::RobotView& robot : view.robots) {
+      for (double t : {-1.0, 0.0, 0.5 * view.end_time_s, view.end_time_s, 1e300}) {
+        const render::PathSample s = render::sample_at(robot, t);
+        if (!std::isfinite(s.pos.x()) || !std::isfinite(s.pos.y())) {
+          finding("sample_at gave a non-finite position");
+        }
+      }
+    }
+    if (render::frame_count(view, 10.0) < 1) finding("frame_count below 1");
+  } catch (const render::ReportError&) {
+    // rejected with a message: fine
+  }
+}
+
+/// Checkpoint text -> parse_checkpoint; an accepted checkpoint must format to a file that parses
+/// back to the same text. Bad input may only throw std::invalid_argument.
+inline void checkpoint_one(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const Checkpoint ck = parse_checkpoint(text, "fuzz.json");
+    const std::string formatted = format_checkpoint(ck);
+    const Checkpoint again = parse_checkpoint(formatted, "formatted.json");
+    if (format_checkpoint(again) != formatted) finding("checkpoint round trip differs");
+  } catch (const std::invalid_argument&) {
+    // rejected with a message: fine
+  }
+}
+
+/// Training curve CSV -> parse_training_csv, as `multinav render-training` reads it; accepted rows
+/// must be finite. Bad input may only throw render::RenderError.
+inline void curve_one(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const render::TrainingCurve curve = render::parse_training_csv(text, "fuzz.csv");
+    for (const render::TrainingRow& row : curve.rows) {
+      if (!std::isfinite(row.best_fitness) || !std::isfinite(row.mean_fitness)) {
+        finding("a curve row is not finite");
+      }
+    }
+  } catch (const render::RenderError&) {
     // rejected with a message: fine
   }
 }

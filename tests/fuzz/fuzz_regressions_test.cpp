@@ -56,5 +56,23 @@ TEST(FuzzRegressions, NetworkInputs) {
   replay(files_in(kSource / "tests/fuzz/regressions/network"), network_one);
 }
 
+TEST(FuzzRegressions, ReportInputs) {
+  const int seeds = replay(files_in(kSource / "tests/fuzz/seeds/report"), report_one);
+  EXPECT_GE(seeds, 1);
+  replay(files_in(kSource / "tests/fuzz/regressions/report"), report_one);
+}
+
+TEST(FuzzRegressions, CheckpointInputs) {
+  const int seeds = replay(files_in(kSource / "tests/fuzz/seeds/checkpoint"), checkpoint_one);
+  EXPECT_GE(seeds, 1);
+  replay(files_in(kSource / "tests/fuzz/regressions/checkpoint"), checkpoint_one);
+}
+
+TEST(FuzzRegressions, CurveInputs) {
+  const int seeds = replay(files_in(kSource / "tests/fuzz/seeds/curve"), curve_one);
+  EXPECT_GE(seeds, 1);
+  replay(files_in(kSource / "tests/fuzz/regressions/curve"), curve_one);
+}
+
 }  // namespace
 }  // namespace multinav::fuzz

@@ -14,7 +14,7 @@ build=$1
 seconds=$2
 src=$(cd "$(dirname "$0")/../.." && pwd)
 status=0
-for target in scene network; do
+for target in scene network report checkpoint curve; do
   exe="$build/tests/fuzz/fuzz_$target"
   if [ ! -x "$exe" ]; then
     echo "run_fuzz: $exe not found (configure with -DCMAKE_CXX_COMPILER=clang++ -DMULTINAV_BUILD_FUZZ=ON and build fuzz_$target)" >&2
@@ -23,6 +23,7 @@ for target in scene network; do
   case $target in
     scene) seeds="$src/scenes/library" ;;
     network) seeds="$src/planners/networks" ;;
+    *) seeds="$src/tests/fuzz/seeds/$target" ;;
   esac
   # New inputs go into a corpus of the build's own; the seed folders are only read.
   corpus="$build/fuzz-corpus/$target"

@@ -1,7 +1,7 @@
 # tests for tools: end-to-end runs of the built `multinav` binary (issue 6: bad input, signals).
 # MULTINAV_EXE is the binary under test; MULTINAV_SANITIZED drops the address-space limits that
 # AddressSanitizer's shadow memory cannot live with.
-foreach(_test cli_test signals_test)
+foreach(_test cli_test signals_test reliability_test)
   multinav_add_test(${_test} ${_test}.cpp LIBS nlohmann_json::nlohmann_json)
   target_compile_definitions(${_test} PRIVATE MULTINAV_EXE="$<TARGET_FILE:multinav>")
   if(MULTINAV_SANITIZE)

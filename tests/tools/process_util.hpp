@@ -77,6 +77,9 @@ struct ProcessOptions {
   /// Address-space limit of the child [bytes] (0: none): proves that an input is rejected without
   /// allocating more. Not usable under AddressSanitizer, which reserves terabytes of shadow.
   std::size_t address_space_limit = 0;
+  /// Largest file the child may write [bytes] (0: none), SIGXFSZ ignored so that a write beyond
+  /// it fails with EFBIG: a full disk, without filling one.
+  std::size_t file_size_limit = 0;
 };
 
 /// Starts `argv` (argv[0] is the program's path) with stdout and stderr going to the given files.
@@ -100,6 +103,12 @@ inline pid_t spawn(const std::vector<std::string>& argv, const std::string& out_
       struct rlimit lim {};
       lim.rlim_cur = lim.rlim_max = options.address_space_limit;
       ::setrlimit(RLIMIT_AS, &lim);
+    }
+    if (options.file_size_limit > 0) {
+      ::signal(SIGXFSZ, SIG_IGN);
+      struct rlimit lim {};
+      lim.rlim_cur = lim.rlim_max = options.file_size_limit;
+      ::setrlimit(RLIMIT_FSIZE, &lim);
     }
     ::execv(cargv[0], cargv.data());
     ::_exit(122);
