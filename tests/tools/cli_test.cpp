@@ -161,7 +161,7 @@ TEST_F(Cli, UnusableOutputLocations) {
                    work("nofolder/net.json")},
                   {"nofolder", "does not exist"});
   expect_rejected({"train", "--out", work("a.json"), "--checkpoint", work("a.json")},
-                  {"must be different files"});
+                  {"every output needs its own file"});
   expect_rejected({"render", in("r.json"), "--frames", work("nofolder")},
                   {"nofolder", "does not exist"});
   // A folder without write permission (meaningless for root, who may write anywhere).

@@ -327,6 +327,42 @@ TEST_F(Reliability, DISABLED_LongIntervalDoesNotStallALoneRobot) {
   }
 }
 
+// Property: any report `run` writes renders (PNG, SVG, frames) or is refused with exit 2 and
+// nothing written; never a crash or an internal error.
+TEST_F(Reliability, EveryReportRunWritesRendersOrIsRefused) {
+  const std::vector<std::vector<std::string>> runs = {
+      {"crossing"},
+      {"head-on", "--path-every", "0"},
+      {"circle-8", "--param", "dt_s=16", "--path-every", "0.5"},
+      {"paper-1", "--analytic", "--path-every", "0.01"},
+      {"default", "--planner", "straight", "--param", "time_limit_s=5"}};
+  fs::create_directories(work_ / "fr");
+  for (const auto& extra : runs) {
+    std::vector<std::string> args = {"run"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.insert(args.end(), {"--quiet", "--report", work("r.json")});
+    SCOPED_TRACE(extra.front());
+    const ProcessResult r = run(args);
+    ASSERT_TRUE(r.status == 0 || r.status == 1) << r.err;
+    fs::remove_all(work_ / "fr");
+    fs::create_directories(work_ / "fr");
+    const auto before = snapshot(work_);
+    const ProcessResult d =
+        run({"render", work("r.json"), "--plot", work("p.png"), "--svg", work("p.svg"), "--frames",
+             work("fr"), "--fps", "0.5", "--size", "64"});
+    if (d.status == 0) {
+      EXPECT_TRUE(fs::exists(work_ / "p.png"));
+      EXPECT_TRUE(fs::exists(work_ / "p.svg"));
+      EXPECT_FALSE(fs::is_empty(work_ / "fr"));
+    } else {
+      EXPECT_EQ(d.status, 2) << d.err;
+      EXPECT_EQ(snapshot(work_).size(), before.size()) << d.err;
+    }
+    fs::remove(work_ / "p.png");
+    fs::remove(work_ / "p.svg");
+  }
+}
+
 TEST_F(Reliability, CheckpointValuesAreChecked) {
   ProcessResult r =
       run({"train", "--population", "4", "--generations", "3", "--scenes", "1", "--robots", "8",
