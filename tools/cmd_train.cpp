@@ -2,7 +2,8 @@
 // checkpoint after every generation, resumable after Ctrl-C or kill with the same final network.
 //
 // Exit status: 0 done; 2 bad options or input (nothing written); 130 / 143 stopped by SIGINT /
-// SIGTERM after the current generation (its checkpoint, if any, written).
+// SIGTERM, within a genome's evaluation or one interval of a training run; the checkpoint of the
+// last complete generation, if any, is the one to resume from.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -244,6 +245,7 @@ int train_command(TrainArgs& args) {
     save(state);
     progress(state, options, seconds_since(loop_start), ++done_here, terminal, args.quiet);
   }
+  int complete = state.generation;  // the generation of the last checkpoint
   try {
     while (!trainer.done(state)) {
       if (g_stop_signal != 0) break;
@@ -251,10 +253,11 @@ int train_command(TrainArgs& args) {
       // that of the previous generation.
       trainer.step(state);
       save(state);
+      complete = state.generation;
       progress(state, options, seconds_since(loop_start), ++done_here, terminal, args.quiet);
     }
   } catch (const TrainingStopped&) {
-    return report_stop(state.generation);
+    return report_stop(complete);
   }
   if (g_stop_signal != 0 && !trainer.done(state)) return report_stop(state.generation);
   save(state);
