@@ -83,8 +83,17 @@ class Reliability : public ::testing::Test {
     EXPECT_EQ(snapshot(work_), before);
   }
 
-  /// Two robots that can barely move: every run lasts until the time limit.
-  std::string slow_scene(const std::string& name, double time_limit_s, double physics_hz) const {
+  /// Robots (2, or a 10 x 10 grid of 100) that can barely move: every run lasts until the time
+  /// limit.
+  std::string slow_scene(const std::string& name, double time_limit_s, double physics_hz,
+                         int robots = 2) const {
+    nlohmann::json list = nlohmann::json::array();
+    for (int k = 0; k < robots; ++k) {
+      const double x = robots == 2 ? 3.0 : 1.0 + 1.8 * (k % 10);
+      const double y = robots == 2 ? 5.0 + 10.0 * k : 1.0 + 1.8 * (k / 10);
+      const double gx = robots == 2 ? 16.0 : x + 0.5;
+      list.push_back({{"id", k + 1}, {"start", {x, y}}, {"goal", {gx, y}}});
+    }
     nlohmann::json s = {{"name", "slow"},
                         {"arena", {19.95, 19.95}},
                         {"params",
@@ -92,9 +101,23 @@ class Reliability : public ::testing::Test {
                           {"physics_hz", physics_hz},
                           {"v_max", 1e-9},
                           {"approach_min_speed", 1e-9}}},
-                        {"robots",
-                         {{{"id", 1}, {"start", {3.0, 5.0}}, {"goal", {16.0, 5.0}}},
-                          {{"id", 2}, {"start", {3.0, 15.0}}, {"goal", {16.0, 15.0}}}}}};
+                        {"robots", list}};
+    return input(name, s.dump());
+  }
+
+  /// `robots` parked robots of radius 0.01 m, 0.025 m apart, d_min 0.03 m (valid): every robot is
+  /// in every other's neighbour list.
+  std::string dense_scene(const std::string& name, int robots) const {
+    nlohmann::json list = nlohmann::json::array();
+    const int side = 448;
+    for (int k = 0; k < robots; ++k) {
+      const double x = 0.5 + 0.025 * (k % side), y = 0.5 + 0.025 * (k / side);
+      list.push_back({{"id", k + 1}, {"start", {x, y}}, {"goal", {x, y}}});
+    }
+    nlohmann::json s = {{"name", "dense"},
+                        {"arena", {12.5, 12.5}},
+                        {"params", {{"radius_m", 0.01}, {"d_min_m", 0.03}, {"time_limit_s", 2}}},
+                        {"robots", list}};
     return input(name, s.dump());
   }
 
@@ -111,17 +134,7 @@ ProcessOptions limited() {
 // Item 2: 200000 robots 0.025 m apart: every robot is every other's neighbour (4e10 entries). The
 // estimate refuses it before the run, naming the override; it used to grow to 17 GB.
 TEST_F(Reliability, DenseSceneRefusedByTheMemoryEstimate) {
-  nlohmann::json robots = nlohmann::json::array();
-  const int side = 448;
-  for (int k = 0; k < 200000; ++k) {
-    const double x = 0.5 + 0.025 * (k % side), y = 0.5 + 0.025 * (k / side);
-    robots.push_back({{"id", k + 1}, {"start", {x, y}}, {"goal", {x, y}}});
-  }
-  nlohmann::json s = {{"name", "dense"},
-                      {"arena", {12.5, 12.5}},
-                      {"params", {{"radius_m", 0.01}, {"d_min_m", 0.03}, {"time_limit_s", 2}}},
-                      {"robots", robots}};
-  const std::string scene = input("dense.json", s.dump());
+  const std::string scene = dense_scene("dense.json", 200000);
   const ProcessResult check = run({"scene", "check", scene});
   EXPECT_EQ(check.status, 0) << check.err;  // a valid scene
   expect_rejected({"run", scene, "--report", work("r.json")},
@@ -139,9 +152,10 @@ TEST_F(Reliability, UnboundedRunsRefusedBeforeTheyStart) {
   // Without a report the paths still cost memory.
   expect_rejected({"run", big, "--path-every", "0.01"}, {"path samples", "--max-memory"},
                   limited());
-  const std::string fast = slow_scene("fast.json", 1e6, 1000);
-  expect_rejected({"run", fast, "--path-every", "0.01"}, {"physics steps", "--max-steps"},
-                  limited());
+  // (100 robots: a run let through fills the 1 GB limit in seconds.)
+  const std::string fast = slow_scene("fast.json", 1e6, 1000, 100);
+  expect_rejected({"run", fast, "--analytic", "--path-every", "0.01"},
+                  {"physics steps", "--max-steps"}, limited());
   // The budgets are overrides, not walls: a tiny one refuses the default scene, and says so.
   expect_rejected({"run", "crossing", "--max-memory", "1M"}, {"--max-memory"});
   expect_rejected({"run", "crossing", "--max-steps", "100"}, {"--max-steps"});
@@ -302,10 +316,12 @@ TEST_F(Reliability, EmptyOutputNamesAreRejected) {
 }
 
 // Item 14: checkpoint values are range-checked and consistent, unknown keys are rejected.
+// compare estimates each run too (without paths): the neighbour lists of 20000 robots packed
+// 0.025 m apart need about 6 GiB.
 TEST_F(Reliability, CompareRefusesAScenePastTheBudget) {
-  const std::string big = slow_scene("big.json", 1e6, 1000);
-  expect_rejected({"compare", big, "--planners", "straight"}, {"big.json", "--max-steps"},
-                  limited());
+  const std::string dense = dense_scene("dense.json", 20000);
+  expect_rejected({"compare", dense, "--planners", "straight", "--threads", "1"},
+                  {"dense.json", "neighbour-list entries", "--max-memory"}, limited());
 }
 
 // Item 15 (diagnosed, fix with the lead's trajectory rewrite): a lone robot with dt_s 120 moves
