@@ -9,10 +9,20 @@ if(COMMAND multinav_add_test)
 endif()
 
 if(MULTINAV_BUILD_FUZZ)
-  foreach(_target fuzz_scene fuzz_network fuzz_report fuzz_checkpoint fuzz_curve)
+  foreach(_target fuzz_scene fuzz_network fuzz_checkpoint)
     add_executable(${_target} ${_target}.cpp)
     target_link_libraries(${_target} PRIVATE multinav_planners multinav_coordination
-                          multinav_render multinav_options)
+                          multinav_options)
     target_link_options(${_target} PRIVATE -fsanitize=fuzzer)
   endforeach()
+  # The report reader is built from its own source: the rest of multinav_render (the rasterizer)
+  # does not compile with clang 14 yet, which is also why fuzz_curve (render's CSV reader sits in
+  # training_plot.cpp, with the drawing code) is built on request only and not run by CI.
+  add_executable(fuzz_report fuzz_report.cpp ${PROJECT_SOURCE_DIR}/render/report_view.cpp)
+  target_link_libraries(fuzz_report PRIVATE multinav_scenes nlohmann_json::nlohmann_json
+                        multinav_options)
+  target_link_options(fuzz_report PRIVATE -fsanitize=fuzzer)
+  add_executable(fuzz_curve EXCLUDE_FROM_ALL fuzz_curve.cpp)
+  target_link_libraries(fuzz_curve PRIVATE multinav_render multinav_options)
+  target_link_options(fuzz_curve PRIVATE -fsanitize=fuzzer)
 endif()

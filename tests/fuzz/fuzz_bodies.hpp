@@ -80,7 +80,6 @@ inline void report_one(const std::uint8_t* data, std::size_t size) {
         }
       }
     }
-    if (render::frame_count(view, 10.0) < 1) finding("frame_count below 1");
   } catch (const render::ReportError&) {
     // rejected with a message: fine
   }
