@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "render/render.hpp"
 #include "scenes/file_io.hpp"
@@ -57,17 +59,19 @@ void run_render(const RenderArgs& a, bool size_given, bool fps_given) {
         "--video needs ffmpeg, which is not installed; install it with "
         "`apt-get install ffmpeg` (or write PNG frames with --frames DIR)");
   }
-  // All outputs checked before the first one is drawn.
-  render::PlotOutputs outputs = render::plot_outputs(a.plot, a.svg);
+  // All outputs checked before the first one is drawn: writable, distinct, not the report.
+  render::PlotOutputs plots = render::plot_outputs(a.plot, a.svg);
   if (!a.pdf.empty()) {
-    if (!outputs.pdf.empty()) throw UsageError("render: two PDF outputs (--plot and --pdf)");
-    outputs.pdf = a.pdf;
+    if (!plots.pdf.empty()) throw UsageError("render: two PDF outputs (--plot and --pdf)");
+    plots.pdf = a.pdf;
   }
-  for (const std::string* p : {&outputs.png, &outputs.svg, &outputs.pdf}) {
-    if (!p->empty()) check_writable(*p);
-  }
-  if (!a.video.empty()) check_writable(a.video);
-  if (!a.frames.empty()) render::check_frame_folder(a.frames);
+  std::vector<NamedPath> outputs;
+  if (!a.plot.empty()) outputs.push_back({"--plot", a.plot});
+  if (!a.svg.empty()) outputs.push_back({"--svg", a.svg});
+  if (!a.pdf.empty()) outputs.push_back({"--pdf", a.pdf});
+  if (!a.video.empty()) outputs.push_back({"--video", a.video});
+  check_outputs(outputs, {{"report", a.report}});
+  const bool create_frames_dir = !a.frames.empty() && render::check_frame_folder(a.frames);
   if (stderr_is_terminal()) {
     frames.progress = [](long done, long total) {
       if (done == total || done % 10 == 0) {
@@ -80,22 +84,39 @@ void run_render(const RenderArgs& a, bool size_given, bool fps_given) {
 
   const render::ReportView report = render::load_report(a.report);
   if (!a.frames.empty() || !a.video.empty()) {
-    const long n = render::frame_count(report, frames.fps);
-    if (n > render::kMaxFrames) {
-      throw UsageError(a.report + ": " + fixed(report.end_time_s, 1) + " s at " +
-                       fixed(frames.fps, 2) + " fps is more than " +
-                       std::to_string(render::kMaxFrames) + " frames; lower --fps");
-    }
+    check_frame_count(report.end_time_s, render::frame_count(report, frames.fps), frames.fps,
+                      a.report);
   }
-  if (!outputs.png.empty() || !outputs.svg.empty() || !outputs.pdf.empty()) {
-    render::check_robot_subset(report, plot);
-    render::write_path_plot(report, plot, outputs);
-    for (const std::string* p : {&outputs.png, &outputs.svg, &outputs.pdf}) {
-      if (!p->empty()) std::printf("wrote %s\n", p->c_str());
+  // Plot and frames appear together or not at all (a full disk leaves no partial sequence).
+  StagedOutputs staged;
+  long n = 0;
+  const bool plotting = !plots.png.empty() || !plots.svg.empty() || !plots.pdf.empty();
+  if (plotting) render::check_robot_subset(report, plot);
+  try {
+    if (plotting) {
+      render::PlotOutputs staged_plots;
+      for (auto [target, temp] :
+           {std::pair{&plots.png, &staged_plots.png}, std::pair{&plots.svg, &staged_plots.svg},
+            std::pair{&plots.pdf, &staged_plots.pdf}}) {
+        if (!target->empty()) *temp = staged.stage(*target);
+      }
+      render::write_path_plot(report, plot, staged_plots);
     }
+    if (!a.frames.empty() || !a.video.empty()) {
+      if (create_frames_dir) std::filesystem::create_directory(a.frames);
+      n = render::write_frames(report, frames,
+                               a.frames.empty() ? "" : staged.stage_folder(a.frames), a.video);
+    }
+    staged.commit();
+  } catch (const FileError& e) {
+    std::error_code ignored;  // a frame folder made for this run goes too (only if still empty)
+    if (create_frames_dir) std::filesystem::remove(a.frames, ignored);
+    throw FileError(staged.translate(e.what()));  // name the file the user asked for
+  }
+  for (const std::string* p : {&plots.png, &plots.svg, &plots.pdf}) {
+    if (!p->empty()) std::printf("wrote %s\n", p->c_str());
   }
   if (!a.frames.empty() || !a.video.empty()) {
-    const long n = render::write_frames(report, frames, a.frames, a.video);
     if (!a.frames.empty()) {
       std::printf("wrote %ld frames to %s (%s fps)\n", n, a.frames.c_str(),
                   fixed(frames.fps, 2).c_str());
@@ -109,8 +130,10 @@ void run_training(const TrainingArgs& a) {
     throw UsageError("render-training: nothing to do; give --plot or --svg");
   }
   render::check_size(a.size);
-  if (!a.plot.empty()) check_writable(a.plot);
-  if (!a.svg.empty()) check_writable(a.svg);
+  std::vector<NamedPath> outputs;
+  if (!a.plot.empty()) outputs.push_back({"--plot", a.plot});
+  if (!a.svg.empty()) outputs.push_back({"--svg", a.svg});
+  check_outputs(outputs, {{"curve", a.csv}});
   const render::TrainingCurve curve = render::load_training_csv(a.csv);
   render::PlotOptions options;
   options.size = a.size;
@@ -127,9 +150,11 @@ void register_render(CLI::App& app, int& exit_code) {
       "render", "Draw a saved run report: path plot (PNG/SVG), frames, video (docs/rendering.md)");
   cmd->add_option("report", args->report, "Report JSON written by `multinav run`")->required();
   cmd->add_option("--plot", args->plot,
-                  "Path plot: PNG, or SVG / PDF when the name ends in .svg / .pdf");
-  cmd->add_option("--svg", args->svg, "The same path plot as SVG (grouped per robot)");
-  cmd->add_option("--pdf", args->pdf, "The same path plot as vector PDF");
+                  "Path plot: PNG, or SVG / PDF when the name ends in .svg / .pdf")
+      ->check(file_name());
+  cmd->add_option("--svg", args->svg, "The same path plot as SVG (grouped per robot)")
+      ->check(file_name());
+  cmd->add_option("--pdf", args->pdf, "The same path plot as vector PDF")->check(file_name());
   cmd->add_option("--figure", args->figure,
                   "Figure preset: page (6.4 in, 250 dpi), column (3.5 in, 300 dpi), slide (10 in, "
                   "160 dpi); text sizes in points follow it (default page)");
@@ -143,11 +168,13 @@ void register_render(CLI::App& app, int& exit_code) {
   cmd->add_option("--colour-by,--color-by", args->colour_by,
                   "Path colour: robot, speed or time (with a colour bar)");
   cmd->add_option("--frames", args->frames,
-                  "Folder for frame_NNNNN.png, one per 1/fps s (created if missing)");
+                  "Folder for frame_NNNNN.png, one per 1/fps s (created if missing)")
+      ->check(file_name());
   CLI::Option* fps =
       cmd->add_option("--fps", args->fps, "Frames per simulated second, in (0, 240] (default 10)");
   cmd->add_option("--video", args->video,
-                  "Video file made by ffmpeg from the frames (e.g. out.mp4)");
+                  "Video file made by ffmpeg from the frames (e.g. out.mp4)")
+      ->check(file_name());
   CLI::Option* size = cmd->add_option(
       "--size", args->size,
       "Plot width / frame side in px, in [64, 8192] (default 1600 plot, 1024 frames)");
@@ -160,8 +187,8 @@ void register_render(CLI::App& app, int& exit_code) {
   CLI::App* tcmd = app.add_subcommand(
       "render-training", "Plot a training curve CSV (generation,best_fitness,mean_fitness)");
   tcmd->add_option("curve", targs->csv, "Training curve CSV")->required();
-  tcmd->add_option("--plot", targs->plot, "Convergence plot PNG");
-  tcmd->add_option("--svg", targs->svg, "The same plot as SVG");
+  tcmd->add_option("--plot", targs->plot, "Convergence plot PNG")->check(file_name());
+  tcmd->add_option("--svg", targs->svg, "The same plot as SVG")->check(file_name());
   tcmd->add_option("--size", targs->size, "Image side in px, in [64, 8192] (default 1600)");
   tcmd->callback([targs, &exit_code] {
     run_training(*targs);
