@@ -26,12 +26,31 @@ enum class Kind { parked, approach, free, planned };
 // A free robot heads for its goal at a_max; when the goal distance falls to the final-approach
 // range inside the interval, the approach begins right there instead of at the next decision, so
 // a long interval (paper: 16 s covers up to 4.8 m) never overshoots the goal [ours].
+// The approach point is looked for on the unchecked segment first: a long interval's segment
+// runs on past the goal, out of the arena beyond the point where the approach takes over, and
+// that must not turn it into a violation (seen: dt 120 s, and goals near a wall at dt 16 s).
 RobotPlan free_plan(const RobotView& robot, const Params& params, const Arena& arena) {
-  const CheckedPath seg = checked_segment(robot, robot.goal_heading(), params.a_max, params, arena);
   RobotPlan plan;
+  const int steps = std::max(1, static_cast<int>(std::ceil(params.dt_s / params.check_step_s)));
+  const double turn = std::abs(wrap_angle(robot.goal_heading() - robot.state.heading));
+  if (turn <= params.omega_max_rad_s() * params.dt_s + 1e-9) {
+    const Trajectory raw = make_segment(robot.state, robot.goal_heading(), params.a_max,
+                                        plan_length_s(params), params);
+    for (int k = 1; k <= steps; ++k) {
+      const double t = params.dt_s * k / steps;
+      const RobotState s = raw.state_at(t);
+      if (!in_approach_range((robot.goal - s.p).norm(), s.v, params)) continue;
+      Trajectory path = raw.truncated(t);
+      path.append_all(make_approach(s, robot.goal, params));
+      if (leaves_arena(path, params, arena)) break;
+      plan.path = path;
+      plan.approach = true;
+      return plan;
+    }
+  }
+  const CheckedPath seg = checked_segment(robot, robot.goal_heading(), params.a_max, params, arena);
   plan.path = seg.path;
   plan.violations = seg.violations;
-  const int steps = std::max(1, static_cast<int>(std::ceil(params.dt_s / params.check_step_s)));
   for (int k = 1; k <= steps; ++k) {
     const double t = params.dt_s * k / steps;
     const RobotState s = seg.path.state_at(t);
@@ -91,7 +110,7 @@ void brake_where_unsafe(const Snapshot& robots, const NeighborLists& neighbors,
       if (threat[i] < 0) continue;
       const RobotView& robot = robots[i];
       braked[i] = 1;
-      plans[i].path = make_stop(robot.state, robot.goal_heading(), params.horizon_s, params);
+      plans[i].path = make_stop(robot.state, robot.goal_heading(), plan_length_s(params), params);
       plans[i].approach = false;
       plans[i].choice = {};
       book.set(i, plans[i].path);

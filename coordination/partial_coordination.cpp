@@ -9,6 +9,10 @@
 
 namespace multinav {
 
+double plan_length_s(const Params& params) {
+  return std::max(params.horizon_s, params.dt_s);
+}
+
 double outside_amount(const Vec2& p, double radius, const Arena& arena) {
   // Box2D's edges carry a 0.01 m skin, so a disk exactly a radius from a wall already touches it;
   // plans keep a 5 cm gap.
@@ -37,7 +41,7 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
   out.accel = accel;
   const bool stop_mode = params.on_violation == OnViolation::stop;
   auto stopped = [&](double turn_to) {
-    out.path = make_stop(s, turn_to, params.horizon_s, params);
+    out.path = make_stop(s, turn_to, plan_length_s(params), params);
     out.heading = out.path.end().heading;
     out.violations = 1;
     return out;
@@ -48,7 +52,7 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
     target = s.heading + (turn > 0.0 ? max_turn : -max_turn);
     out.violations = 1;
   }
-  Trajectory path = make_segment(s, target, accel, params.horizon_s, params);
+  Trajectory path = make_segment(s, target, accel, plan_length_s(params), params);
   if (!leaves_arena(path, params, arena)) {
     out.path = path;
     out.heading = wrap_angle(target);
@@ -62,7 +66,7 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
     for (double sign : {-1.0, 1.0}) {
       const double candidate = target + sign * k * step;
       if (std::abs(wrap_angle(candidate - s.heading)) > max_turn + 1e-9) continue;
-      Trajectory p = make_segment(s, candidate, accel, params.horizon_s, params);
+      Trajectory p = make_segment(s, candidate, accel, plan_length_s(params), params);
       if (!leaves_arena(p, params, arena)) {
         out.path = p;
         out.heading = wrap_angle(candidate);
@@ -203,8 +207,8 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
         }
         const Trajectory path =
             half_speed ? make_segment_to_speed(robot.state, heading, 0.5 * robot.state.v,
-                                               params.b_max, params.horizon_s, params)
-                       : make_segment(robot.state, heading, accel, params.horizon_s, params);
+                                               params.b_max, plan_length_s(params), params)
+                       : make_segment(robot.state, heading, accel, plan_length_s(params), params);
         const double path_accel = half_speed ? 0.0 : accel;
         if (evaluate(path, heading, path_accel, squeeze)) {
           take(path, heading, path_accel);
@@ -214,7 +218,8 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
       }
     }
   }
-  const Trajectory stop = make_stop(robot.state, robot.state.heading, params.horizon_s, params);
+  const Trajectory stop =
+      make_stop(robot.state, robot.state.heading, plan_length_s(params), params);
   best.clear = evaluate(stop, robot.state.heading, 0.0, false);
   if (best.clear || best_ratio < 0.0) take(stop, robot.state.heading, 0.0);
   return best;
@@ -294,7 +299,7 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
   const double step = deg_to_rad(params.sample_step_deg);
   const int steps = static_cast<int>(std::floor(params.theta_max_rad() / step + 1e-9));
   const double max_turn = params.omega_max_rad_s() * params.dt_s;
-  const double horizon = params.horizon_s;
+  const double horizon = plan_length_s(params);
   ClearanceTest test{robots, self, neighbors, book, params, arena, {}};
 
   SampledChoice out;

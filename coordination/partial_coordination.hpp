@@ -25,6 +25,10 @@ struct CheckedPath {
   int violations = 0;
 };
 
+/// How long a plan runs [s]: the look-ahead, or the interval when that is longer (a robot must
+/// not stand still for the part of a long interval beyond the look-ahead).
+double plan_length_s(const Params& params);
+
 /// How far the disk of radius r at p sticks out of the arena [m] (0 inside).
 double outside_amount(const Vec2& p, double r, const Arena& arena);
 

@@ -324,10 +324,11 @@ TEST_F(Reliability, CompareRefusesAScenePastTheBudget) {
                   {"dense.json", "neighbour-list entries", "--max-memory"}, limited());
 }
 
-// Item 15 (diagnosed, fix with the lead's trajectory rewrite): a lone robot with dt_s 120 moves
-// only during the first horizon_s (8 s) of every interval, because its plan segment spans
-// horizon_s and the executor holds the end position for the rest of dT: 623 s for a 54 s line.
-TEST_F(Reliability, DISABLED_LongIntervalDoesNotStallALoneRobot) {
+// Item 15: a lone robot with dt_s 120 moved only during the first horizon_s (8 s) of every
+// interval, because its plan segment spanned horizon_s and the executor held the end position for
+// the rest of dT (640 s, not arrived, for a 54 s line; 102 s at dt_s 16). Plans now run for
+// max(horizon_s, dt_s), and the approach point is found before the arena check.
+TEST_F(Reliability, LongIntervalDoesNotStallALoneRobot) {
   const std::string scene = input("lone.json",
                                   R"({"name": "lone", "arena": [19.95, 19.95],
                 "robots": [{"id": 1, "start": [2, 10], "goal": [17, 10]}]})");
