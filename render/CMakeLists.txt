@@ -1,6 +1,8 @@
 # render: off-screen OSMesa drawing (and cairo for PDF) of saved reports (path plots, frames, training curves); the core never includes it.
-# Link libOSMesa alone: it carries its own GL entry points, and adding libGL would make
-# glGetString and friends dispatch through GLX and silently return NULL.
+# libOSMesa and cairo are not linked: render/dynlib.hpp opens them (dlopen) on the first drawing,
+# so that commands which draw nothing do not load LLVM, cairo and their dependencies at start-up
+# (issue 12). Only their headers are used at build time. libOSMesa alone provides the GL entry
+# points (libGL would make glGetString and friends dispatch through GLX and return NULL).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # libcairo2-dev: vector PDF of the display list (cairo's PDF surface, text through FreeType).
@@ -31,11 +33,13 @@ add_library(multinav_render
   pdf.cpp
   frames.cpp
   training_plot.cpp
-  outputs.cpp)
+  outputs.cpp
+  dynlib.cpp)
 target_include_directories(multinav_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(multinav_render
   PUBLIC multinav_report multinav_scenes nlohmann_json::nlohmann_json
-  PRIVATE multinav_options PkgConfig::OSMESA PkgConfig::CAIRO ZLIB::ZLIB multinav_stb Threads::Threads)
+  PRIVATE multinav_options ZLIB::ZLIB multinav_stb Threads::Threads ${CMAKE_DL_LIBS})
+target_include_directories(multinav_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
 
 # Timing table for the speed targets; not a test (run it by hand on a quiet machine).
 add_executable(render_bench bench.cpp)

@@ -11,13 +11,86 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
 
 #include "render/display_list.hpp"
+#include "render/dynlib.hpp"
 #include "render/font.hpp"
 
 namespace multinav::render {
 namespace {
+
+// The entry points used here, resolved from the library on first use (render/dynlib.hpp).
+#define MULTINAV_PDFAPI_FUNCTIONS(X)       \
+  X(FT_Done_Face)                          \
+  X(FT_Done_FreeType)                      \
+  X(FT_Init_FreeType)                      \
+  X(FT_New_Memory_Face)                    \
+  X(cairo_arc)                             \
+  X(cairo_close_path)                      \
+  X(cairo_create)                          \
+  X(cairo_destroy)                         \
+  X(cairo_fill)                            \
+  X(cairo_fill_preserve)                   \
+  X(cairo_font_face_destroy)               \
+  X(cairo_font_face_set_user_data)         \
+  X(cairo_font_options_create)             \
+  X(cairo_font_options_destroy)            \
+  X(cairo_font_options_set_hint_metrics)   \
+  X(cairo_font_options_set_hint_style)     \
+  X(cairo_ft_font_face_create_for_ft_face) \
+  X(cairo_line_to)                         \
+  X(cairo_move_to)                         \
+  X(cairo_new_path)                        \
+  X(cairo_pdf_surface_create_for_stream)   \
+  X(cairo_pdf_surface_set_metadata)        \
+  X(cairo_rectangle)                       \
+  X(cairo_restore)                         \
+  X(cairo_rotate)                          \
+  X(cairo_save)                            \
+  X(cairo_scale)                           \
+  X(cairo_set_dash)                        \
+  X(cairo_set_font_face)                   \
+  X(cairo_set_font_options)                \
+  X(cairo_set_font_size)                   \
+  X(cairo_set_line_cap)                    \
+  X(cairo_set_line_join)                   \
+  X(cairo_set_line_width)                  \
+  X(cairo_set_miter_limit)                 \
+  X(cairo_set_source_rgba)                 \
+  X(cairo_show_page)                       \
+  X(cairo_show_text)                       \
+  X(cairo_status)                          \
+  X(cairo_status_to_string)                \
+  X(cairo_stroke_preserve)                 \
+  X(cairo_surface_destroy)                 \
+  X(cairo_surface_finish)                  \
+  X(cairo_surface_status)                  \
+  X(cairo_translate)
+
+struct PdfApi {
+#define MULTINAV_DECLARE(name) decltype(&::name) name = nullptr;
+  MULTINAV_PDFAPI_FUNCTIONS(MULTINAV_DECLARE)
+#undef MULTINAV_DECLARE
+};
+
+/// libcairo (PDF surface, FreeType fonts) and libfreetype, opened on the first PDF.
+const PdfApi& pdf_api() {
+  static const PdfApi api = [] {
+    const char* what = "cairo (PDF output)";
+    void* cairo = open_library({"libcairo.so.2", "libcairo.so"}, what, "libcairo2");
+    void* ft = open_library({"libfreetype.so.6", "libfreetype.so"}, "FreeType (PDF fonts)",
+                            "libfreetype6");
+    PdfApi a;
+#define MULTINAV_BIND(name) \
+  bind_symbol(a.name, std::string_view(#name).starts_with("FT_") ? ft : cairo, #name, what);
+    MULTINAV_PDFAPI_FUNCTIONS(MULTINAV_BIND)
+#undef MULTINAV_BIND
+    return a;
+  }();
+  return api;
+}
 
 cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
@@ -25,21 +98,21 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
 }
 
 void source(cairo_t* cr, Rgba c) {
-  cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0);
+  pdf_api().cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0);
 }
 
 void stroke_with(cairo_t* cr, const Stroke& s, float length) {
   source(cr, s.colour);
-  cairo_set_line_width(cr, s.width);
+  pdf_api().cairo_set_line_width(cr, s.width);
   if (!draw_dashed(s, length)) {
-    cairo_set_dash(cr, nullptr, 0, 0);
+    pdf_api().cairo_set_dash(cr, nullptr, 0, 0);
   } else {
     const bool dashed = s.dash == Dash::dashed;
     const double pattern[2] = {s.width * (dashed ? kDashOn : kDotOn),
                                s.width * (dashed ? kDashOff : kDotOff)};
-    cairo_set_dash(cr, pattern, 2, 0);
+    pdf_api().cairo_set_dash(cr, pattern, 2, 0);
   }
-  cairo_stroke_preserve(cr);
+  pdf_api().cairo_stroke_preserve(cr);
 }
 
 /// Finite and on a sane scale (cairo's fixed-point coordinates saturate far outside any page).
@@ -57,15 +130,15 @@ float length_of(const std::vector<Point>& pts) {
 }
 
 void path(cairo_t* cr, const std::vector<Point>& pts, bool closed) {
-  cairo_new_path(cr);
+  pdf_api().cairo_new_path(cr);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (i == 0) {
-      cairo_move_to(cr, coord(pts[i].x), coord(pts[i].y));
+      pdf_api().cairo_move_to(cr, coord(pts[i].x), coord(pts[i].y));
     } else {
-      cairo_line_to(cr, coord(pts[i].x), coord(pts[i].y));
+      pdf_api().cairo_line_to(cr, coord(pts[i].x), coord(pts[i].y));
     }
   }
-  if (closed) cairo_close_path(cr);
+  if (closed) pdf_api().cairo_close_path(cr);
 }
 
 struct FtFont {
@@ -73,8 +146,8 @@ struct FtFont {
   FT_Library lib = nullptr;
   FT_Face face = nullptr;
   ~FtFont() {
-    if (face) FT_Done_Face(face);
-    if (lib) FT_Done_FreeType(lib);
+    if (face) pdf_api().FT_Done_Face(face);
+    if (lib) pdf_api().FT_Done_FreeType(lib);
   }
 };
 
@@ -92,37 +165,40 @@ std::string to_pdf(const DisplayList& list, float px_per_pt, const Font& font) {
   std::string out;
   const double w_pt = list.width / static_cast<double>(px_per_pt);
   const double h_pt = list.height / static_cast<double>(px_per_pt);
-  cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append, &out, w_pt, h_pt);
+  cairo_surface_t* surface =
+      pdf_api().cairo_pdf_surface_create_for_stream(append, &out, w_pt, h_pt);
   // A fixed date keeps the file the same for the same report.
-  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
-  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "multinav");
-  cairo_t* cr = cairo_create(surface);
+  pdf_api().cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE,
+                                           "2000-01-01T00:00:00Z");
+  pdf_api().cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "multinav");
+  cairo_t* cr = pdf_api().cairo_create(surface);
 
   // The font: the same bytes the raster draws with.
   cairo_font_face_t* face = nullptr;
   auto ft = std::make_unique<FtFont>();
   ft->bytes = font.bytes();
-  if (FT_Init_FreeType(&ft->lib) == 0 &&
-      FT_New_Memory_Face(ft->lib, ft->bytes.data(), static_cast<FT_Long>(ft->bytes.size()), 0,
-                         &ft->face) == 0) {
-    face = cairo_ft_font_face_create_for_ft_face(ft->face, 0);
-    if (cairo_font_face_set_user_data(face, &kFtKey, ft.get(), free_ft) == CAIRO_STATUS_SUCCESS) {
+  if (pdf_api().FT_Init_FreeType(&ft->lib) == 0 &&
+      pdf_api().FT_New_Memory_Face(ft->lib, ft->bytes.data(),
+                                   static_cast<FT_Long>(ft->bytes.size()), 0, &ft->face) == 0) {
+    face = pdf_api().cairo_ft_font_face_create_for_ft_face(ft->face, 0);
+    if (pdf_api().cairo_font_face_set_user_data(face, &kFtKey, ft.get(), free_ft) ==
+        CAIRO_STATUS_SUCCESS) {
       ft.release();
     }
-    cairo_set_font_face(cr, face);
+    pdf_api().cairo_set_font_face(cr, face);
   }
-  cairo_font_options_t* fo = cairo_font_options_create();
-  cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-  cairo_set_font_options(cr, fo);
+  cairo_font_options_t* fo = pdf_api().cairo_font_options_create();
+  pdf_api().cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+  pdf_api().cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+  pdf_api().cairo_set_font_options(cr, fo);
 
-  cairo_scale(cr, 1.0 / px_per_pt, 1.0 / px_per_pt);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
-  cairo_set_miter_limit(cr, 4.0);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  pdf_api().cairo_scale(cr, 1.0 / px_per_pt, 1.0 / px_per_pt);
+  pdf_api().cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+  pdf_api().cairo_set_miter_limit(cr, 4.0);
+  pdf_api().cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
   source(cr, list.background);
-  cairo_rectangle(cr, 0, 0, list.width, list.height);
-  cairo_fill(cr);
+  pdf_api().cairo_rectangle(cr, 0, 0, list.width, list.height);
+  pdf_api().cairo_fill(cr);
 
   for (const Command& c : list.commands) {
     if (!on_canvas(c, list)) continue;
@@ -131,13 +207,13 @@ std::string to_pdf(const DisplayList& list, float px_per_pt, const Font& font) {
       path(cr, pl->points, pl->closed);
       stroke_with(cr, pl->stroke, length_of(pl->points));
     } else if (const auto* ci = std::get_if<CircleCmd>(&c)) {
-      cairo_new_path(cr);
-      cairo_arc(cr, coord(ci->centre.x), coord(ci->centre.y), std::max(0.0, coord(ci->radius)), 0,
-                2 * M_PI);
-      cairo_close_path(cr);
+      pdf_api().cairo_new_path(cr);
+      pdf_api().cairo_arc(cr, coord(ci->centre.x), coord(ci->centre.y),
+                          std::max(0.0, coord(ci->radius)), 0, 2 * M_PI);
+      pdf_api().cairo_close_path(cr);
       if (ci->fill) {
         source(cr, *ci->fill);
-        cairo_fill_preserve(cr);
+        pdf_api().cairo_fill_preserve(cr);
       }
       if (ci->stroke) stroke_with(cr, *ci->stroke, 2 * static_cast<float>(M_PI) * ci->radius);
     } else if (const auto* po = std::get_if<PolygonCmd>(&c)) {
@@ -145,7 +221,7 @@ std::string to_pdf(const DisplayList& list, float px_per_pt, const Font& font) {
       path(cr, po->points, true);
       if (po->fill) {
         source(cr, *po->fill);
-        cairo_fill_preserve(cr);
+        pdf_api().cairo_fill_preserve(cr);
       }
       if (po->stroke) stroke_with(cr, *po->stroke, length_of(po->points));
     } else if (const auto* tx = std::get_if<TextCmd>(&c)) {
@@ -156,29 +232,29 @@ std::string to_pdf(const DisplayList& list, float px_per_pt, const Font& font) {
       const double dx = tx->anchor == Anchor::left     ? 0.0
                         : tx->anchor == Anchor::centre ? -width / 2.0
                                                        : -static_cast<double>(width);
-      cairo_save(cr);
-      cairo_translate(cr, coord(tx->pos.x), coord(tx->pos.y));
-      if (tx->vertical) cairo_rotate(cr, -M_PI / 2);
-      cairo_set_font_size(cr, tx->size_px);
+      pdf_api().cairo_save(cr);
+      pdf_api().cairo_translate(cr, coord(tx->pos.x), coord(tx->pos.y));
+      if (tx->vertical) pdf_api().cairo_rotate(cr, -M_PI / 2);
+      pdf_api().cairo_set_font_size(cr, tx->size_px);
       source(cr, tx->colour);
-      cairo_move_to(cr, dx, 0);
-      cairo_show_text(cr, text.c_str());
-      cairo_restore(cr);
+      pdf_api().cairo_move_to(cr, dx, 0);
+      pdf_api().cairo_show_text(cr, text.c_str());
+      pdf_api().cairo_restore(cr);
     }
-    cairo_new_path(cr);
+    pdf_api().cairo_new_path(cr);
   }
-  cairo_show_page(cr);
-  const cairo_status_t status = cairo_status(cr);
-  cairo_destroy(cr);
-  cairo_surface_finish(surface);
-  const cairo_status_t surface_status = cairo_surface_status(surface);
-  cairo_surface_destroy(surface);
-  if (face) cairo_font_face_destroy(face);
-  cairo_font_options_destroy(fo);
+  pdf_api().cairo_show_page(cr);
+  const cairo_status_t status = pdf_api().cairo_status(cr);
+  pdf_api().cairo_destroy(cr);
+  pdf_api().cairo_surface_finish(surface);
+  const cairo_status_t surface_status = pdf_api().cairo_surface_status(surface);
+  pdf_api().cairo_surface_destroy(surface);
+  if (face) pdf_api().cairo_font_face_destroy(face);
+  pdf_api().cairo_font_options_destroy(fo);
   if (status != CAIRO_STATUS_SUCCESS || surface_status != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error(
         std::string("PDF output failed: ") +
-        cairo_status_to_string(status != CAIRO_STATUS_SUCCESS ? status : surface_status));
+        pdf_api().cairo_status_to_string(status != CAIRO_STATUS_SUCCESS ? status : surface_status));
   }
   return out;
 }

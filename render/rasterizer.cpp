@@ -8,6 +8,8 @@
 #include <GL/osmesa.h>
 #include <stb/stb_truetype.h>
 
+#include "render/dynlib.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -17,6 +19,66 @@
 
 namespace multinav::render {
 namespace {
+
+// The entry points used here, resolved from the library on first use (render/dynlib.hpp).
+#define MULTINAV_GLAPI_FUNCTIONS(X) \
+  X(OSMesaCreateContextAttribs)     \
+  X(OSMesaCreateContextExt)         \
+  X(OSMesaDestroyContext)           \
+  X(OSMesaMakeCurrent)              \
+  X(glBindFramebuffer)              \
+  X(glBindRenderbuffer)             \
+  X(glBindTexture)                  \
+  X(glBlendFunc)                    \
+  X(glCheckFramebufferStatus)       \
+  X(glClear)                        \
+  X(glClearColor)                   \
+  X(glColorPointer)                 \
+  X(glDeleteFramebuffers)           \
+  X(glDeleteRenderbuffers)          \
+  X(glDeleteTextures)               \
+  X(glDisable)                      \
+  X(glDisableClientState)           \
+  X(glDrawArrays)                   \
+  X(glEnable)                       \
+  X(glEnableClientState)            \
+  X(glFramebufferRenderbuffer)      \
+  X(glGenFramebuffers)              \
+  X(glGenRenderbuffers)             \
+  X(glGenTextures)                  \
+  X(glGetError)                     \
+  X(glLoadIdentity)                 \
+  X(glMatrixMode)                   \
+  X(glOrtho)                        \
+  X(glPixelStorei)                  \
+  X(glReadPixels)                   \
+  X(glRenderbufferStorage)          \
+  X(glTexCoordPointer)              \
+  X(glTexEnvi)                      \
+  X(glTexImage2D)                   \
+  X(glTexParameteri)                \
+  X(glVertexPointer)                \
+  X(glViewport)
+
+struct GlApi {
+#define MULTINAV_DECLARE(name) decltype(&::name) name = nullptr;
+  MULTINAV_GLAPI_FUNCTIONS(MULTINAV_DECLARE)
+#undef MULTINAV_DECLARE
+};
+
+/// libOSMesa, opened on the first Rasterizer (it exports the whole GL API itself).
+const GlApi& gl() {
+  static const GlApi api = [] {
+    const char* what = "the OSMesa off-screen renderer";
+    void* h = open_library({"libOSMesa.so.8", "libOSMesa.so"}, what, "libosmesa6");
+    GlApi a;
+#define MULTINAV_BIND(name) bind_symbol(a.name, h, #name, what);
+    MULTINAV_GLAPI_FUNCTIONS(MULTINAV_BIND)
+#undef MULTINAV_BIND
+    return a;
+  }();
+  return api;
+}
 
 struct Vertex {
   float x, y, u, v;
@@ -308,14 +370,14 @@ struct Rasterizer::Impl {
   std::vector<std::uint8_t> readback;
 
   void make_current() {
-    if (!OSMesaMakeCurrent(ctx, dummy.data(), GL_UNSIGNED_BYTE, 16, 16)) {
+    if (!gl().OSMesaMakeCurrent(ctx, dummy.data(), GL_UNSIGNED_BYTE, 16, 16)) {
       throw std::runtime_error("OSMesa: cannot make the rendering context current");
     }
   }
 
   void free_framebuffers() {
-    if (fbo) glDeleteFramebuffers(1, &fbo);
-    if (colour_rb) glDeleteRenderbuffers(1, &colour_rb);
+    if (fbo) gl().glDeleteFramebuffers(1, &fbo);
+    if (colour_rb) gl().glDeleteRenderbuffers(1, &colour_rb);
     fbo = colour_rb = 0;
     fb_w = fb_h = 0;
   }
@@ -323,13 +385,14 @@ struct Rasterizer::Impl {
   void ensure_framebuffer(int w, int h) {
     if (w == fb_w && h == fb_h) return;
     free_framebuffers();
-    glGenFramebuffers(1, &fbo);
-    glGenRenderbuffers(1, &colour_rb);
-    glBindRenderbuffer(GL_RENDERBUFFER, colour_rb);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    gl().glGenFramebuffers(1, &fbo);
+    gl().glGenRenderbuffers(1, &colour_rb);
+    gl().glBindRenderbuffer(GL_RENDERBUFFER, colour_rb);
+    gl().glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    gl().glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl().glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                   colour_rb);
+    if (gl().glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       free_framebuffers();
       throw std::runtime_error("OSMesa: cannot create a " + std::to_string(w) + "x" +
                                std::to_string(h) + " framebuffer");
@@ -380,16 +443,16 @@ struct Rasterizer::Impl {
       stbtt_PackEnd(&pc);
       if (!ok) continue;
       std::fill(pixels.end() - static_cast<std::ptrdiff_t>(kWhiteRows) * side, pixels.end(), 255);
-      if (!atlas_tex) glGenTextures(1, &atlas_tex);
-      glBindTexture(GL_TEXTURE_2D, atlas_tex);
-      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, side, side, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
-                   pixels.data());
+      if (!atlas_tex) gl().glGenTextures(1, &atlas_tex);
+      gl().glBindTexture(GL_TEXTURE_2D, atlas_tex);
+      gl().glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      gl().glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, side, side, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
+                        pixels.data());
       // Nearest: glyph quads are snapped to whole pixels, so texels map 1:1 onto pixels.
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      gl().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      gl().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      gl().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      gl().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
       glyphs = std::move(packed);
       atlas_w = atlas_h = side;
       atlas_font = &font;
@@ -456,19 +519,19 @@ Rasterizer::Rasterizer() : impl_(std::make_unique<Impl>()) {
                          OSMESA_PROFILE,
                          OSMESA_COMPAT_PROFILE,
                          0};
-  impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!impl_->ctx) impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  impl_->ctx = gl().OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!impl_->ctx) impl_->ctx = gl().OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
   if (!impl_->ctx) throw std::runtime_error("OSMesa: cannot create an off-screen GL context");
   impl_->make_current();
 }
 
 Rasterizer::~Rasterizer() {
   if (impl_->ctx) {
-    if (OSMesaMakeCurrent(impl_->ctx, impl_->dummy.data(), GL_UNSIGNED_BYTE, 16, 16)) {
+    if (gl().OSMesaMakeCurrent(impl_->ctx, impl_->dummy.data(), GL_UNSIGNED_BYTE, 16, 16)) {
       impl_->free_framebuffers();
-      if (impl_->atlas_tex) glDeleteTextures(1, &impl_->atlas_tex);
+      if (impl_->atlas_tex) gl().glDeleteTextures(1, &impl_->atlas_tex);
     }
-    OSMesaDestroyContext(impl_->ctx);
+    gl().OSMesaDestroyContext(impl_->ctx);
   }
 }
 
@@ -542,59 +605,59 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
     }
   }
 
-  glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
-  glViewport(0, 0, w, h);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
+  gl().glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+  gl().glViewport(0, 0, w, h);
+  gl().glMatrixMode(GL_PROJECTION);
+  gl().glLoadIdentity();
   // Display-list y runs down. Mapping y = 0 to GL's first (bottom) row makes glReadPixels return
   // the rows top first, so the image needs no flip.
-  glOrtho(0.0, w, 0.0, h, -1.0, 1.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glEnable(GL_TEXTURE_2D);
-  glBindTexture(GL_TEXTURE_2D, m.atlas_tex);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl().glOrtho(0.0, w, 0.0, h, -1.0, 1.0);
+  gl().glMatrixMode(GL_MODELVIEW);
+  gl().glLoadIdentity();
+  gl().glDisable(GL_DEPTH_TEST);
+  gl().glDisable(GL_CULL_FACE);
+  gl().glEnable(GL_BLEND);
+  gl().glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl().glEnable(GL_TEXTURE_2D);
+  gl().glBindTexture(GL_TEXTURE_2D, m.atlas_tex);
+  gl().glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   const Rgba bg = list.background;
-  glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  gl().glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+  gl().glClear(GL_COLOR_BUFFER_BIT);
   if (!m.vertices.empty()) {
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
+    gl().glEnableClientState(GL_VERTEX_ARRAY);
+    gl().glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl().glEnableClientState(GL_COLOR_ARRAY);
     // One draw call per batch: llvmpipe's vertex fetch indexes with 32-bit byte offsets, so one
     // call over ~10^8 vertices (150,000 robots) crashes inside its JIT.
     for (const VertexRange& r : vertex_batches(m.vertices.size(), m.batch_vertices)) {
       const auto* base = reinterpret_cast<const std::uint8_t*>(m.vertices.data() + r.first);
-      glVertexPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, x));
-      glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, u));
-      glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), base + offsetof(Vertex, r));
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.count));
+      gl().glVertexPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, x));
+      gl().glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, u));
+      gl().glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), base + offsetof(Vertex, r));
+      gl().glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.count));
     }
-    glDisableClientState(GL_VERTEX_ARRAY);
-    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-    glDisableClientState(GL_COLOR_ARRAY);
+    gl().glDisableClientState(GL_VERTEX_ARRAY);
+    gl().glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl().glDisableClientState(GL_COLOR_ARRAY);
   }
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl().glPixelStorei(GL_PACK_ALIGNMENT, 1);
   Image img;
   img.width = list.width;
   img.height = list.height;
   img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
   auto check = [] {
-    if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+    if (const GLenum err = gl().glGetError(); err != GL_NO_ERROR) {
       throw std::runtime_error("OpenGL error " + std::to_string(err) + " while rendering");
     }
   };
   if (k == 1) {
-    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, img.rgb.data());
+    gl().glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, img.rgb.data());
     check();
     return img;
   }
   m.readback.resize(static_cast<std::size_t>(w) * h * 4);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
+  gl().glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
   check();
   // Box-filter k x k blocks.
   const int kk = k * k;

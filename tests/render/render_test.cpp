@@ -21,6 +21,7 @@
 
 #include "render/display_list.hpp"
 #include "render/drawings.hpp"
+#include "render/dynlib.hpp"
 #include "render/font.hpp"
 #include "render/rasterizer.hpp"
 #include "render/render.hpp"
@@ -1115,4 +1116,22 @@ TEST_F(RenderTest, AnyParsedReportRendersEverywhere) {
 }
 
 }  // namespace
+// Issue 12: the renderer's libraries are opened on first use; a missing one is bad input (exit 2
+// in the CLI) with a message naming the library and the package to install.
+TEST(DynlibTest, MissingLibraryIsARenderErrorNamingThePackage) {
+  try {
+    open_library({"libmultinav-no-such-library.so.1"}, "the test renderer", "libtest-package");
+    FAIL() << "expected RenderError";
+  } catch (const RenderError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("cannot load the test renderer (libmultinav-no-such-library.so.1)"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("install libtest-package"), std::string::npos) << msg;
+  }
+  void* libc = open_library({"libc.so.6"}, "libc", "libc6");
+  EXPECT_NE(library_symbol(libc, "strlen", "libc"), nullptr);
+  EXPECT_THROW(library_symbol(libc, "multinav_no_such_symbol", "libc"), RenderError);
+}
+
 }  // namespace multinav::render

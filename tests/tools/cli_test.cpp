@@ -347,3 +347,31 @@ TEST_F(Cli, TenMillionRobotsAreRefusedByCount) {
 
 }  // namespace
 }  // namespace multinav::test
+
+// Issue 12: commands that draw nothing do not load the renderer's libraries (OSMesa pulls in LLVM,
+// cairo pulls in FreeType, fontconfig and pixman); a plot does load OSMesa (so the check can fail).
+TEST_F(Cli, RendererLibrariesLoadOnlyWhenDrawing) {
+  const auto loaded = [&](const std::vector<std::string>& args) {
+    ::setenv("LD_DEBUG", "libs", 1);  // read by the child's dynamic loader, not by this process
+    const ProcessResult r = run(args);
+    ::unsetenv("LD_DEBUG");
+    return r.err;
+  };
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--help"},
+        {"run", "crossing", "--quiet", "--report", "r.json"},
+        {"scene", "check", kSource + "/scenes/library/crossing.json"},
+        {"view", "r.json", "--out", "v.html"}}) {
+    const std::string err = loaded(args);
+    SCOPED_TRACE(args[0]);
+    EXPECT_NE(err.find("libbox2d"), std::string::npos) << "LD_DEBUG output expected";
+    for (const char* lib : {"libOSMesa", "libLLVM", "libcairo", "libfreetype", "libfontconfig"}) {
+      EXPECT_EQ(err.find(lib), std::string::npos) << lib << " loaded by " << args[0];
+    }
+  }
+  const std::string plot = loaded({"render", "r.json", "--plot", "p.png", "--width-px", "400"});
+  EXPECT_NE(plot.find("libOSMesa"), std::string::npos);
+  EXPECT_EQ(plot.find("libcairo"), std::string::npos);
+  const std::string pdf = loaded({"render", "r.json", "--plot", "p.pdf"});
+  EXPECT_NE(pdf.find("libcairo"), std::string::npos);
+}
