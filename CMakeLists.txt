@@ -17,6 +17,9 @@ option(MULTINAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(MULTINAV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MULTINAV_BUILD_BENCH "Build the Google Benchmark target (not run by ctest)" ON)
 option(MULTINAV_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# OFF: the core libraries only (scenes, engine, planners, coordination) and their tests, with no
+# OSMesa, cairo or stb headers needed: no renderer, no viewer, no `multinav` program, no Python.
+option(MULTINAV_RENDER "Build the renderer, the viewer and the tools" ON)
 
 # Every target gets the same warnings; floating-point contraction is off so that Release and Debug,
 # gcc and clang, compute the same numbers (reports must be byte-identical across build types).
@@ -56,8 +59,49 @@ add_subdirectory(scenes)
 add_subdirectory(engine)
 add_subdirectory(planners)
 add_subdirectory(coordination)
-add_subdirectory(render)
-add_subdirectory(tools)
+if(MULTINAV_RENDER)
+  add_subdirectory(render)
+  add_subdirectory(tools)
+endif()
+
+# The C++ package (issue 12): `cmake --install` puts the headers under include/multinav/, the
+# libraries under lib/, and lib/cmake/multinav/ holds the config with the targets multinav::core
+# (scenes, engine, planners, coordination) and multinav::render (the renderer; OSMesa and cairo
+# are opened at run time). tests/consumer is a project built against it.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+add_library(multinav_core INTERFACE)
+target_link_libraries(multinav_core INTERFACE multinav_coordination)
+set_target_properties(multinav_core PROPERTIES EXPORT_NAME core)
+foreach(_lib scenes engine planners coordination)
+  set_target_properties(multinav_${_lib} PROPERTIES EXPORT_NAME ${_lib})
+endforeach()
+set(MULTINAV_INSTALL_TARGETS multinav_core multinav_scenes multinav_engine multinav_planners
+                             multinav_coordination)
+if(MULTINAV_RENDER)
+  set_target_properties(multinav_report PROPERTIES EXPORT_NAME report)
+  set_target_properties(multinav_render PROPERTIES EXPORT_NAME render)
+  set_target_properties(multinav_stb PROPERTIES EXPORT_NAME stb)
+  list(APPEND MULTINAV_INSTALL_TARGETS multinav_report multinav_render multinav_stb)
+endif()
+install(TARGETS ${MULTINAV_INSTALL_TARGETS} EXPORT multinavTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set(_multinav_header_dirs scenes engine planners coordination)
+if(MULTINAV_RENDER)
+  list(APPEND _multinav_header_dirs render)
+endif()
+foreach(_dir ${_multinav_header_dirs})
+  file(GLOB _headers ${_dir}/*.hpp)
+  install(FILES ${_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/multinav/${_dir})
+endforeach()
+set(MULTINAV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/multinav)
+install(EXPORT multinavTargets NAMESPACE multinav:: DESTINATION ${MULTINAV_CMAKE_DIR})
+configure_package_config_file(multinavConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/multinavConfig.cmake INSTALL_DESTINATION ${MULTINAV_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/multinavConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/multinavConfig.cmake
+              ${PROJECT_BINARY_DIR}/multinavConfigVersion.cmake DESTINATION ${MULTINAV_CMAKE_DIR})
 
 if(MULTINAV_BUILD_TESTS)
   enable_testing()

@@ -4,7 +4,7 @@ add_library(multinav_coordination
   partial_coordination.cpp
   run.cpp
   report.cpp)
-target_include_directories(multinav_coordination PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(multinav_coordination PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_coordination PUBLIC multinav_planners)
 # Training of Approach 1's network (issue 3): fitness modes, GA driver, checkpoints.
 target_sources(multinav_coordination PRIVATE training.cpp)

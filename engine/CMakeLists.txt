@@ -4,5 +4,5 @@ add_library(multinav_engine
   spatial_grid.cpp
   critical.cpp
   world.cpp)
-target_include_directories(multinav_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(multinav_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_engine PUBLIC multinav_scenes box2d::box2d)

@@ -3,7 +3,7 @@ add_library(multinav_planners
   planner.cpp
   pfm_planner.cpp
   straight_planner.cpp)
-target_include_directories(multinav_planners PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(multinav_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_planners PUBLIC multinav_engine)
 
 # Approach 1 (issue 3): the network, its genome, the GA, the oracle, and the shipped network,

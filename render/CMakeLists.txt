@@ -18,9 +18,9 @@ target_link_libraries(multinav_stb INTERFACE ${STB_LIBRARY})
 
 # The report reader on its own, without OSMesa, so the HTML viewer (render/viewer) can use it.
 add_library(multinav_report report_view.cpp)
-target_include_directories(multinav_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(multinav_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_report PUBLIC multinav_scenes nlohmann_json::nlohmann_json
-                                      PRIVATE multinav_options)
+                                      PRIVATE $<BUILD_INTERFACE:multinav_options>)
 
 add_library(multinav_render
   display_list.cpp
@@ -35,10 +35,10 @@ add_library(multinav_render
   training_plot.cpp
   outputs.cpp
   dynlib.cpp)
-target_include_directories(multinav_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(multinav_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_render
   PUBLIC multinav_report multinav_scenes nlohmann_json::nlohmann_json
-  PRIVATE multinav_options ZLIB::ZLIB multinav_stb Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE $<BUILD_INTERFACE:multinav_options> ZLIB::ZLIB multinav_stb Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(multinav_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
 
 # Timing table for the speed targets; not a test (run it by hand on a quiet machine).
