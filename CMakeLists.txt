@@ -20,6 +20,16 @@ option(MULTINAV_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 # OFF: the core libraries only (scenes, engine, planners, coordination) and their tests, with no
 # OSMesa, cairo or stb headers needed: no renderer, no viewer, no `multinav` program, no Python.
 option(MULTINAV_RENDER "Build the renderer, the viewer and the tools" ON)
+# The Python module (tools/python), built when pybind11 and Python are found. Not under the
+# sanitizers or the fuzz build: an ASan-instrumented module cannot be loaded by a plain python3.
+option(MULTINAV_PYTHON "Build the Python bindings when pybind11 is found" ON)
+if(MULTINAV_PYTHON AND MULTINAV_RENDER AND NOT MULTINAV_SANITIZE AND NOT MULTINAV_BUILD_FUZZ)
+  set(MULTINAV_WITH_PYTHON ON)
+  # The static libraries are linked into the module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+else()
+  set(MULTINAV_WITH_PYTHON OFF)
+endif()
 
 # Every target gets the same warnings; floating-point contraction is off so that Release and Debug,
 # gcc and clang, compute the same numbers (reports must be byte-identical across build types).
@@ -53,6 +63,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 find_package(Threads REQUIRED)
+
+# Before the subdirectories: tools/python adds its pytest suite to ctest.
+if(MULTINAV_BUILD_TESTS)
+  enable_testing()
+endif()
 
 # Core (no OSMesa anywhere below render): scenes, engine <- planners <- coordination.
 add_subdirectory(scenes)
@@ -104,7 +119,6 @@ install(FILES ${PROJECT_BINARY_DIR}/multinavConfig.cmake
               ${PROJECT_BINARY_DIR}/multinavConfigVersion.cmake DESTINATION ${MULTINAV_CMAKE_DIR})
 
 if(MULTINAV_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 elseif(MULTINAV_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)

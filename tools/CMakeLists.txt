@@ -17,6 +17,21 @@ target_sources(multinav_cli PRIVATE cmd_compare.cpp)
 # multinav view and run --view (issue 11): the HTML viewer, which needs no OSMesa.
 target_sources(multinav_cli PRIVATE cmd_view.cpp)
 target_link_libraries(multinav_cli PUBLIC multinav_viewer)
+# Python bindings (issue 12), when pybind11 is installed (Debian: pybind11-dev).
+if(MULTINAV_WITH_PYTHON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    set(MULTINAV_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+        "Where cmake --install puts the multinav Python package (relative to the prefix)")
+    add_subdirectory(python)
+  else()
+    message(STATUS "multinav: pybind11 or Python not found, the Python module is not built")
+  endif()
+endif()
 # Benchmarks (issue 5), not run by ctest.
 if(MULTINAV_BUILD_BENCH)
   add_subdirectory(bench)

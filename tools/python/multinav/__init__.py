@@ -1,0 +1,130 @@
+"""multinav: coordinated motion planning of many wheeled robots, from Python.
+
+    import multinav
+    result = multinav.run("crossing", planner="pfm", strategy=2, preset="safe")
+    print(result.collision_free, result.total_travel_time_s)
+    print(result.robots[0].path[:3])      # numpy array, one row per sample: t, x, y, heading_deg
+    result.plot(png="crossing.png")
+
+Bad input raises ValueError with the message the `multinav` command line prints. The C++ run
+releases the GIL; a planner written in Python (any object with ``plan(request) -> (deviation_rad,
+accel)``) takes it back for each call.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._multinav import (
+    PlanRequest,
+    Scene,
+    builtin_scenes,
+    check_scene,
+    circle_scene,
+    load_scene,
+    parse_scene,
+    planners,
+    random_scene,
+)
+
+__all__ = [
+    "PlanRequest",
+    "Result",
+    "RobotResult",
+    "Scene",
+    "builtin_scenes",
+    "check_scene",
+    "circle_scene",
+    "load_scene",
+    "parse_scene",
+    "planners",
+    "random_scene",
+    "run",
+]
+
+# Column order of RobotResult.path, and the role codes of Result.decisions["role"].
+PATH_COLUMNS = ("t_s", "x_m", "y_m", "heading_deg")
+ROLES = ("free", "zero", "partial")
+
+
+@dataclass(frozen=True)
+class RobotResult:
+    """One robot's outcome; ``path`` has one row per sample: t [s], x [m], y [m], heading [deg]."""
+
+    id: int
+    reached: bool
+    travel_time_s: float
+    straight_line_time_s: float
+    intervals: int
+    violations: int
+    path: np.ndarray
+
+
+class Result:
+    """A finished run.
+
+    Summary numbers are attributes (collision_free, all_reached, robot_contacts, wall_contacts,
+    total_travel_time_s, straight_line_time_sum_s, min_clearance_m, end_time_s, intervals_run,
+    planner_calls, planning_cpu_s, physics_cpu_s). ``contacts`` and ``decisions`` are numpy
+    structured arrays (robots as indices into the scene; contact b = -1 is the wall).
+    """
+
+    def __init__(self, native):
+        self._native = native
+        self.planner = native.planner
+        self.scene = native.scene
+        self.robots = [RobotResult(**r) for r in native.robots]
+        self.contacts = native.contacts
+        self.decisions = native.decisions
+        for key, value in native.summary.items():
+            setattr(self, key, value)
+
+    def report_json(self):
+        """The report (docs/report-format.md) as the text `multinav run --report` writes."""
+        return self._native.report_json()
+
+    def save_report(self, path):
+        self._native.save_report(str(path))
+
+    def plot(self, png="", svg="", pdf="", size=0):
+        """Draws the path plot, as `multinav render REPORT --plot ...` would."""
+        self._native.plot(str(png), str(svg), str(pdf), int(size))
+
+    def __repr__(self):
+        return (
+            f"<multinav.Result {self.scene.name}, planner {self.planner}: "
+            f"collision_free={self.collision_free} all_reached={self.all_reached} "
+            f"T={self.total_travel_time_s:.2f} s>"
+        )
+
+
+def run(
+    scene,
+    planner=None,
+    strategy=2,
+    preset="safe",
+    params=None,
+    box2d=True,
+    path_every=0.25,
+    net="",
+):
+    """Runs a scene (a Scene, a file path or a built-in name) like `multinav run`.
+
+    planner: a registered name (see planners()), None for the default, or a Python object with
+    ``plan(request) -> (deviation_rad, accel)``; params: overrides, as ``--param NAME=VALUE``.
+    """
+    from ._multinav import _run
+
+    if not isinstance(scene, Scene):
+        scene = str(scene)
+    native = _run(
+        scene,
+        planner,
+        int(strategy),
+        str(preset),
+        params,
+        bool(box2d),
+        float(path_every),
+        str(net),
+    )
+    return Result(native)

@@ -1,0 +1,152 @@
+"""pytest suite of the Python bindings (run by ctest as python_tests, see tools/python)."""
+
+import json
+
+import numpy as np
+import pytest
+
+import multinav
+
+
+class PyStraight:
+    """The straight planner in Python: no deviation, full acceleration (planners/straight_planner)."""
+
+    name = "py-straight"
+
+    def __init__(self):
+        self.calls = 0
+
+    def plan(self, request):
+        self.calls += 1
+        return 0.0, request.params["a_max"]
+
+
+def test_scene_load_generate_validate(tmp_path):
+    s = multinav.load_scene("crossing")
+    assert len(s) == s.starts.shape[0] == s.goals.shape[0]
+    assert "crossing" in multinav.builtin_scenes()
+    r = multinav.random_scene(robots=6, seed=3)
+    assert len(r) == 6
+    path = tmp_path / "r.json"
+    r.save(str(path))
+    again = multinav.load_scene(path)
+    assert np.array_equal(again.starts, r.starts)
+    assert multinav.parse_scene(r.to_json()).ids == r.ids
+    params = multinav.check_scene(r, preset="paper")
+    assert params["dt_s"] == 16
+    assert len(multinav.circle_scene(8)) == 8
+
+
+def test_run_result_arrays():
+    res = multinav.run("crossing", planner="pfm", strategy=2, preset="safe")
+    assert res.collision_free and res.all_reached
+    assert len(res.robots) == len(multinav.load_scene("crossing"))
+    path = res.robots[0].path
+    assert path.ndim == 2 and path.shape[1] == 4 and path.shape[0] > 10
+    assert np.all(np.diff(path[:, 0]) > 0)
+    assert res.total_travel_time_s == pytest.approx(
+        sum(r.travel_time_s for r in res.robots)
+    )
+    assert res.decisions.dtype.names[:4] == ("interval", "round", "robot", "critical")
+    assert len(res.decisions) > 0
+    assert res.contacts.dtype.names == ("t", "a", "b", "x", "y")
+    report = json.loads(res.report_json())
+    assert report["format"] == "multinav-report/1"
+
+
+def test_contacts_are_reported():
+    res = multinav.run("head-on", planner="straight", strategy=1)
+    assert not res.collision_free
+    assert len(res.contacts) > 0 and res.robot_contacts > 0
+
+
+def test_params_override():
+    res = multinav.run("crossing", planner="pfm", params={"dt_s": 4})
+    assert json.loads(res.report_json())["params"]["dt_s"] == 4
+
+
+@pytest.mark.parametrize("scene", ["head-on", "crossing", "paper-1"])
+def test_python_planner_matches_cpp(scene):
+    cpp = multinav.run(scene, planner="straight", strategy=2)
+    planner = PyStraight()
+    py = multinav.run(scene, planner=planner, strategy=2)
+    assert planner.calls > 0
+    assert py.planner == "py-straight"
+    assert py.collision_free == cpp.collision_free
+    assert py.all_reached == cpp.all_reached
+    assert py.robot_contacts == cpp.robot_contacts
+    assert [r.travel_time_s for r in py.robots] == [r.travel_time_s for r in cpp.robots]
+    assert np.array_equal(py.robots[0].path, cpp.robots[0].path)
+
+
+def test_python_planner_is_used():
+    """A Python planner that differs from straight changes the outcome (the test can fail)."""
+
+    class Swerve:
+        def plan(self, request):
+            return 0.3, request.params["a_max"]
+
+    a = multinav.run("paper-1", planner="straight")
+    b = multinav.run("paper-1", planner=Swerve())
+    assert [r.travel_time_s for r in a.robots] != [r.travel_time_s for r in b.robots]
+
+
+def test_python_planner_error_propagates():
+    class Broken:
+        def plan(self, request):
+            raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError, match="boom"):
+        multinav.run("head-on", planner=Broken())
+
+
+def test_bad_input_raises_value_error_with_cli_message(tmp_path):
+    with pytest.raises(
+        ValueError, match=r"^nosuch: no such file, and not a built-in scene"
+    ):
+        multinav.run("nosuch")
+    with pytest.raises(ValueError, match=r"^--preset fast: unknown preset"):
+        multinav.run("crossing", preset="fast")
+    with pytest.raises(ValueError, match=r"^--param nosuch_param: "):
+        multinav.run("crossing", params={"nosuch_param": 1})
+    with pytest.raises(ValueError, match="unknown planner|nosuch"):
+        multinav.run("crossing", planner="nosuch")
+    bad = tmp_path / "bad.json"
+    bad.write_text("{")
+    with pytest.raises(ValueError, match=str(bad)):
+        multinav.load_scene(bad)
+
+
+def test_plot_png_and_svg(tmp_path):
+    res = multinav.run("crossing", planner="pfm")
+    png, svg = tmp_path / "p.png", tmp_path / "p.svg"
+    res.plot(png=png, svg=svg, size=400)
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert b"<svg" in svg.read_bytes()[:500]
+
+
+def test_gil_released_during_run():
+    """Python keeps running while the C++ run works in another thread (the GIL is released)."""
+    import threading
+    import time
+
+    scene = multinav.random_scene(robots=60, seed=2, arena_w=0, arena_h=0)
+    took = {}
+
+    def work():
+        t0 = time.perf_counter()
+        multinav.run(scene, planner="pfm", path_every=0)
+        took["run"] = time.perf_counter() - t0
+
+    t = threading.Thread(target=work)
+    t.start()
+    last = time.perf_counter()
+    gap = 0.0
+    while t.is_alive():
+        now = time.perf_counter()
+        gap = max(gap, now - last)
+        last = now
+    t.join()
+    # Holding the GIL, the run would stop this loop for about its whole duration.
+    assert took["run"] > 0.05
+    assert gap < 0.5 * took["run"], (gap, took["run"])
