@@ -345,9 +345,6 @@ TEST_F(Cli, TenMillionRobotsAreRefusedByCount) {
   expect_rejected({"run", file, "--report", work("keep.json")}, {"limit of 200000"}, limited);
 }
 
-}  // namespace
-}  // namespace multinav::test
-
 // Issue 12: commands that draw nothing do not load the renderer's libraries (OSMesa pulls in LLVM,
 // cairo pulls in FreeType, fontconfig and pixman); a plot does load OSMesa (so the check can fail).
 TEST_F(Cli, RendererLibrariesLoadOnlyWhenDrawing) {
@@ -375,3 +372,6 @@ TEST_F(Cli, RendererLibrariesLoadOnlyWhenDrawing) {
   const std::string pdf = loaded({"render", "r.json", "--plot", "p.pdf"});
   EXPECT_NE(pdf.find("libcairo"), std::string::npos);
 }
+
+}  // namespace
+}  // namespace multinav::test
