@@ -3,6 +3,7 @@ add_library(multinav_coordination
   interval_planner.cpp
   partial_coordination.cpp
   run.cpp
+  simulation.cpp
   report.cpp)
 target_include_directories(multinav_coordination PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_coordination PUBLIC multinav_planners)

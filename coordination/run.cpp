@@ -1,121 +1,15 @@
 #include "coordination/run.hpp"
 
-#include <algorithm>
-#include <cmath>
-
-#include "engine/cpu_time.hpp"
+#include "coordination/simulation.hpp"
 
 namespace multinav {
 
+// The run loop is the step API's (coordination/simulation.cpp), one interval per step.
 RunResult run_scene(const Scene& scene, const Params& params, const Planner& planner,
                     const RunOptions& options) {
-  const int n = static_cast<int>(scene.robots.size());
-  RunResult result;
-  result.robots.resize(n);
-
-  Snapshot robots(n);
-  std::vector<Vec2> starts(n);
-  for (int i = 0; i < n; ++i) {
-    const RobotSpec& spec = scene.robots[i];
-    robots[i].id = spec.id;
-    robots[i].state = {spec.start, wrap_angle(deg_to_rad(spec.heading_deg)), spec.speed};
-    robots[i].goal = spec.goal;
-    starts[i] = spec.start;
-    RobotResult& r = result.robots[i];
-    r.id = spec.id;
-    r.straight_line_time_s =
-        straight_line_time((spec.goal - spec.start).norm(), spec.speed, params);
-    result.straight_line_time_sum_s += r.straight_line_time_s;
-    if (options.path_every_s > 0.0) {
-      r.path.push_back({0.0, spec.start.x(), spec.start.y(), rad_to_deg(robots[i].state.heading)});
-    }
-  }
-
-  std::unique_ptr<Executor> executor =
-      options.box2d ? make_box2d_executor(scene.arena_w, scene.arena_h, starts, params)
-                    : make_analytic_executor(scene.arena_w, scene.arena_h, starts, params);
-  std::vector<RobotMemory> memory(n);
-  std::vector<double> arrival(n, -1.0);
-  std::vector<Trajectory> paths(n);
-  std::vector<char> recording(n, 1);
-
-  IntervalContext context{params,
-                          planner,
-                          options.strategy,
-                          0,
-                          scene.arena_w,
-                          scene.arena_h,
-                          [&](const PlanRequest& request, const PlanCommand& command) {
-                            ++result.planner_calls;
-                            if (options.observer) options.observer(request, command);
-                          }};
-  double t = 0.0;
-  int parked = 0;
-  for (int k = 0; parked < n && t < params.time_limit_s - 1e-9; ++k) {
-    context.interval = k;
-    const double cpu0 = thread_cpu_seconds();
-    std::vector<RobotPlan> plans = plan_interval(
-        context, robots, memory, options.record_decisions ? &result.decisions : nullptr);
-    result.planning_cpu_s += thread_cpu_seconds() - cpu0;
-    for (int i = 0; i < n; ++i) {
-      paths[i] = plans[i].path;
-      result.robots[i].violations += plans[i].violations;
-      recording[i] = robots[i].phase != RobotPhase::parked;
-    }
-    const double duration = std::min(params.dt_s, params.time_limit_s - t);
-    const double t0 = t;
-    executor->execute(paths, t0, duration, options.path_every_s, [&](double ts) {
-      for (int i = 0; i < n; ++i) {
-        if (!recording[i]) continue;
-        const Vec2 p = executor->position(i);
-        const double heading = paths[i].state_at(ts - t0).heading;
-        result.robots[i].path.push_back({ts, p.x(), p.y(), rad_to_deg(heading)});
-      }
-    });
-    for (int i = 0; i < n; ++i) {
-      RobotView& robot = robots[i];
-      if (robot.phase == RobotPhase::parked) continue;
-      const RobotState end = paths[i].state_at(duration);
-      robot.state = {executor->position(i), end.heading, end.v};
-      if (plans[i].approach && paths[i].duration() <= duration + 1e-9) {
-        arrival[i] = t0 + paths[i].duration();
-        robot.phase = RobotPhase::parked;
-        robot.state.v = 0.0;
-        ++parked;
-      } else if (plans[i].approach) {
-        robot.phase = RobotPhase::approach;
-        memory[i].approach = paths[i].suffix(duration);
-      } else {
-        robot.phase = RobotPhase::moving;
-      }
-    }
-    t = t0 + duration;
-    result.intervals_run = k + 1;
-  }
-
-  result.end_time_s = t;
-  result.all_reached = parked == n;
-  for (int i = 0; i < n; ++i) {
-    RobotResult& r = result.robots[i];
-    r.reached = arrival[i] >= 0.0;
-    r.travel_time_s = r.reached ? arrival[i] : t;
-    r.intervals = static_cast<int>(std::floor(r.travel_time_s / params.dt_s + 1e-9));
-    r.t_rem_s = std::max(0.0, r.travel_time_s - r.intervals * params.dt_s);
-    result.total_travel_time_s += r.travel_time_s;
-  }
-  result.contacts = executor->contacts();
-  for (ContactEvent& c : result.contacts) {
-    if (c.b == ContactEvent::kWall) {
-      ++result.wall_contacts;
-    } else {
-      ++result.robot_contacts;
-    }
-  }
-  result.collision_free = result.robot_contacts == 0;
-  result.closest = executor->closest_pair();
-  result.min_clearance_m = result.closest.distance;
-  result.physics_cpu_s = executor->cpu_seconds();
-  return result;
+  Simulation simulation(scene, params, planner, options);
+  while (!simulation.done()) simulation.step();
+  return simulation.finish();
 }
 
 }  // namespace multinav

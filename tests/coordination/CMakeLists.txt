@@ -11,3 +11,5 @@ multinav_add_test(determinism_test determinism_test.cpp LIBS multinav_coordinati
 multinav_add_test(robustness_test robustness_test.cpp LIBS multinav_coordination)
 # multinav compare's experiment library (issue 5).
 multinav_add_test(experiment_test experiment_test.cpp LIBS multinav_coordination)
+# The step API (issue 12): Simulation, which run_scene loops over.
+multinav_add_test(simulation_test simulation_test.cpp LIBS multinav_coordination)

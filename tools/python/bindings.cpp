@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -15,6 +16,7 @@
 
 #include "coordination/report.hpp"
 #include "coordination/run.hpp"
+#include "coordination/simulation.hpp"
 #include "planners/planner.hpp"
 #include "render/render.hpp"
 #include "scenes/file_io.hpp"
@@ -65,6 +67,38 @@ cli::LoadedScene to_scene(const py::object& scene) {
   return cli::load_scene_arg(py::cast<std::string>(py::str(scene)));
 }
 
+py::array_t<double> states_array(std::span<const RobotView> robots) {
+  const auto n = static_cast<py::ssize_t>(robots.size());
+  py::array_t<double> a({n, py::ssize_t{8}});
+  auto m = a.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const RobotView& v = robots[static_cast<std::size_t>(i)];
+    const double row[8] = {double(v.id), v.state.p.x(), v.state.p.y(), v.state.heading,
+                           v.state.v,    v.goal.x(),    v.goal.y(),    double(int(v.phase))};
+    for (int k = 0; k < 8; ++k) m(i, k) = row[k];
+  }
+  return a;
+}
+
+py::array_t<ContactRecord> contacts_array(const std::vector<ContactEvent>& c) {
+  py::array_t<ContactRecord> a(static_cast<py::ssize_t>(c.size()));
+  auto v = a.mutable_unchecked<1>();
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    v(i) = {c[i].t, c[i].a, c[i].b, c[i].point.x(), c[i].point.y()};
+  }
+  return a;
+}
+
+py::array_t<DecisionRecord> decisions_array(const std::vector<Decision>& d) {
+  py::array_t<DecisionRecord> a(static_cast<py::ssize_t>(d.size()));
+  auto v = a.mutable_unchecked<1>();
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    v(i) = {d[i].interval,  d[i].round,         d[i].robot, d[i].critical, d[i].distance_m,
+            d[i].angle_rad, d[i].deviation_rad, d[i].accel, int(d[i].role)};
+  }
+  return a;
+}
+
 /// What a Python planner sees: the request's numbers, the snapshot as an array, the parameters.
 struct PyRequest {
   double distance_m = 0, angle_rad = 0;
@@ -99,15 +133,7 @@ class PyPlanner final : public Planner {
     req.self = r.self;
     req.critical = r.critical;
     req.params = py::reinterpret_borrow<py::dict>(params_);
-    const auto n = static_cast<py::ssize_t>(r.robots.size());
-    req.robots = py::array_t<double>({n, py::ssize_t{8}});
-    auto m = req.robots.mutable_unchecked<2>();
-    for (py::ssize_t i = 0; i < n; ++i) {
-      const RobotView& v = r.robots[static_cast<std::size_t>(i)];
-      const double row[8] = {double(v.id), v.state.p.x(), v.state.p.y(), v.state.heading,
-                             v.state.v,    v.goal.x(),    v.goal.y(),    double(int(v.phase))};
-      for (int k = 0; k < 8; ++k) m(i, k) = row[k];
-    }
+    req.robots = states_array(r.robots);
     req.neighbors =
         py::array_t<int>(static_cast<py::ssize_t>(r.neighbors.size()), r.neighbors.data());
     const py::object answer = obj_.attr("plan")(req);
@@ -134,50 +160,109 @@ struct PyResult {
   nlohmann::json report;
 };
 
-PyResult run(const py::object& scene_arg, const py::object& planner_arg, int strategy,
-             const std::string& preset_name, const py::object& params, bool box2d,
-             double path_every_s, const std::string& net_path) {
+/// What run() and Simulation() share: the scene, the parameters in force, the planner, options.
+struct Prepared {
+  cli::LoadedScene scene;
+  Params params;
+  Preset preset = Preset::safe;
+  std::string planner_name;
+  std::unique_ptr<Planner> planner;
+  RunOptions options;
+};
+
+Prepared prepare(const py::object& scene_arg, const py::object& planner_arg, int strategy,
+                 const std::string& preset_name, const py::object& params, bool box2d,
+                 double path_every_s, const std::string& net_path) {
   if (strategy != 1 && strategy != 2) {
     throw cli::UsageError("--strategy " + std::to_string(strategy) + ": allowed values are 1, 2");
   }
   if (!(path_every_s >= 0.0 && path_every_s <= 0.5)) {
     throw cli::UsageError("--path-every: must be in [0, 0.5] s");
   }
-  const Preset preset = cli::parse_preset_arg(preset_name);
-  PyResult out{to_scene(scene_arg), {}, {}, {}, {}};
-  out.params = cli::resolve_run_params(out.scene, preset, to_overrides(params));
-  std::unique_ptr<Planner> planner;
+  Prepared out;
+  out.preset = cli::parse_preset_arg(preset_name);
+  out.scene = to_scene(scene_arg);
+  out.params = cli::resolve_run_params(out.scene, out.preset, to_overrides(params));
   if (planner_arg.is_none() || py::isinstance<py::str>(planner_arg)) {
-    out.planner =
+    out.planner_name =
         planner_arg.is_none() ? default_planner_name() : py::cast<std::string>(planner_arg);
     PlannerConfig config;
     config.net_path = net_path;
-    planner = make_planner(out.planner, config);
+    out.planner = make_planner(out.planner_name, config);
   } else {
     if (!py::hasattr(planner_arg, "plan")) {
       throw std::invalid_argument("planner: expected a name or an object with plan(request)");
     }
-    out.planner = py::hasattr(planner_arg, "name")
-                      ? py::cast<std::string>(py::str(planner_arg.attr("name")))
-                      : py::cast<std::string>(planner_arg.get_type().attr("__name__"));
-    planner = std::make_unique<PyPlanner>(planner_arg, out.planner);
+    out.planner_name = py::hasattr(planner_arg, "name")
+                           ? py::cast<std::string>(py::str(planner_arg.attr("name")))
+                           : py::cast<std::string>(planner_arg.get_type().attr("__name__"));
+    out.planner = std::make_unique<PyPlanner>(planner_arg, out.planner_name);
   }
-  RunOptions options;
-  options.strategy = strategy == 1 ? Strategy::one : Strategy::two;
-  options.box2d = box2d;
-  options.path_every_s = path_every_s;
-  {
-    py::gil_scoped_release release;  // C++ runs; a Python planner takes the GIL per call
-    out.result = run_scene(out.scene.scene, out.params, *planner, options);
-    const ReportHeader header{out.planner, options.strategy, preset, /*timings=*/true};
-    out.report = report_to_json(out.scene.scene, out.params, header, out.result);
-  }
-  {
-    py::gil_scoped_release release;
-    planner.reset();  // PyPlanner's destructor takes the GIL itself
-  }
+  out.options.strategy = strategy == 1 ? Strategy::one : Strategy::two;
+  out.options.box2d = box2d;
+  out.options.path_every_s = path_every_s;
   return out;
 }
+
+/// Drops a planner without the GIL held (a PyPlanner's destructor takes it itself).
+void drop_planner(std::unique_ptr<Planner>& planner) {
+  py::gil_scoped_release release;
+  planner.reset();
+}
+
+PyResult make_result(Prepared& p, RunResult result) {
+  PyResult out{p.scene, p.params, p.planner_name, std::move(result), {}};
+  const ReportHeader header{p.planner_name, p.options.strategy, p.preset, /*timings=*/true};
+  out.report = report_to_json(out.scene.scene, out.params, header, out.result);
+  return out;
+}
+
+PyResult run(const py::object& scene_arg, const py::object& planner_arg, int strategy,
+             const std::string& preset_name, const py::object& params, bool box2d,
+             double path_every_s, const std::string& net_path) {
+  Prepared p =
+      prepare(scene_arg, planner_arg, strategy, preset_name, params, box2d, path_every_s, net_path);
+  RunResult result;
+  {
+    py::gil_scoped_release release;  // C++ runs; a Python planner takes the GIL per call
+    result = run_scene(p.scene.scene, p.params, *p.planner, p.options);
+  }
+  drop_planner(p.planner);
+  return make_result(p, std::move(result));
+}
+
+/// The step API: one interval per step(), state readable in between.
+class PySimulation {
+ public:
+  explicit PySimulation(Prepared p)
+      : p_(std::move(p)),
+        sim_(std::make_unique<Simulation>(p_.scene.scene, p_.params, *p_.planner, p_.options)) {}
+  ~PySimulation() {
+    sim_.reset();
+    drop_planner(p_.planner);
+  }
+  bool done() const { return !sim_ || sim_->done(); }
+  void step() {
+    if (!sim_) throw std::invalid_argument("Simulation: finished");
+    py::gil_scoped_release release;
+    sim_->step();
+  }
+  const Simulation& sim() const {
+    if (!sim_) throw std::invalid_argument("Simulation: finished");
+    return *sim_;
+  }
+  PyResult finish() {
+    if (!sim_) throw std::invalid_argument("Simulation: finished");
+    RunResult result = sim_->finish();
+    sim_.reset();
+    return make_result(p_, std::move(result));
+  }
+  const Prepared& prepared() const { return p_; }
+
+ private:
+  Prepared p_;
+  std::unique_ptr<Simulation> sim_;
+};
 
 py::array_t<double> path_array(const RobotResult& r) {
   const auto n = static_cast<py::ssize_t>(r.path.size());
@@ -371,27 +456,9 @@ PYBIND11_MODULE(_multinav, m) {
                                return out;
                              })
       .def_property_readonly("contacts",
-                             [](const PyResult& r) {
-                               const auto& c = r.result.contacts;
-                               py::array_t<ContactRecord> a(static_cast<py::ssize_t>(c.size()));
-                               auto v = a.mutable_unchecked<1>();
-                               for (std::size_t i = 0; i < c.size(); ++i) {
-                                 v(i) = {c[i].t, c[i].a, c[i].b, c[i].point.x(), c[i].point.y()};
-                               }
-                               return a;
-                             })
+                             [](const PyResult& r) { return contacts_array(r.result.contacts); })
       .def_property_readonly("decisions",
-                             [](const PyResult& r) {
-                               const auto& d = r.result.decisions;
-                               py::array_t<DecisionRecord> a(static_cast<py::ssize_t>(d.size()));
-                               auto v = a.mutable_unchecked<1>();
-                               for (std::size_t i = 0; i < d.size(); ++i) {
-                                 v(i) = {d[i].interval,      d[i].round,      d[i].robot,
-                                         d[i].critical,      d[i].distance_m, d[i].angle_rad,
-                                         d[i].deviation_rad, d[i].accel,      int(d[i].role)};
-                               }
-                               return a;
-                             })
+                             [](const PyResult& r) { return decisions_array(r.result.decisions); })
       .def("report_json", [](const PyResult& r) { return report_text(r.report); })
       .def("save_report",
            [](const PyResult& r, const std::string& path) {
@@ -399,4 +466,29 @@ PYBIND11_MODULE(_multinav, m) {
            })
       .def("plot", &plot, py::arg("png") = "", py::arg("svg") = "", py::arg("pdf") = "",
            py::arg("size") = 0);
+
+  m.def(
+      "_simulation",
+      [](const py::object& scene, const py::object& planner, int strategy,
+         const std::string& preset, const py::object& params, bool box2d, double path_every,
+         const std::string& net) {
+        return std::make_unique<PySimulation>(
+            prepare(scene, planner, strategy, preset, params, box2d, path_every, net));
+      },
+      py::arg("scene"), py::arg("planner"), py::arg("strategy"), py::arg("preset"),
+      py::arg("params"), py::arg("box2d"), py::arg("path_every"), py::arg("net"));
+
+  py::class_<PySimulation>(m, "_Simulation")
+      .def_property_readonly("done", &PySimulation::done)
+      .def("step", &PySimulation::step)
+      .def_property_readonly("time_s", [](const PySimulation& s) { return s.sim().time_s(); })
+      .def_property_readonly("intervals_run",
+                             [](const PySimulation& s) { return s.sim().intervals_run(); })
+      .def_property_readonly("states",
+                             [](const PySimulation& s) { return states_array(s.sim().robots()); })
+      .def_property_readonly(
+          "decisions", [](const PySimulation& s) { return decisions_array(s.sim().decisions()); })
+      .def_property_readonly(
+          "contacts", [](const PySimulation& s) { return contacts_array(s.sim().contacts()); })
+      .def("finish", &PySimulation::finish);
 }

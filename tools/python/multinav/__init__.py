@@ -40,11 +40,23 @@ __all__ = [
     "planners",
     "random_scene",
     "run",
+    "Simulation",
 ]
 
 # Column order of RobotResult.path, and the role codes of Result.decisions["role"].
 PATH_COLUMNS = ("t_s", "x_m", "y_m", "heading_deg")
 ROLES = ("free", "zero", "partial")
+# Columns of Simulation.states and PlanRequest.robots; phase 0 moving, 1 approach, 2 parked.
+STATE_COLUMNS = (
+    "id",
+    "x_m",
+    "y_m",
+    "heading_rad",
+    "v_m_s",
+    "goal_x_m",
+    "goal_y_m",
+    "phase",
+)
 
 
 @dataclass(frozen=True)
@@ -128,3 +140,68 @@ def run(
         str(net),
     )
     return Result(native)
+
+
+class Simulation:
+    """The step API: a run advanced one planning interval at a time (the arguments are run()'s).
+
+    Between steps, ``states`` (one row per robot, STATE_COLUMNS), ``decisions`` and ``contacts``
+    (so far), ``time_s`` and ``intervals_run`` show where the run is; ``finish()`` gives the
+    Result that run() would have returned.
+    """
+
+    def __init__(
+        self,
+        scene,
+        planner=None,
+        strategy=2,
+        preset="safe",
+        params=None,
+        box2d=True,
+        path_every=0.25,
+        net="",
+    ):
+        from ._multinav import _simulation
+
+        if not isinstance(scene, Scene):
+            scene = str(scene)
+        self._native = _simulation(
+            scene,
+            planner,
+            int(strategy),
+            str(preset),
+            params,
+            bool(box2d),
+            float(path_every),
+            str(net),
+        )
+
+    @property
+    def done(self):
+        return self._native.done
+
+    def step(self):
+        self._native.step()
+
+    @property
+    def time_s(self):
+        return self._native.time_s
+
+    @property
+    def intervals_run(self):
+        return self._native.intervals_run
+
+    @property
+    def states(self):
+        return self._native.states
+
+    @property
+    def decisions(self):
+        return self._native.decisions
+
+    @property
+    def contacts(self):
+        return self._native.contacts
+
+    def finish(self):
+        return Result(self._native.finish())

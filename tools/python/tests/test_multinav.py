@@ -150,3 +150,30 @@ def test_gil_released_during_run():
     # Holding the GIL, the run would stop this loop for about its whole duration.
     assert took["run"] > 0.05
     assert gap < 0.5 * took["run"], (gap, took["run"])
+
+
+def test_simulation_steps_to_the_run_result():
+    sim = multinav.Simulation("paper-1", planner="pfm")
+    times = []
+    while not sim.done:
+        sim.step()
+        times.append(sim.time_s)
+        assert sim.states.shape == (8, len(multinav.STATE_COLUMNS))
+    assert times == sorted(times) and sim.intervals_run == len(times)
+    assert len(sim.decisions) > 0
+    stepped = sim.finish()
+    whole = multinav.run("paper-1", planner="pfm")
+    assert stepped.total_travel_time_s == whole.total_travel_time_s
+    assert [r.travel_time_s for r in stepped.robots] == [
+        r.travel_time_s for r in whole.robots
+    ]
+    with pytest.raises(ValueError, match="finished"):
+        sim.step()
+
+
+def test_simulation_with_python_planner_sees_contacts():
+    sim = multinav.Simulation("head-on", planner=PyStraight(), strategy=1)
+    while not sim.done and len(sim.contacts) == 0:
+        sim.step()
+    assert len(sim.contacts) > 0
+    assert sim.finish().robot_contacts > 0

@@ -1,0 +1,173 @@
+#include "coordination/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/cpu_time.hpp"
+
+namespace multinav {
+
+struct Simulation::Impl {
+  Impl(const Scene& scene, const Params& p, const Planner& planner, const RunOptions& o)
+      : params(p),
+        options(o),
+        n(static_cast<int>(scene.robots.size())),
+        context{params,
+                planner,
+                options.strategy,
+                0,
+                scene.arena_w,
+                scene.arena_h,
+                [this](const PlanRequest& request, const PlanCommand& command) {
+                  ++result.planner_calls;
+                  if (options.observer) options.observer(request, command);
+                }} {
+    result.robots.resize(n);
+    robots.resize(n);
+    std::vector<Vec2> starts(n);
+    for (int i = 0; i < n; ++i) {
+      const RobotSpec& spec = scene.robots[i];
+      robots[i].id = spec.id;
+      robots[i].state = {spec.start, wrap_angle(deg_to_rad(spec.heading_deg)), spec.speed};
+      robots[i].goal = spec.goal;
+      starts[i] = spec.start;
+      RobotResult& r = result.robots[i];
+      r.id = spec.id;
+      r.straight_line_time_s =
+          straight_line_time((spec.goal - spec.start).norm(), spec.speed, params);
+      result.straight_line_time_sum_s += r.straight_line_time_s;
+      if (options.path_every_s > 0.0) {
+        r.path.push_back(
+            {0.0, spec.start.x(), spec.start.y(), rad_to_deg(robots[i].state.heading)});
+      }
+    }
+    executor = options.box2d ? make_box2d_executor(scene.arena_w, scene.arena_h, starts, params)
+                             : make_analytic_executor(scene.arena_w, scene.arena_h, starts, params);
+    memory.resize(n);
+    arrival.assign(n, -1.0);
+    paths.resize(n);
+    recording.assign(n, 1);
+  }
+
+  bool done() const { return finished || parked >= n || !(t < params.time_limit_s - 1e-9); }
+
+  void step() {
+    if (done()) return;
+    const int k = result.intervals_run;
+    context.interval = k;
+    const double cpu0 = thread_cpu_seconds();
+    std::vector<RobotPlan> plans = plan_interval(
+        context, robots, memory, options.record_decisions ? &result.decisions : nullptr);
+    result.planning_cpu_s += thread_cpu_seconds() - cpu0;
+    for (int i = 0; i < n; ++i) {
+      paths[i] = plans[i].path;
+      result.robots[i].violations += plans[i].violations;
+      recording[i] = robots[i].phase != RobotPhase::parked;
+    }
+    const double duration = std::min(params.dt_s, params.time_limit_s - t);
+    const double t0 = t;
+    executor->execute(paths, t0, duration, options.path_every_s, [&](double ts) {
+      for (int i = 0; i < n; ++i) {
+        if (!recording[i]) continue;
+        const Vec2 p = executor->position(i);
+        const double heading = paths[i].state_at(ts - t0).heading;
+        result.robots[i].path.push_back({ts, p.x(), p.y(), rad_to_deg(heading)});
+      }
+    });
+    for (int i = 0; i < n; ++i) {
+      RobotView& robot = robots[i];
+      if (robot.phase == RobotPhase::parked) continue;
+      const RobotState end = paths[i].state_at(duration);
+      robot.state = {executor->position(i), end.heading, end.v};
+      if (plans[i].approach && paths[i].duration() <= duration + 1e-9) {
+        arrival[i] = t0 + paths[i].duration();
+        robot.phase = RobotPhase::parked;
+        robot.state.v = 0.0;
+        ++parked;
+      } else if (plans[i].approach) {
+        robot.phase = RobotPhase::approach;
+        memory[i].approach = paths[i].suffix(duration);
+      } else {
+        robot.phase = RobotPhase::moving;
+      }
+    }
+    t = t0 + duration;
+    result.intervals_run = k + 1;
+  }
+
+  RunResult finish() {
+    finished = true;
+    result.end_time_s = t;
+    result.all_reached = parked == n;
+    for (int i = 0; i < n; ++i) {
+      RobotResult& r = result.robots[i];
+      r.reached = arrival[i] >= 0.0;
+      r.travel_time_s = r.reached ? arrival[i] : t;
+      r.intervals = static_cast<int>(std::floor(r.travel_time_s / params.dt_s + 1e-9));
+      r.t_rem_s = std::max(0.0, r.travel_time_s - r.intervals * params.dt_s);
+      result.total_travel_time_s += r.travel_time_s;
+    }
+    result.contacts = executor->contacts();
+    for (ContactEvent& c : result.contacts) {
+      if (c.b == ContactEvent::kWall) {
+        ++result.wall_contacts;
+      } else {
+        ++result.robot_contacts;
+      }
+    }
+    result.collision_free = result.robot_contacts == 0;
+    result.closest = executor->closest_pair();
+    result.min_clearance_m = result.closest.distance;
+    result.physics_cpu_s = executor->cpu_seconds();
+    return std::move(result);
+  }
+
+  const Params params;
+  const RunOptions options;
+  const int n;
+  RunResult result;
+  Snapshot robots;
+  std::unique_ptr<Executor> executor;
+  std::vector<RobotMemory> memory;
+  std::vector<double> arrival;
+  std::vector<Trajectory> paths;
+  std::vector<char> recording;
+  IntervalContext context;
+  double t = 0.0;
+  int parked = 0;
+  bool finished = false;
+};
+
+Simulation::Simulation(const Scene& scene, const Params& params, const Planner& planner,
+                       const RunOptions& options)
+    : impl_(std::make_unique<Impl>(scene, params, planner, options)) {}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+bool Simulation::done() const {
+  return impl_->done();
+}
+void Simulation::step() {
+  impl_->step();
+}
+double Simulation::time_s() const {
+  return impl_->t;
+}
+int Simulation::intervals_run() const {
+  return impl_->result.intervals_run;
+}
+const Snapshot& Simulation::robots() const {
+  return impl_->robots;
+}
+const std::vector<Decision>& Simulation::decisions() const {
+  return impl_->result.decisions;
+}
+const std::vector<ContactEvent>& Simulation::contacts() const {
+  return impl_->executor->contacts();
+}
+RunResult Simulation::finish() {
+  return impl_->finish();
+}
+
+}  // namespace multinav
