@@ -1,7 +1,6 @@
 // The Python module multinav._multinav (pybind11): scenes, runs, Python planners and rendering, on
 // the same functions as the `multinav` command line, so results and error messages are the same.
 // The pure-Python package around it (tools/python/multinav/__init__.py) is the documented API.
-#include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
