@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "coordination/partial_coordination.hpp"
+#include "engine/parallel.hpp"
 
 namespace multinav {
 
@@ -22,6 +23,16 @@ std::string_view role_name(Role role) {
 namespace {
 
 enum class Kind { parked, approach, free, planned };
+
+// fn(i) for every robot i, on the run's pool when it has one. fn(i) writes only robot i's
+// results and reads only what the phase froze before, so the thread count never shows.
+void for_each_robot(ThreadPool* pool, int n, const std::function<void(int)>& fn) {
+  if (pool) {
+    pool->parallel_for(n, fn);
+  } else {
+    for (int i = 0; i < n; ++i) fn(i);
+  }
+}
 
 // A free robot heads for its goal at a_max; when the goal distance falls to the final-approach
 // range inside the interval, the approach begins right there instead of at the next decision, so
@@ -60,19 +71,23 @@ bool gives_way(const RobotView& self, const RobotView& other, const Params& para
 // conflict is left, each at most once, so the result does not depend on the order of robots.
 // Recorded as a decision of the round after the last, with the most threatening robot as the
 // critical one.
-void brake_where_unsafe(const Snapshot& robots, const NeighborLists& neighbors,
+// `stale[i]`: robot i's plan changed since the book last sampled it.
+void brake_where_unsafe(ThreadPool* pool, const Snapshot& robots, const NeighborLists& neighbors,
                         const Params& params, int interval, PathBook& book,
-                        std::vector<RobotPlan>& plans, std::vector<Decision>* decisions) {
+                        std::vector<RobotPlan>& plans, const std::vector<char>& stale,
+                        std::vector<Decision>* decisions) {
   const int n = static_cast<int>(robots.size());
   const int committed =
       std::min(book.count(), static_cast<int>(std::ceil(params.dt_s / book.step() - 1e-9)) + 1);
   std::vector<char> braked(n, 0);
-  for (int i = 0; i < n; ++i) book.set(i, plans[i].path);
+  for_each_robot(pool, n, [&](int i) {
+    if (stale[i]) book.set(i, plans[i].path);
+  });
+  std::vector<int> threat(n, -1);
   for (int pass = 0; pass < n; ++pass) {
-    std::vector<int> threat(n, -1);
-    bool any = false;
-    for (int i = 0; i < n; ++i) {
-      if (braked[i] || robots[i].phase == RobotPhase::parked) continue;
+    for_each_robot(pool, n, [&](int i) {
+      threat[i] = -1;
+      if (braked[i] || robots[i].phase == RobotPhase::parked) return;
       double worst_ratio = 1.0;
       for (int j : neighbors.of(i)) {
         if (!braked[j] && !gives_way(robots[i], robots[j], params)) continue;
@@ -84,9 +99,8 @@ void brake_where_unsafe(const Snapshot& robots, const NeighborLists& neighbors,
           threat[i] = j;
         }
       }
-      any = any || threat[i] >= 0;
-    }
-    if (!any) return;
+    });
+    if (std::all_of(threat.begin(), threat.end(), [](int j) { return j < 0; })) return;
     for (int i = 0; i < n; ++i) {
       if (threat[i] < 0) continue;
       const RobotView& robot = robots[i];
@@ -123,33 +137,38 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   // Phase 1: every robot's most critical robot, from the frozen snapshot.
   std::vector<CriticalInfo> critical(n);
   std::vector<Kind> kind(n, Kind::free);
-  for (int i = 0; i < n; ++i) {
+  ThreadPool* const pool = context.pool;
+  for_each_robot(pool, n, [&](int i) {
     const RobotView& robot = robots[i];
     if (robot.phase == RobotPhase::parked) {
       kind[i] = Kind::parked;
-      continue;
+      return;
     }
     // Scored coordination keeps the end game committed: a robot braking onto its goal has right
     // of way (others give way to it in the rounds), so it is never pushed off its goal [ours].
     if (robot.phase == RobotPhase::approach && (!params.approach_sees_others || scored)) {
       kind[i] = Kind::approach;
-      continue;
+      return;
     }
-    if (scored && in_approach_range(robot.goal_distance(), robot.state.v, params)) continue;
+    if (scored && in_approach_range(robot.goal_distance(), robot.state.v, params)) return;
     critical[i] = most_critical(robots, i, neighbors.of(i), params);
     if (critical[i].critical >= 0) {
       kind[i] = Kind::planned;
     } else if (robot.phase == RobotPhase::approach) {
       kind[i] = Kind::approach;
     }
-  }
+  });
 
   // Phase 2: plans without coordination.
   std::vector<RobotPlan> plans(n);
   std::vector<PlanCommand> command(n);
   std::vector<Role> role(n, Role::free);
   const double theta_max = params.theta_max_rad();
-  for (int i = 0; i < n; ++i) {
+  auto request_of = [&](int i) {
+    const CriticalInfo& c = critical[i];
+    return PlanRequest{params, robots, i, c.critical, c.distance_m, c.angle_rad, neighbors.of(i)};
+  };
+  for_each_robot(pool, n, [&](int i) {
     const RobotView& robot = robots[i];
     switch (kind[i]) {
       case Kind::parked:
@@ -167,18 +186,17 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
           plans[i] = free_plan(robot, params, arena);
         }
         break;
-      case Kind::planned: {
-        const CriticalInfo& c = critical[i];
-        const PlanRequest request{params,      robots,         i, c.critical, c.distance_m,
-                                  c.angle_rad, neighbors.of(i)};
-        PlanCommand cmd = context.planner.plan(request);
-        if (context.observer) context.observer(request, cmd);
-        cmd.deviation_rad = std::clamp(cmd.deviation_rad, -theta_max, theta_max);
-        cmd.accel = std::clamp(cmd.accel, params.a_min, params.a_max);
-        command[i] = cmd;
+      case Kind::planned:
+        command[i] = context.planner.plan(request_of(i));  // raw: the observer sees it first
         break;
-      }
     }
+  });
+  // The observer sees every planner call in robot order, on the calling thread.
+  for (int i = 0; i < n; ++i) {
+    if (kind[i] != Kind::planned) continue;
+    if (context.observer) context.observer(request_of(i), command[i]);
+    command[i].deviation_rad = std::clamp(command[i].deviation_rad, -theta_max, theta_max);
+    command[i].accel = std::clamp(command[i].accel, params.a_min, params.a_max);
   }
 
   // Phase 3: roles (SPEC 7). A conflict is two robots that are each other's most critical.
@@ -202,21 +220,21 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
 
   // Phase 4: every planned robot's own plan, checked against the constraints.
   std::vector<CheckedPath> checked(n);
-  for (int i = 0; i < n; ++i) {
-    if (kind[i] != Kind::planned) continue;
+  for_each_robot(pool, n, [&](int i) {
+    if (kind[i] != Kind::planned) return;
     const RobotView& robot = robots[i];
     checked[i] = checked_segment(robot, robot.goal_heading() + command[i].deviation_rad,
                                  command[i].accel, params, arena);
     plans[i].path = checked[i].path;
     plans[i].violations = checked[i].violations;
-  }
+  });
 
   // Phase 5: yielding robots re-pick their heading against the others' phase-4 plans.
   PathBook book;
   const bool sampled = params.partial_coordination == PartialCoordination::sampled;
   if (sampled || scored || (context.strategy == Strategy::two && params.rounds > 1)) {
     book.reset(n, params);
-    for (int i = 0; i < n; ++i) book.set(i, plans[i].path);
+    for_each_robot(pool, n, [&](int i) { book.set(i, plans[i].path); });
   }
   std::vector<RobotPlan> yielded = plans;
   // A robot whose sampled re-pick found no clear path: whoever has right of way over it re-picks
@@ -238,7 +256,7 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
     plan.approach = choice.approach;
     return choice;
   };
-  for (int i = 0; i < n; ++i) {
+  for_each_robot(pool, n, [&](int i) {
     if (scored && context.strategy == Strategy::two && kind[i] != Kind::parked &&
         kind[i] != Kind::approach && !plans[i].approach) {
       // Scored (Strategy 2): yielding robots, and any robot whose plan would leave the arena
@@ -248,14 +266,14 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
           planned ? checked[i]
                   : CheckedPath{plans[i].path, robots[i].goal_heading(), params.a_max, 0};
       const bool inside = keeps_clear(robots, i, own.path, {}, book, params, arena);
-      if (role[i] != Role::partial && inside) continue;
+      if (role[i] != Role::partial && inside) return;
       const SampledChoice choice = scored_repick(i, own, yielded[i]);
       if (planned) checked[i] = choice.path;
       stuck[i] = !choice.clear;
       yielded[i].violations = std::max(plans[i].violations, choice.path.violations);
-      continue;
+      return;
     }
-    if (role[i] != Role::partial) continue;
+    if (role[i] != Role::partial) return;
     const RobotView& robot = robots[i];
     if (sampled) {
       const SampledChoice choice =
@@ -271,7 +289,7 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
     }
     yielded[i].path = checked[i].path;
     yielded[i].violations = checked[i].violations;
-  }
+  });
   plans = std::move(yielded);
 
   if (decisions) {
@@ -288,14 +306,22 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   // re-pick by sampling, all from the previous round's paths (two-phase: order-independent). Of
   // each close pair only the one that gives way re-picks: when both did, two robots blocking each
   // other both stopped, every interval, forever [ours].
+  // A robot's plan changes only when it re-picks: the book re-samples only those (stale).
   const int rounds = context.strategy == Strategy::two ? params.rounds : 1;
+  std::vector<char> stale(n, 1);
+  // Per robot: whether it re-picked in this round, and its decision; concatenated in robot order.
+  std::vector<char> repicked(n, 0);
+  std::vector<Decision> repick(n);
   for (int round = 1; round < rounds; ++round) {
-    for (int i = 0; i < n; ++i) book.set(i, plans[i].path);
-    std::vector<RobotPlan> next = plans;
+    for_each_robot(pool, n, [&](int i) {
+      if (stale[i]) book.set(i, plans[i].path);
+    });
     std::vector<char> next_stuck(n, 0);
-    bool changed = false;
-    for (int i = 0; i < n; ++i) {
-      if (robots[i].phase != RobotPhase::moving || plans[i].approach) continue;
+    // Each robot reads the others only through the book and `stuck` (the previous round's), so
+    // its plan is replaced in place.
+    for_each_robot(pool, n, [&](int i) {
+      repicked[i] = 0;
+      if (robots[i].phase != RobotPhase::moving || plans[i].approach) return;
       int worst = -1;
       double worst_ratio = 1.0;
       for (int j : neighbors.of(i)) {
@@ -307,30 +333,41 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
           worst = j;
         }
       }
-      if (worst < 0) continue;
+      if (worst < 0) return;
       const double accel = planned_accel(i);
+      RobotPlan& plan = plans[i];
       const SampledChoice choice =
-          scored ? scored_repick(i, CheckedPath{plans[i].path, 0.0, accel, 0}, next[i])
+          scored ? scored_repick(i, CheckedPath{plan.path, 0.0, accel, 0}, plan)
                  : sampled_heading(robots, i, accel, neighbors.of(i), book, params, arena);
-      next[i].path = choice.path.path;
-      next[i].violations = std::max(plans[i].violations, choice.path.violations);
-      next[i].approach = choice.approach;
+      plan.path = choice.path.path;
+      plan.violations = std::max(plan.violations, choice.path.violations);
+      plan.approach = choice.approach;
       next_stuck[i] = !choice.clear;
+      repicked[i] = 1;
+      const Vec2 r = robots[worst].state.p - robots[i].state.p;
+      repick[i] = {context.interval,
+                   round,
+                   i,
+                   worst,
+                   r.norm(),
+                   wrap_angle(heading_of(r) - robots[i].goal_heading()),
+                   wrap_angle(choice.path.heading - robots[i].goal_heading()),
+                   choice.path.accel,
+                   Role::partial};
+    });
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      stale[i] = repicked[i];
+      if (!repicked[i]) continue;
       changed = true;
-      if (decisions) {
-        const Vec2 r = robots[worst].state.p - robots[i].state.p;
-        decisions->push_back({context.interval, round, i, worst, r.norm(),
-                              wrap_angle(heading_of(r) - robots[i].goal_heading()),
-                              wrap_angle(choice.path.heading - robots[i].goal_heading()),
-                              choice.path.accel, Role::partial});
-      }
+      if (decisions) decisions->push_back(repick[i]);
     }
-    plans = std::move(next);
     stuck = std::move(next_stuck);
     if (!changed) break;
   }
   if (scored && context.strategy == Strategy::two) {
-    brake_where_unsafe(robots, neighbors, params, context.interval, book, plans, decisions);
+    brake_where_unsafe(pool, robots, neighbors, params, context.interval, book, plans, stale,
+                       decisions);
   }
   return plans;
 }

@@ -15,6 +15,8 @@
 
 namespace multinav {
 
+class ThreadPool;
+
 /// Strategy 1: both robots of a conflict follow their planners (zero coordination).
 /// Strategy 2: the one with the smaller |deviation| keeps its plan, the other yields its heading
 /// to partial coordination (SPEC 7).
@@ -77,6 +79,9 @@ struct IntervalContext {
   int interval = 0;
   double arena_w = 0.0, arena_h = 0.0;
   PlanObserver observer;  ///< optional
+  /// Plans the robots of each phase on this pool (optional: null plans on the calling thread).
+  /// The result does not depend on it.
+  ThreadPool* pool = nullptr;
 };
 
 /// Plans one interval. `memory[i]` holds robot i's committed approach when its phase is approach.

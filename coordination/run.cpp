@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/cpu_time.hpp"
+#include "engine/parallel.hpp"
 
 namespace multinav {
 
@@ -49,14 +50,21 @@ RunResult run_scene(const Scene& scene, const Params& params, const Planner& pla
                             ++result.planner_calls;
                             if (options.observer) options.observer(request, command);
                           }};
+  // One pool for the whole run: its workers wait between intervals.
+  std::unique_ptr<ThreadPool> pool;
+  result.threads = std::min(resolve_threads(options.threads), std::max(1, n));
+  if (result.threads > 1) pool = std::make_unique<ThreadPool>(result.threads);
+  context.pool = pool.get();
   double t = 0.0;
   int parked = 0;
   for (int k = 0; parked < n && t < params.time_limit_s - 1e-9; ++k) {
     context.interval = k;
     const double cpu0 = thread_cpu_seconds();
+    const double workers0 = pool ? pool->worker_cpu_seconds() : 0.0;
     std::vector<RobotPlan> plans = plan_interval(
         context, robots, memory, options.record_decisions ? &result.decisions : nullptr);
     result.planning_cpu_s += thread_cpu_seconds() - cpu0;
+    if (pool) result.planning_cpu_s += pool->worker_cpu_seconds() - workers0;
     for (int i = 0; i < n; ++i) {
       paths[i] = plans[i].path;
       result.robots[i].violations += plans[i].violations;

@@ -21,6 +21,9 @@ struct RunOptions {
   bool record_decisions = true;
   /// Optional observer of every planner call.
   PlanObserver observer;
+  /// Planning threads, the calling thread included (0: all cores). The result does not depend on
+  /// it; planning_cpu_s counts every thread's CPU.
+  int threads = 1;
 };
 
 /// One path sample.
@@ -64,6 +67,8 @@ struct RunResult {
   int planner_calls = 0;
   double planning_cpu_s = 0.0;
   double physics_cpu_s = 0.0;
+  /// Planning threads used.
+  int threads = 1;
 };
 
 /// Runs a validated scene with the parameters in force. Deterministic.

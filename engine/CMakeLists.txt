@@ -3,6 +3,7 @@ add_library(multinav_engine
   trajectory.cpp
   spatial_grid.cpp
   critical.cpp
+  parallel.cpp
   world.cpp)
 target_include_directories(multinav_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(multinav_engine PUBLIC multinav_scenes box2d::box2d)
+target_link_libraries(multinav_engine PUBLIC multinav_scenes box2d::box2d Threads::Threads)

@@ -1,13 +1,9 @@
 #include "planners/ga.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -24,39 +20,6 @@ std::string check_ga_params(const GaParams& p) {
   if (p.elitism < 0 || p.elitism > p.population - 1)
     return "elitism must be in [0, population - 1]";
   return {};
-}
-
-int resolve_threads(int requested) {
-  if (requested > 0) return requested;
-  return std::max(1u, std::thread::hardware_concurrency());
-}
-
-void parallel_for(int n, int threads, const std::function<void(int)>& fn) {
-  if (n <= 0) return;
-  const int workers = std::min(n, std::max(1, threads));
-  std::atomic<int> next{0};
-  std::mutex error_mutex;
-  int error_index = n;
-  std::exception_ptr error;
-  auto work = [&] {
-    for (int i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
-      try {
-        fn(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (i < error_index) {
-          error_index = i;
-          error = std::current_exception();
-        }
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(workers - 1));
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
 }
 
 GeneticAlgorithm::GeneticAlgorithm(const GaParams& params, int bits, FitnessFunction fitness,

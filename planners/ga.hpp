@@ -12,6 +12,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "engine/parallel.hpp"
 #include "planners/genome.hpp"
 #include "scenes/rng.hpp"
 
@@ -64,11 +65,7 @@ using FitnessFunction = std::function<double(const BitString&)>;
 /// Optional: a canonical form such that equal forms have equal fitness (evaluations are reused).
 using CanonicalFunction = std::function<BitString(const BitString&)>;
 
-/// Runs fn(0..n-1) on up to `threads` std::threads (the calling thread included), handing out
-/// indices dynamically. Rethrows the first exception (lowest index) after all have finished.
-void parallel_for(int n, int threads, const std::function<void(int)>& fn);
-/// `requested` > 0, else the hardware's thread count (at least 1).
-int resolve_threads(int requested);
+// parallel_for and resolve_threads: engine/parallel.hpp.
 
 class GeneticAlgorithm {
  public:

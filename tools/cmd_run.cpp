@@ -30,6 +30,7 @@ struct RunArgs {
   std::string plot_path, svg_path, frames_dir;
   double fps = 10.0;
   int size = 0;
+  int threads = 0;
 };
 
 void print_table(const Scene& scene, const Params& params, const RunResult& result,
@@ -59,6 +60,7 @@ int run_command(const RunArgs& args) {
   if (args.strategy != 1 && args.strategy != 2) {
     throw UsageError("--strategy " + std::to_string(args.strategy) + ": allowed values are 1, 2");
   }
+  if (args.threads < 0 || args.threads > 256) throw UsageError("--threads: must be in [0, 256]");
   if (!(args.path_every_s >= 0.0 && args.path_every_s <= 0.5)) {
     throw UsageError("--path-every: must be in [0, 0.5] s");
   }
@@ -82,6 +84,7 @@ int run_command(const RunArgs& args) {
   options.strategy = args.strategy == 1 ? Strategy::one : Strategy::two;
   options.box2d = !args.analytic;
   options.path_every_s = args.path_every_s;
+  options.threads = args.threads;
   const RunResult result = run_scene(loaded.scene, params, *planner, options);
 
   const ReportHeader header{planner_name, options.strategy, preset, !args.no_timings};
@@ -134,6 +137,9 @@ void register_run(CLI::App& app, int& exit_code) {
                 "Planner-level model instead of Box2D (no physics verification)");
   run->add_flag("--no-timings", args->no_timings,
                 "Write CPU times as null, so identical runs give byte-identical reports");
+  run->add_option("--threads", args->threads,
+                  "Planning threads, in [0, 256] (0, the default: all cores; the report does not "
+                  "depend on it)");
   run->add_flag("--quiet", args->quiet, "Print nothing (exit status and report only)");
   run->add_option("--plot", args->plot_path, "Also draw the path plot (PNG) here");
   run->add_option("--svg", args->svg_path, "Also draw the path plot as SVG here");

@@ -98,16 +98,22 @@ std::vector<RunCase> run_cases() {
   return cases;
 }
 
-std::string run_hash(const RunCase& c) {
-  const Scene scene = builtin_scene(c.scene);
-  const Params params = resolve_params(scene, c.preset, c.scene);
-  validate_scene(scene, params, c.scene);
+std::string report_hash(const Scene& scene, const Params& params, const RunCase& c,
+                        int planning_threads) {
   const std::unique_ptr<Planner> planner = make_planner(c.planner);
   RunOptions options;
   options.strategy = c.strategy;  // Box2D, paths and decisions recorded: the full report
+  options.threads = planning_threads;
   const RunResult result = run_scene(scene, params, *planner, options);
   const ReportHeader header{c.planner, c.strategy, c.preset, /*timings=*/false};
   return hex(fnv1a64(report_text(report_to_json(scene, params, header, result))));
+}
+
+std::string run_hash(const RunCase& c, int planning_threads = 1) {
+  const Scene scene = builtin_scene(c.scene);
+  const Params params = resolve_params(scene, c.preset, c.scene);
+  validate_scene(scene, params, c.scene);
+  return report_hash(scene, params, c, planning_threads);
 }
 
 /// Compares computed hashes with the golden ones (or records them when updating).
@@ -149,6 +155,28 @@ TEST(Determinism, RunReportsMatchGoldenWithOneAndTwoWorkers) {
   for (std::size_t i = 0; i < cases.size(); ++i) {
     EXPECT_EQ(parallel[i], sequential[i]) << cases[i].name() << " differs with 2 workers";
   }
+}
+
+// One run planned on a pool of 2 threads (RunOptions::threads) must give the single-thread bytes:
+// the safe cases (scored coordination, decision rounds, braking) against the golden values, and
+// a crowd of 60 robots, where the phases really split, against its own single-thread run.
+TEST(Determinism, RunReportsMatchGoldenWithTwoPlanningThreads) {
+  std::map<std::string, std::string> computed;
+  for (const RunCase& c : run_cases()) {
+    if (c.preset == Preset::safe) computed[c.name()] = run_hash(c, 2);
+  }
+  if (!updating()) check_against_golden(computed);
+
+  RandomSceneDef def;
+  def.robots = 60;
+  def.seed = 5;
+  def.arena_w = def.arena_h = 0.0;
+  const Scene scene = random_scene(def, preset_params(Preset::safe));
+  Params params = resolve_params(scene, Preset::safe, "random-60");
+  params.time_limit_s = 40.0;
+  const RunCase c{"random-60", "nn", Strategy::two, Preset::safe};
+  EXPECT_EQ(report_hash(scene, params, c, 2), report_hash(scene, params, c, 1))
+      << "a 60-robot run differs with 2 planning threads";
 }
 
 std::string training_hash(int threads) {

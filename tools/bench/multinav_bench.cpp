@@ -1,10 +1,13 @@
 // multinav's benchmarks (Google Benchmark; built by default, never run by ctest): one planner
 // decision, one interval of planning and one interval of Box2D physics for N robots at the
-// paper's density, a whole 8-robot run with physics, one training fitness evaluation. After the
+// paper's density, a whole 8-robot run with physics, 60 s simulated of N robots next to a bare
+// Box2D run of the same N, one training fitness evaluation. After the
 // runs it fits cost ~ N^k by least squares on log-log for the per-interval families and prints k.
 // docs/performance.md records the results and the command that reproduces them.
 #include <benchmark/benchmark.h>
+#include <box2d/box2d.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -151,6 +154,100 @@ void BM_WholeRun8(benchmark::State& state, const char* planner_name) {
 }
 BENCHMARK_CAPTURE(BM_WholeRun8, nn, "nn")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_WholeRun8, pfm, "pfm")->Unit(benchmark::kMillisecond);
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// The physics floor: N awake disks in the same walls at 60 Hz for `duration_s`, each driven
+/// towards its goal at up to v_max by a velocity set every step, as the Box2D executor does, but
+/// with no plans, no clearance probe and no bookkeeping. Returns the wall time [s].
+double bare_box2d_seconds(const Scene& scene, const Params& params, double duration_s) {
+  const double t0 = wall_seconds();
+  b2World world(b2Vec2(0.0f, 0.0f));
+  world.SetAllowSleeping(false);
+  b2BodyDef wall_def;
+  b2Body* walls = world.CreateBody(&wall_def);
+  const float w = static_cast<float>(scene.arena_w), h = static_cast<float>(scene.arena_h);
+  const b2Vec2 corners[4] = {{0.0f, 0.0f}, {w, 0.0f}, {w, h}, {0.0f, h}};
+  for (int k = 0; k < 4; ++k) {
+    b2EdgeShape edge;
+    edge.SetTwoSided(corners[k], corners[(k + 1) % 4]);
+    walls->CreateFixture(&edge, 0.0f);
+  }
+  b2CircleShape disk;
+  disk.m_radius = static_cast<float>(params.radius_m);
+  std::vector<b2Body*> bodies;
+  for (const RobotSpec& r : scene.robots) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.fixedRotation = true;
+    def.position.Set(static_cast<float>(r.start.x()), static_cast<float>(r.start.y()));
+    b2Body* body = world.CreateBody(&def);
+    b2FixtureDef fd;
+    fd.shape = &disk;
+    fd.density = 1.0f;
+    fd.friction = 0.0f;
+    body->CreateFixture(&fd);
+    bodies.push_back(body);
+  }
+  const int steps = static_cast<int>(std::ceil(duration_s * params.physics_hz - 1e-9));
+  const double step = 1.0 / params.physics_hz;
+  for (int k = 0; k < steps; ++k) {
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const b2Vec2 p = bodies[i]->GetPosition();
+      Vec2 v = (scene.robots[i].goal - Vec2(p.x, p.y)) / step;
+      if (v.norm() > params.v_max) v *= params.v_max / v.norm();
+      bodies[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
+    }
+    world.Step(static_cast<float>(step), params.velocity_iterations, params.position_iterations);
+  }
+  return wall_seconds() - t0;
+}
+
+// 60 s simulated of `multinav scene random --robots N` (paper density, seed 1) with the default
+// planner, safe preset and Box2D, as `multinav run --param time_limit_s=60` does it; each
+// iteration also runs the bare-Box2D floor of the same N (untimed by the framework). Counters:
+// real-time factor (60 s / wall), planning and physics CPU per robot over the run, the wall-time
+// ratio to the floor, and the planning threads.
+void BM_Run60s(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  RandomSceneDef def;
+  def.robots = n;
+  def.arena_w = def.arena_h = 0.0;
+  const Scene scene = random_scene(def, preset_params(Preset::safe));
+  Params params = resolve_params(scene, Preset::safe, "random");
+  params.time_limit_s = 60.0;
+  const std::unique_ptr<Planner> planner = make_planner(default_planner_name());
+  RunOptions options;
+  options.threads = 0;  // all cores, as `multinav run` does
+  int threads = 1;
+  double wall = 0.0, bare = 0.0, planning = 0.0, physics = 0.0;
+  for (auto _ : state) {
+    const double t0 = wall_seconds();
+    const RunResult r = run_scene(scene, params, *planner, options);
+    wall += wall_seconds() - t0;
+    planning += r.planning_cpu_s;
+    physics += r.physics_cpu_s;
+    threads = r.threads;
+    benchmark::DoNotOptimize(r.total_travel_time_s);
+    state.PauseTiming();
+    bare += bare_box2d_seconds(scene, params, params.time_limit_s);
+    state.ResumeTiming();
+  }
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["rtf"] = params.time_limit_s * runs / wall;
+  state.counters["plan_cpu_s"] = planning / runs;
+  state.counters["phys_cpu_s"] = physics / runs;
+  state.counters["plan_per_robot"] = benchmark::Counter(planning / runs / n);
+  state.counters["phys_per_robot"] = benchmark::Counter(physics / runs / n);
+  state.counters["wall_s"] = wall / runs;
+  state.counters["bare_s"] = bare / runs;
+  state.counters["x_bare"] = wall / bare;
+  state.counters["threads"] = threads;
+}
+BENCHMARK(BM_Run60s)->Arg(100)->Arg(1000)->Arg(10000)->Iterations(1)->UseRealTime()->Unit(
+    benchmark::kSecond);
 
 // One imitation fitness evaluation of the shipped network over the default 200 training scenes.
 void BM_TrainingFitness(benchmark::State& state) {
