@@ -42,12 +42,72 @@ class ClearanceProbe {
       on_pair(i, j, d);
     });
   }
+
+  /// The same update of the closest approach as probe() (no pairs reported), without a grid at
+  /// every call. Once the closest approach is below d_min, only pairs that could still beat it
+  /// can change it: the pairs closer than closest + 2 kSlack when the candidates were gathered,
+  /// while no robot has moved more than kSlack from where it was then (measured from positions,
+  /// so pushes in contacts count too). A pair not among them is at least as far as the closest
+  /// approach was then, which never grows. The result is probe()'s, bit for bit: the same
+  /// distances, and where two candidates tie for a new closest the step falls back to probe(),
+  /// whose visiting order decides ties.
+  void probe_closest(double t, std::span<const Vec2> positions) {
+    if (!(closest_.distance < d_min_)) {
+      probe(t, positions, [](int, int, double) {});
+      gathered_ = false;
+      return;
+    }
+    if (!gathered_ || moved_too_far(positions)) gather(positions);
+    double best = closest_.distance;
+    int bi = -1, bj = -1;
+    bool tie = false;
+    for (const auto& [i, j] : candidates_) {
+      const double d = std::sqrt((positions[i] - positions[j]).squaredNorm());
+      if (d < best) {
+        best = d;
+        bi = i;
+        bj = j;
+        tie = false;
+      } else if (bi >= 0 && d == best) {
+        tie = true;
+      }
+    }
+    if (tie) {
+      probe(t, positions, [](int, int, double) {});
+    } else if (bi >= 0) {
+      closest_ = {t, bi, bj, best, 0.5 * (positions[bi] + positions[bj])};
+    }
+  }
   const ClosestPair& closest() const { return closest_; }
 
  private:
+  /// How far a robot may move before the candidates are gathered again [m].
+  static constexpr double kSlack = 0.25;
+
+  bool moved_too_far(std::span<const Vec2> positions) const {
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      if ((positions[i] - reference_[i]).squaredNorm() > kSlack * kSlack) return true;
+    }
+    return false;
+  }
+  void gather(std::span<const Vec2> positions) {
+    reference_.assign(positions.begin(), positions.end());
+    // A little beyond the bound, for rounding in the distances.
+    const double range = closest_.distance + 2.0 * kSlack + 1e-6;
+    candidates_.clear();
+    grid_.build(positions, range);
+    grid_.for_each_close_pair([&](int i, int j, double d) {
+      if (d < range) candidates_.emplace_back(i, j);
+    });
+    gathered_ = true;
+  }
+
   double d_min_;
   ClosestPair closest_;
   SpatialGrid grid_;
+  bool gathered_ = false;
+  std::vector<Vec2> reference_;
+  std::vector<std::pair<int, int>> candidates_;
 };
 
 /// Samples at the first step at or after each time k * every of the absolute grid, and at each
@@ -179,7 +239,7 @@ class Box2DExecutor final : public Executor {
         const double error = (positions_[i] - targets_[i]).squaredNorm();
         max_error2_ = std::max(max_error2_, error);
       }
-      probe_.probe(t0 + (k + 1) * h, positions_, [](int, int, double) {});
+      probe_.probe_closest(t0 + (k + 1) * h, positions_);
       excluded_cpu_ += sampler.after(t0 + (k + 1) * h, on_sample);
     }
     cpu_ += thread_cpu_seconds() - cpu0;
