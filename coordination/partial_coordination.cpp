@@ -223,33 +223,81 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
 namespace {
 
 // Sample positions of `path` at the book's times, and the smallest ratio of distance to required
-// clearance over the neighbours; stops early once the ratio is below `stop_below`.
-struct ClearanceTest {
-  const std::vector<RobotView>& robots;
-  int self;
-  std::span<const int> neighbors;
-  const PathBook& book;
-  const Params& params;
-  const Arena& arena;
-  std::vector<Vec2> samples;
-
-  // Ratio >= 1 keeps every clearance; -1 when the path leaves the arena over the look-ahead.
-  double ratio(const Trajectory& path, double stop_below) {
-    samples.resize(book.count());
-    const double r = params.radius_m;
-    const double start_out = outside_amount(path.start().p, r, arena);
-    for (int k = 0; k < book.count(); ++k) {
-      samples[k] = path.state_at(k * book.step()).p;
-      if (outside_amount(samples[k], r, arena) > start_out + 1e-9) return -1.0;
-    }
-    double worst = std::numeric_limits<double>::infinity();
+// clearance over the neighbours (full: the fallback's measure), or only whether it keeps every
+// clearance (clear: the safety test, with early exits).
+class ClearanceTest {
+ public:
+  ClearanceTest(const std::vector<RobotView>& robots, int self, std::span<const int> neighbors,
+                const PathBook& book, const Params& params, const Arena& arena)
+      : neighbors_(neighbors), book_(book), params_(params), arena_(arena) {
+    // The required clearances depend on the robots only, not on the candidate: once per call.
+    required_.reserve(neighbors.size());
+    near2_.reserve(neighbors.size());
     for (int j : neighbors) {
       const double req = required_clearance(robots[self], robots[j], params);
-      worst = std::min(worst, clearance_ratio(samples, book.samples(j), req));
-      if (worst < stop_below) return worst;
+      required_.push_back(req);
+      // Below this squared distance a sample may break the clearance; at or above it, it
+      // certainly does not (the margin covers the rounding of sqrt(d2) / req).
+      near2_.push_back(req > 0.0 ? req * req * (1.0 + 1e-9) : -1.0);
+    }
+    // Coarse to fine: the look-ahead's end, then midpoints of ever finer halves, the start last;
+    // an unsafe candidate usually fails within the first few samples.
+    const int count = book.count();
+    int stride = 1;
+    while (stride < count - 1) stride *= 2;
+    std::vector<char> seen(count, 0);
+    for (; stride >= 1; stride /= 2) {
+      for (int k = stride; k < count; k += stride) {
+        if (!seen[k]) order_.push_back(k);
+        seen[k] = 1;
+      }
+    }
+    order_.push_back(0);
+  }
+
+  // Ratio >= 1 keeps every clearance; -1 when the path leaves the arena over the look-ahead.
+  double ratio(const Trajectory& path) {
+    samples_.resize(book_.count());
+    const double r = params_.radius_m;
+    const double start_out = outside_amount(path.start().p, r, arena_);
+    for (int k = 0; k < book_.count(); ++k) {
+      samples_[k] = path.state_at(k * book_.step()).p;
+      if (outside_amount(samples_[k], r, arena_) > start_out + 1e-9) return -1.0;
+    }
+    double worst = std::numeric_limits<double>::infinity();
+    for (std::size_t n = 0; n < neighbors_.size(); ++n) {
+      worst =
+          std::min(worst, clearance_ratio(samples_, book_.samples(neighbors_[n]), required_[n]));
     }
     return worst;
   }
+
+  // Exactly ratio(path) >= 1: every sample stays in the arena and, for every neighbour,
+  // sqrt(d2) / req >= 1 at every sample (the minimum over samples commutes with the monotone
+  // sqrt and division). Returns at the first sample that fails.
+  bool clear(const Trajectory& path) const {
+    const double r = params_.radius_m;
+    const double start_out = outside_amount(path.start().p, r, arena_);
+    const std::size_t m = neighbors_.size();
+    for (int k : order_) {
+      const Vec2 p = path.state_at(k * book_.step()).p;
+      if (outside_amount(p, r, arena_) > start_out + 1e-9) return false;
+      for (std::size_t n = 0; n < m; ++n) {
+        const double d2 = (p - book_.samples(neighbors_[n])[k]).squaredNorm();
+        if (d2 < near2_[n] && std::sqrt(d2) / required_[n] < 1.0) return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  std::span<const int> neighbors_;
+  const PathBook& book_;
+  const Params& params_;
+  const Arena& arena_;
+  std::vector<double> required_, near2_;
+  std::vector<int> order_;
+  std::vector<Vec2> samples_;
 };
 
 struct Candidate {
@@ -280,8 +328,7 @@ double predicted_arrival_s(const Trajectory& path, const Vec2& goal, const Param
 bool keeps_clear(const std::vector<RobotView>& robots, int self, const Trajectory& path,
                  std::span<const int> neighbors, const PathBook& book, const Params& params,
                  const Arena& arena) {
-  ClearanceTest test{robots, self, neighbors, book, params, arena, {}};
-  return test.ratio(path, 1.0) >= 1.0;
+  return ClearanceTest(robots, self, neighbors, book, params, arena).clear(path);
 }
 
 SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, double accel,
@@ -295,11 +342,11 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
   const int steps = static_cast<int>(std::floor(params.theta_max_rad() / step + 1e-9));
   const double max_turn = params.omega_max_rad_s() * params.dt_s;
   const double horizon = params.horizon_s;
-  ClearanceTest test{robots, self, neighbors, book, params, arena, {}};
+  ClearanceTest test(robots, self, neighbors, book, params, arena);
 
   SampledChoice out;
   // The planner's command wins whenever it is safe: coordination corrects what is unsafe only.
-  if (test.ratio(own.path, 1.0) >= 1.0) {
+  if (test.clear(own.path)) {
     out.path = own;
     out.clear = true;
     out.own = true;
@@ -366,7 +413,7 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
     while (!queue.empty()) {
       const int k = queue.top();
       queue.pop();
-      if (test.ratio(candidates[k].path, 1.0) >= 1.0) {
+      if (test.clear(candidates[k].path)) {
         const Candidate& c = candidates[k];
         out.path = {c.path, c.heading, c.accel, 0};
         out.clear = true;
@@ -403,7 +450,7 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
   double best_ratio = -std::numeric_limits<double>::infinity();
   int best = -1;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
-    const double ratio = test.ratio(candidates[k].path, -std::numeric_limits<double>::infinity());
+    const double ratio = test.ratio(candidates[k].path);
     if (ratio > best_ratio) {
       best_ratio = ratio;
       best = static_cast<int>(k);
