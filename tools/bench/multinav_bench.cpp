@@ -13,11 +13,13 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coordination/interval_planner.hpp"
 #include "coordination/run.hpp"
 #include "coordination/training.hpp"
+#include "engine/cpu_time.hpp"
 #include "engine/critical.hpp"
 #include "engine/world.hpp"
 #include "planners/nn_file.hpp"
@@ -161,9 +163,11 @@ double wall_seconds() {
 
 /// The physics floor: N awake disks in the same walls at 60 Hz for `duration_s`, each driven
 /// towards its goal at up to v_max by a velocity set every step, as the Box2D executor does, but
-/// with no plans, no clearance probe and no bookkeeping. Returns the wall time [s].
-double bare_box2d_seconds(const Scene& scene, const Params& params, double duration_s) {
+/// with no plans, no clearance probe and no bookkeeping. Returns the wall and thread CPU time [s].
+std::pair<double, double> bare_box2d_seconds(const Scene& scene, const Params& params,
+                                             double duration_s) {
   const double t0 = wall_seconds();
+  const double cpu0 = thread_cpu_seconds();
   b2World world(b2Vec2(0.0f, 0.0f));
   world.SetAllowSleeping(false);
   b2BodyDef wall_def;
@@ -202,7 +206,7 @@ double bare_box2d_seconds(const Scene& scene, const Params& params, double durat
     }
     world.Step(static_cast<float>(step), params.velocity_iterations, params.position_iterations);
   }
-  return wall_seconds() - t0;
+  return {wall_seconds() - t0, thread_cpu_seconds() - cpu0};
 }
 
 // 60 s simulated of `multinav scene random --robots N` (paper density, seed 1) with the default
@@ -222,7 +226,7 @@ void BM_Run60s(benchmark::State& state) {
   RunOptions options;
   options.threads = 0;  // all cores, as `multinav run` does
   int threads = 1;
-  double wall = 0.0, bare = 0.0, planning = 0.0, physics = 0.0;
+  double wall = 0.0, bare = 0.0, bare_cpu = 0.0, planning = 0.0, physics = 0.0;
   for (auto _ : state) {
     const double t0 = wall_seconds();
     const RunResult r = run_scene(scene, params, *planner, options);
@@ -232,7 +236,9 @@ void BM_Run60s(benchmark::State& state) {
     threads = r.threads;
     benchmark::DoNotOptimize(r.total_travel_time_s);
     state.PauseTiming();
-    bare += bare_box2d_seconds(scene, params, params.time_limit_s);
+    const auto [bare_wall_s, bare_cpu_s] = bare_box2d_seconds(scene, params, params.time_limit_s);
+    bare += bare_wall_s;
+    bare_cpu += bare_cpu_s;
     state.ResumeTiming();
   }
   const double runs = static_cast<double>(state.iterations());
@@ -244,6 +250,9 @@ void BM_Run60s(benchmark::State& state) {
   state.counters["wall_s"] = wall / runs;
   state.counters["bare_s"] = bare / runs;
   state.counters["x_bare"] = wall / bare;
+  // CPU, robust on a loaded machine: the executor's physics against the floor's.
+  state.counters["bare_cpu_s"] = bare_cpu / runs;
+  state.counters["phys_x_bare_cpu"] = physics / bare_cpu;
   state.counters["threads"] = threads;
 }
 BENCHMARK(BM_Run60s)->Arg(100)->Arg(1000)->Arg(10000)->Iterations(1)->UseRealTime()->Unit(
