@@ -84,10 +84,16 @@ void brake_where_unsafe(ThreadPool* pool, const Snapshot& robots, const Neighbor
     if (stale[i]) book.set(i, plans[i].path);
   });
   std::vector<int> threat(n, -1);
+  // Braked in the previous pass. After the first pass a robot's threat can only have changed if
+  // a neighbour has just braked: its own path and every other input are as in that pass.
+  std::vector<char> just_braked(n, 0);
   for (int pass = 0; pass < n; ++pass) {
     for_each_robot(pool, n, [&](int i) {
       threat[i] = -1;
       if (braked[i] || robots[i].phase == RobotPhase::parked) return;
+      const std::span<const int> near = neighbors.of(i);
+      if (pass > 0 && std::none_of(near.begin(), near.end(), [&](int j) { return just_braked[j]; }))
+        return;
       double worst_ratio = 1.0;
       for (int j : neighbors.of(i)) {
         if (!braked[j] && !gives_way(robots[i], robots[j], params)) continue;
@@ -102,6 +108,7 @@ void brake_where_unsafe(ThreadPool* pool, const Snapshot& robots, const Neighbor
     });
     if (std::all_of(threat.begin(), threat.end(), [](int j) { return j < 0; })) return;
     for (int i = 0; i < n; ++i) {
+      just_braked[i] = threat[i] >= 0;
       if (threat[i] < 0) continue;
       const RobotView& robot = robots[i];
       braked[i] = 1;
@@ -312,6 +319,10 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   // Per robot: whether it re-picked in this round, and its decision; concatenated in robot order.
   std::vector<char> repicked(n, 0);
   std::vector<Decision> repick(n);
+  // Whose inputs to the conflict search changed in the previous round (its plan or whether it
+  // is stuck): a robot none of whose neighbours, nor itself, changed finds what it found then,
+  // which was no conflict (else it re-picked and changed), so it is not searched again.
+  std::vector<char> touched(n, 1);
   for (int round = 1; round < rounds; ++round) {
     for_each_robot(pool, n, [&](int i) {
       if (stale[i]) book.set(i, plans[i].path);
@@ -322,6 +333,9 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
     for_each_robot(pool, n, [&](int i) {
       repicked[i] = 0;
       if (robots[i].phase != RobotPhase::moving || plans[i].approach) return;
+      const std::span<const int> near = neighbors.of(i);
+      if (!touched[i] && std::none_of(near.begin(), near.end(), [&](int j) { return touched[j]; }))
+        return;
       int worst = -1;
       double worst_ratio = 1.0;
       for (int j : neighbors.of(i)) {
@@ -358,6 +372,7 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
     bool changed = false;
     for (int i = 0; i < n; ++i) {
       stale[i] = repicked[i];
+      touched[i] = repicked[i] || next_stuck[i] != stuck[i];
       if (!repicked[i]) continue;
       changed = true;
       if (decisions) decisions->push_back(repick[i]);
