@@ -225,15 +225,20 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
     }
   }
 
-  // Phase 4: every planned robot's own plan, checked against the constraints.
-  std::vector<CheckedPath> checked(n);
+  // Phase 4: every planned robot's own plan, checked against the constraints. The path goes
+  // into plans[i]; only the heading and acceleration (what decisions record) are kept aside.
+  struct Chosen {
+    double heading = 0.0, accel = 0.0;
+  };
+  std::vector<Chosen> chosen(n);
   for_each_robot(pool, n, [&](int i) {
     if (kind[i] != Kind::planned) return;
     const RobotView& robot = robots[i];
-    checked[i] = checked_segment(robot, robot.goal_heading() + command[i].deviation_rad,
-                                 command[i].accel, params, arena);
-    plans[i].path = checked[i].path;
-    plans[i].violations = checked[i].violations;
+    CheckedPath seg = checked_segment(robot, robot.goal_heading() + command[i].deviation_rad,
+                                      command[i].accel, params, arena);
+    chosen[i] = {seg.heading, seg.accel};
+    plans[i].path = seg.path;
+    plans[i].violations = seg.violations;
   });
 
   // Phase 5: yielding robots re-pick their heading against the others' phase-4 plans.
@@ -243,7 +248,11 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
     book.reset(n, params);
     for_each_robot(pool, n, [&](int i) { book.set(i, plans[i].path); });
   }
-  std::vector<RobotPlan> yielded = plans;
+  // Scored and sampled re-picks read the others' phase-4 plans through the book only, so each
+  // robot's plan is replaced in place; tangent coordination reads the other's plan itself, from
+  // this frozen copy.
+  const bool tangent = !sampled && !scored;
+  const std::vector<RobotPlan> frozen = tangent ? plans : std::vector<RobotPlan>();
   // A robot whose sampled re-pick found no clear path: whoever has right of way over it re-picks
   // too in the next decision round, as it cannot get out of the way alone [ours].
   std::vector<char> stuck(n, 0);
@@ -264,48 +273,51 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
     return choice;
   };
   for_each_robot(pool, n, [&](int i) {
+    RobotPlan& plan = plans[i];
     if (scored && context.strategy == Strategy::two && kind[i] != Kind::parked &&
-        kind[i] != Kind::approach && !plans[i].approach) {
+        kind[i] != Kind::approach && !plan.approach) {
       // Scored (Strategy 2): yielding robots, and any robot whose plan would leave the arena
       // within the look-ahead, take the best safe motion; the planner's command comes first.
       const bool planned = kind[i] == Kind::planned;
       const CheckedPath own =
-          planned ? checked[i]
-                  : CheckedPath{plans[i].path, robots[i].goal_heading(), params.a_max, 0};
+          planned ? CheckedPath{plan.path, chosen[i].heading, chosen[i].accel, plan.violations}
+                  : CheckedPath{plan.path, robots[i].goal_heading(), params.a_max, 0};
       const bool inside = keeps_clear(robots, i, own.path, {}, book, params, arena);
       if (role[i] != Role::partial && inside) return;
-      const SampledChoice choice = scored_repick(i, own, yielded[i]);
-      if (planned) checked[i] = choice.path;
+      const int own_violations = plan.violations;
+      const SampledChoice choice = scored_repick(i, own, plan);
+      if (planned) chosen[i] = {choice.path.heading, choice.path.accel};
       stuck[i] = !choice.clear;
-      yielded[i].violations = std::max(plans[i].violations, choice.path.violations);
+      plan.violations = std::max(own_violations, choice.path.violations);
       return;
     }
     if (role[i] != Role::partial) return;
     const RobotView& robot = robots[i];
+    CheckedPath repicked;
     if (sampled) {
-      const SampledChoice choice =
+      SampledChoice choice =
           sampled_heading(robots, i, command[i].accel, neighbors.of(i), book, params, arena);
-      checked[i] = choice.path;
+      repicked = std::move(choice.path);
       stuck[i] = !choice.clear;
     } else {
       const int j = critical[i].critical;
-      const Vec2 other_velocity = plans[j].path.state_at(params.dt_s).velocity();
+      const Vec2 other_velocity = frozen[j].path.state_at(params.dt_s).velocity();
       const double heading =
           tangent_heading(robot, command[i].accel, robots[j], other_velocity, params);
-      checked[i] = checked_segment(robot, heading, command[i].accel, params, arena);
+      repicked = checked_segment(robot, heading, command[i].accel, params, arena);
     }
-    yielded[i].path = checked[i].path;
-    yielded[i].violations = checked[i].violations;
+    chosen[i] = {repicked.heading, repicked.accel};
+    plan.path = repicked.path;
+    plan.violations = repicked.violations;
   });
-  plans = std::move(yielded);
 
   if (decisions) {
     for (int i = 0; i < n; ++i) {
       if (kind[i] != Kind::planned) continue;
       const CriticalInfo& c = critical[i];
       decisions->push_back({context.interval, 0, i, c.critical, c.distance_m, c.angle_rad,
-                            wrap_angle(checked[i].heading - robots[i].goal_heading()),
-                            checked[i].accel, role[i]});
+                            wrap_angle(chosen[i].heading - robots[i].goal_heading()),
+                            chosen[i].accel, role[i]});
     }
   }
 
