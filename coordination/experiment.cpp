@@ -18,9 +18,12 @@
 namespace multinav {
 namespace {
 
-Params experiment_params(const ExperimentScene& s, Preset preset,
+Params experiment_params(const ExperimentScene& s, Preset preset, const Planner& planner,
                          const std::vector<std::pair<std::string, nlohmann::json>>& overrides) {
-  Params params = resolve_params(s.scene, preset, s.source);
+  Params params = resolve_params(
+      s.scene, planner_preset_params(preset, planner),
+      "preset " + std::string(preset_name(preset)) + ", planner " + std::string(planner.name()),
+      s.source);
   for (const auto& [name, value] : overrides) {
     const std::string problem = apply_param(params, name, value);
     if (!problem.empty()) throw std::invalid_argument("parameter " + name + ": " + problem);
@@ -28,7 +31,8 @@ Params experiment_params(const ExperimentScene& s, Preset preset,
   const std::string problem = check_params(params);
   if (!problem.empty()) {
     throw std::invalid_argument("parameters in force for " + s.source + " with preset " +
-                                std::string(preset_name(preset)) + ": " + problem);
+                                std::string(preset_name(preset)) + " and planner " +
+                                std::string(planner.name()) + ": " + problem);
   }
   validate_scene(s.scene, params, s.source);
   return params;
@@ -101,9 +105,14 @@ void check_experiment(const ExperimentSpec& spec) {
   check_list(spec.planners, "planners");
   check_list(spec.strategies, "strategies");
   check_list(spec.presets, "presets");
-  for (const std::string& name : spec.planners) make_planner(name, spec.planner_config);
+  std::vector<std::unique_ptr<Planner>> planners;
+  for (const std::string& name : spec.planners) {
+    planners.push_back(make_planner(name, spec.planner_config));
+  }
   for (const ExperimentScene& s : spec.scenes) {
-    for (Preset preset : spec.presets) experiment_params(s, preset, spec.overrides);
+    for (const std::unique_ptr<Planner>& planner : planners) {
+      for (Preset preset : spec.presets) experiment_params(s, preset, *planner, spec.overrides);
+    }
   }
 }
 
@@ -135,7 +144,8 @@ ExperimentRun run_experiment(const ExperimentSpec& spec, int threads,
       try {
         const ExperimentJob& job = jobs[i];
         const ExperimentScene& s = spec.scenes[job.scene];
-        const Params params = experiment_params(s, spec.presets[job.preset], spec.overrides);
+        const Params params =
+            experiment_params(s, spec.presets[job.preset], *planners[job.planner], spec.overrides);
         RunOptions options;
         options.strategy = spec.strategies[job.strategy];
         options.box2d = spec.box2d;
@@ -462,6 +472,39 @@ nlohmann::json json_number(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
 }
 
+/// The parameter defaults each planner of the spec declares over the presets
+/// (planners/planner.hpp), for the planners that declare any: the values that ran unless a scene or
+/// --param set them.
+std::vector<std::pair<std::string, std::vector<ParamDefault>>> planner_defaults(
+    const ExperimentSpec& spec) {
+  std::vector<std::pair<std::string, std::vector<ParamDefault>>> out;
+  for (const std::string& name : spec.planners) {
+    std::unique_ptr<Planner> planner;
+    try {
+      planner = make_planner(name, spec.planner_config);
+    } catch (const std::invalid_argument&) {
+      continue;  // results formatted without running (tests) may name no registered planner
+    }
+    const std::span<const ParamDefault> defaults = planner->param_defaults();
+    if (!defaults.empty()) out.emplace_back(name, std::vector(defaults.begin(), defaults.end()));
+  }
+  return out;
+}
+
+std::string planner_defaults_note(const ExperimentSpec& spec) {
+  std::string note;
+  for (const auto& [name, defaults] : planner_defaults(spec)) {
+    note += note.empty() ? "Planner defaults over the preset (a scene's params and --param "
+                           "override them): "
+                         : "; ";
+    note += name + ":";
+    for (const ParamDefault& d : defaults) {
+      note += " " + std::string(d.name) + "=" + std::string(d.json_value);
+    }
+  }
+  return note.empty() ? note : note + ".\n\n";
+}
+
 std::string json_output(const ExperimentSpec& spec, const std::vector<JobResult>& results,
                         const ExperimentSummary& sum, bool timings) {
   using nlohmann::json;
@@ -482,6 +525,14 @@ std::string json_output(const ExperimentSpec& spec, const std::vector<JobResult>
   json params = json::object();
   for (const auto& [name, value] : spec.overrides) params[name] = value;
   j["param_overrides"] = params;
+  // Only when a planner declares defaults, so that other comparisons stay byte-identical.
+  json declared = json::object();
+  for (const auto& [name, defaults] : planner_defaults(spec)) {
+    for (const ParamDefault& d : defaults) {
+      declared[name][std::string(d.name)] = json::parse(d.json_value);
+    }
+  }
+  if (!declared.empty()) j["planner_param_defaults"] = declared;
   json jobs = json::array();
   for (const JobResult& r : results) {
     json o;
@@ -558,7 +609,7 @@ std::string format_experiment(const ExperimentSpec& spec, const std::vector<JobR
         const Table t = paper_table(spec, results, g, r, output.timings, !md);
         if (md) {
           s += "### Travel times [s], " + config_label(spec, g, r) + " (" + executor + ")\n\n";
-          s += markdown(t) + "\n";
+          s += markdown(t) + "\n" + planner_defaults_note(spec);
         } else {
           s += "# " + config_label(spec, g, r) + "\n" + csv(t);
         }
@@ -574,6 +625,7 @@ std::string format_experiment(const ExperimentSpec& spec, const std::vector<JobR
        "scenes where the row's planner has the smaller total travel time T than the column's, "
        "out of the comparable scenes: those where both runs were collision-free and all robots "
        "arrived.\n\n";
+  s += planner_defaults_note(spec);
   for (const WinMatrix& w : sum.wins) {
     s += "#### Wins on T, " + config_label(spec, w.strategy, w.preset) + "\n\n";
     s += markdown(win_table(spec, w)) + "\n";

@@ -136,6 +136,7 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   const Arena arena{context.arena_w, context.arena_h};
   const int n = static_cast<int>(robots.size());
   const bool scored = params.partial_coordination == PartialCoordination::scored;
+  const PlannerTraits traits = context.planner.traits();
 
   SpatialGrid grid;
   NeighborLists neighbors;
@@ -163,6 +164,9 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
       kind[i] = Kind::planned;
     } else if (robot.phase == RobotPhase::approach) {
       kind[i] = Kind::approach;
+    } else if (traits.plans_every_interval &&
+               !in_approach_range(robot.goal_distance(), robot.state.v, params)) {
+      kind[i] = Kind::planned;  // e.g. ORCA: its constraints hold only if applied every decision
     }
   });
 
@@ -173,7 +177,9 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   const double theta_max = params.theta_max_rad();
   auto request_of = [&](int i) {
     const CriticalInfo& c = critical[i];
-    return PlanRequest{params, robots, i, c.critical, c.distance_m, c.angle_rad, neighbors.of(i)};
+    return PlanRequest{
+        params,          robots,           i,       c.critical, c.distance_m, c.angle_rad,
+        neighbors.of(i), context.interval, arena.w, arena.h};
   };
   for_each_robot(pool, n, [&](int i) {
     const RobotView& robot = robots[i];
@@ -203,13 +209,15 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
     if (kind[i] != Kind::planned) continue;
     if (context.observer) context.observer(request_of(i), command[i]);
     command[i].deviation_rad = std::clamp(command[i].deviation_rad, -theta_max, theta_max);
-    command[i].accel = std::clamp(command[i].accel, params.a_min, params.a_max);
+    command[i].accel =
+        std::clamp(command[i].accel, traits.may_brake ? -params.b_max : params.a_min, params.a_max);
   }
 
   // Phase 3: roles (SPEC 7). A conflict is two robots that are each other's most critical.
   for (int i = 0; i < n; ++i) {
     if (kind[i] != Kind::planned) continue;
     const int j = critical[i].critical;
+    if (j < 0) continue;  // planned every interval without a critical robot: free
     const bool mutual = kind[j] == Kind::planned && critical[j].critical == i;
     if (context.strategy == Strategy::one) {
       role[i] = mutual ? Role::zero : Role::free;

@@ -89,7 +89,7 @@ struct RunCase {
 std::vector<RunCase> run_cases() {
   std::vector<RunCase> cases;
   for (const char* scene : {"crossing", "paper-3"}) {
-    for (const char* planner : {"nn", "pfm", "straight"}) {
+    for (const char* planner : {"nn", "pfm", "straight", "orca"}) {
       for (Strategy s : {Strategy::one, Strategy::two}) {
         for (Preset p : {Preset::safe, Preset::paper}) cases.push_back({scene, planner, s, p});
       }
@@ -98,22 +98,24 @@ std::vector<RunCase> run_cases() {
   return cases;
 }
 
-std::string report_hash(const Scene& scene, const Params& params, const RunCase& c,
-                        int planning_threads) {
-  const std::unique_ptr<Planner> planner = make_planner(c.planner);
+std::string report_hash(const Scene& scene, const Params& params, const Planner& planner,
+                        const RunCase& c, int planning_threads) {
   RunOptions options;
   options.strategy = c.strategy;  // Box2D, paths and decisions recorded: the full report
   options.threads = planning_threads;
-  const RunResult result = run_scene(scene, params, *planner, options);
+  const RunResult result = run_scene(scene, params, planner, options);
   const ReportHeader header{c.planner, c.strategy, c.preset, /*timings=*/false};
   return hex(fnv1a64(report_text(report_to_json(scene, params, header, result))));
 }
 
 std::string run_hash(const RunCase& c, int planning_threads = 1) {
   const Scene scene = builtin_scene(c.scene);
-  const Params params = resolve_params(scene, c.preset, c.scene);
+  const std::unique_ptr<Planner> planner = make_planner(c.planner);
+  // With the planner's declared defaults, as `multinav run` resolves them (none but orca's).
+  const Params params = resolve_params(scene, planner_preset_params(c.preset, *planner),
+                                       "preset " + std::string(preset_name(c.preset)), c.scene);
   validate_scene(scene, params, c.scene);
-  return report_hash(scene, params, c, planning_threads);
+  return report_hash(scene, params, *planner, c, planning_threads);
 }
 
 /// Compares computed hashes with the golden ones (or records them when updating).
@@ -175,7 +177,8 @@ TEST(Determinism, RunReportsMatchGoldenWithTwoPlanningThreads) {
   Params params = resolve_params(scene, Preset::safe, "random-60");
   params.time_limit_s = 40.0;
   const RunCase c{"random-60", "nn", Strategy::two, Preset::safe};
-  EXPECT_EQ(report_hash(scene, params, c, 2), report_hash(scene, params, c, 1))
+  const std::unique_ptr<Planner> planner = make_planner(c.planner);
+  EXPECT_EQ(report_hash(scene, params, *planner, c, 2), report_hash(scene, params, *planner, c, 1))
       << "a 60-robot run differs with 2 planning threads";
 }
 
