@@ -260,19 +260,20 @@ std::pair<double, double> bare_box2d_seconds(const Scene& scene, const Params& p
 // iteration also runs the bare-Box2D floor of the same N (untimed by the framework). Counters:
 // real-time factor (60 s / wall), planning and physics CPU per robot over the run, the wall-time
 // ratio to the floor, and the planning threads.
-void BM_Run60s(benchmark::State& state) {
+void run_60s(benchmark::State& state, const std::string& planner_name, Strategy strategy) {
   const int n = static_cast<int>(state.range(0));
   RandomSceneDef def;
   def.robots = n;
   def.arena_w = def.arena_h = 0.0;
   const Scene scene = random_scene(def, preset_params(Preset::safe));
-  const std::unique_ptr<Planner> planner = make_planner(default_planner_name());
+  const std::unique_ptr<Planner> planner = make_planner(planner_name);
   // With the planner's declared defaults, as `multinav run` resolves them.
   Params params =
       resolve_params(scene, planner_preset_params(Preset::safe, *planner), "preset safe", "random");
   params.time_limit_s = 60.0;
   RunOptions options;
   options.threads = 0;  // all cores, as `multinav run` does
+  options.strategy = strategy;
   int threads = 1;
   double wall = 0.0, bare = 0.0, bare_cpu = 0.0, planning = 0.0, physics = 0.0;
   for (auto _ : state) {
@@ -303,8 +304,23 @@ void BM_Run60s(benchmark::State& state) {
   state.counters["phys_x_bare_cpu"] = physics / bare_cpu;
   state.counters["threads"] = threads;
 }
+void BM_Run60s(benchmark::State& state) {
+  run_60s(state, default_planner_name(), Strategy::two);
+}
 BENCHMARK(BM_Run60s)->Arg(100)->Arg(1000)->Arg(10000)->Iterations(1)->UseRealTime()->Unit(
     benchmark::kSecond);
+
+// The same with multinav's orca planner alone (Strategy 1, its declared defaults: a decision for
+// every robot every 0.2 s), next to the default coordination.
+void BM_Run60sOrca(benchmark::State& state) {
+  run_60s(state, "orca", Strategy::one);
+}
+BENCHMARK(BM_Run60sOrca)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
 
 // One imitation fitness evaluation of the shipped network over the default 200 training scenes.
 void BM_TrainingFitness(benchmark::State& state) {
