@@ -10,9 +10,9 @@
 #include <mutex>
 #include <set>
 #include <stdexcept>
-#include <thread>
 
 #include "coordination/run.hpp"
+#include "engine/parallel.hpp"
 #include "scenes/rng.hpp"
 
 namespace multinav {
@@ -129,67 +129,59 @@ ExperimentRun run_experiment(const ExperimentSpec& spec, int threads,
   const int total = static_cast<int>(jobs.size());
   std::vector<JobResult> results(jobs.size());
 
-  std::atomic<int> next{0};
   std::atomic<bool> stopped{false};
   std::mutex mutex;  // guards done, progress calls and the first error
   int done = 0;
   int error_index = total;
   std::exception_ptr error;
-  auto work = [&] {
-    for (;;) {
-      if (stop && stop()) stopped = true;
-      if (stopped) return;
-      const int i = next.fetch_add(1);
-      if (i >= total) return;
-      try {
-        const ExperimentJob& job = jobs[i];
-        const ExperimentScene& s = spec.scenes[job.scene];
-        const Params params =
-            experiment_params(s, spec.presets[job.preset], *planners[job.planner], spec.overrides);
-        RunOptions options;
-        options.strategy = spec.strategies[job.strategy];
-        options.box2d = spec.box2d;
-        options.path_every_s = 0.0;  // summaries need no paths: memory stays small
-        options.record_decisions = false;
-        const RunResult run = run_scene(s.scene, params, *planners[job.planner], options);
-        JobResult& out = results[i];
-        out.job = job;
-        for (const RobotResult& r : run.robots) {
-          out.travel_time_s.push_back(r.travel_time_s);
-          out.straight_line_time_s.push_back(r.straight_line_time_s);
-          out.reached.push_back(r.reached ? 1 : 0);
-          out.violations += r.violations;
-        }
-        out.collision_free = run.collision_free;
-        out.all_reached = run.all_reached;
-        out.robot_contacts = run.robot_contacts;
-        out.wall_contacts = run.wall_contacts;
-        out.planner_calls = run.planner_calls;
-        out.intervals = run.intervals_run;
-        out.total_travel_time_s = run.total_travel_time_s;
-        out.straight_line_time_sum_s = run.straight_line_time_sum_s;
-        out.min_clearance_m = run.min_clearance_m;
-        out.timings = {run.planning_cpu_s, run.physics_cpu_s};
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (i < error_index) {
-          error_index = i;
-          error = std::current_exception();
-        }
-        stopped = true;
-        return;
+  // Jobs on the project's parallel-for (engine/parallel.hpp); a stop request or a failed job
+  // makes every job not yet begun return at once.
+  auto work = [&](int i) {
+    if (stop && stop()) stopped = true;
+    if (stopped) return;
+    try {
+      const ExperimentJob& job = jobs[i];
+      const ExperimentScene& s = spec.scenes[job.scene];
+      const Params params =
+          experiment_params(s, spec.presets[job.preset], *planners[job.planner], spec.overrides);
+      RunOptions options;
+      options.strategy = spec.strategies[job.strategy];
+      options.box2d = spec.box2d;
+      options.path_every_s = 0.0;  // summaries need no paths: memory stays small
+      options.record_decisions = false;
+      const RunResult run = run_scene(s.scene, params, *planners[job.planner], options);
+      JobResult& out = results[i];
+      out.job = job;
+      for (const RobotResult& r : run.robots) {
+        out.travel_time_s.push_back(r.travel_time_s);
+        out.straight_line_time_s.push_back(r.straight_line_time_s);
+        out.reached.push_back(r.reached ? 1 : 0);
+        out.violations += r.violations;
       }
+      out.collision_free = run.collision_free;
+      out.all_reached = run.all_reached;
+      out.robot_contacts = run.robot_contacts;
+      out.wall_contacts = run.wall_contacts;
+      out.planner_calls = run.planner_calls;
+      out.intervals = run.intervals_run;
+      out.total_travel_time_s = run.total_travel_time_s;
+      out.straight_line_time_sum_s = run.straight_line_time_sum_s;
+      out.min_clearance_m = run.min_clearance_m;
+      out.timings = {run.planning_cpu_s, run.physics_cpu_s};
+    } catch (...) {
       std::lock_guard<std::mutex> lock(mutex);
-      ++done;
-      if (progress) progress(done, total);
+      if (i < error_index) {
+        error_index = i;
+        error = std::current_exception();
+      }
+      stopped = true;
+      return;
     }
+    std::lock_guard<std::mutex> lock(mutex);
+    ++done;
+    if (progress) progress(done, total);
   };
-  const int workers = std::min(threads, std::max(1, total));
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(workers - 1));
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  parallel_for(total, threads, work);
   if (error) std::rethrow_exception(error);
 
   ExperimentRun run;
