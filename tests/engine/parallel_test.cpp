@@ -1,0 +1,55 @@
+// The project's parallel-for: every index exactly once, on a pool that is reused across calls,
+// the lowest index's exception rethrown after all indices ran, and serial pools alike.
+#include "engine/parallel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace multinav {
+namespace {
+
+TEST(ThreadPool, RunsEveryIndexOnceAcrossManyCalls) {
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    EXPECT_EQ(pool.threads(), threads);
+    for (int n : {0, 1, 2, 7, 1000}) {
+      for (int repeat = 0; repeat < 20; ++repeat) {
+        std::vector<int> hit(n, 0);
+        pool.parallel_for(n, [&](int i) { hit[i] += 1; });
+        for (int h : hit) ASSERT_EQ(h, 1) << threads << " threads, n = " << n;
+      }
+    }
+  }
+}
+
+TEST(ThreadPool, RethrowsTheLowestIndexAfterAllRan) {
+  for (int threads : {1, 2}) {
+    ThreadPool pool(threads);
+    std::vector<int> hit(100, 0);
+    try {
+      pool.parallel_for(100, [&](int i) {
+        hit[i] = 1;
+        if (i == 30 || i == 70) throw std::runtime_error(std::to_string(i));
+      });
+      ADD_FAILURE() << "no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), "30");
+    }
+    for (int h : hit) EXPECT_EQ(h, 1);
+    // The pool still works after an exception.
+    int sum = 0;
+    pool.parallel_for(1, [&](int) { sum = 1; });
+    EXPECT_EQ(sum, 1);
+  }
+}
+
+TEST(ThreadPool, ResolvesZeroToAllCores) {
+  EXPECT_GE(resolve_threads(0), 1);
+  EXPECT_EQ(resolve_threads(3), 3);
+}
+
+}  // namespace
+}  // namespace multinav
