@@ -2,6 +2,7 @@
 // travel times, contacts and decisions until every robot is parked or the time limit.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct RunOptions {
   /// Planning threads, the calling thread included (0: all cores). The result does not depend on
   /// it; planning_cpu_s counts every thread's CPU.
   int threads = 1;
+  /// Optional stop request (a signal), polled before every interval: when it returns true the run
+  /// ends there with RunResult::stopped set (its outcome is then incomplete, not a verdict).
+  std::function<bool()> stop;
 };
 
 /// One path sample.
@@ -69,6 +73,8 @@ struct RunResult {
   double physics_cpu_s = 0.0;
   /// Planning threads used.
   int threads = 1;
+  /// RunOptions::stop asked the run to end early.
+  bool stopped = false;
 };
 
 /// Runs a validated scene with the parameters in force. Deterministic.

@@ -1,8 +1,11 @@
 // multinav run: plan and move a scene's robots in Box2D, print what happened, write the report.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <utility>
 
+#include "coordination/cost.hpp"
 #include "coordination/report.hpp"
 #include "coordination/run.hpp"
 #include "planners/planner.hpp"
@@ -33,6 +36,8 @@ struct RunArgs {
   double fps = 10.0;
   int size = 0;
   int threads = 0;
+  std::string max_memory;
+  std::uint64_t max_steps = kDefaultMaxPhysicsSteps;
 };
 
 void print_table(const Scene& scene, const Params& params, const RunResult& result,
@@ -81,19 +86,52 @@ int run_command(const RunArgs& args) {
   PlannerConfig config;
   config.net_path = args.net_path;
   const std::unique_ptr<Planner> planner = make_planner(planner_name, config);
+  // A --net is read and checked even when no nn planner uses it: a corrupt file is a mistake.
+  if (!args.net_path.empty() && planner_name != "nn") make_planner("nn", config);
   const Params params =
       resolve_run_params(loaded, preset, parse_param_overrides(args.params), planner.get());
-  if (!args.report_path.empty()) check_writable(args.report_path);
+
+  // Every output checked before the run: writable, distinct, and none of them an input.
   // --plot writes PNG, or SVG / PDF by its extension.
   const render::PlotOutputs plot_out = render::plot_outputs(args.plot_path, args.svg_path);
-  if (!args.plot_path.empty()) check_writable(args.plot_path);
-  if (!args.svg_path.empty()) check_writable(args.svg_path);
-  if (!args.view_path.empty()) check_writable(args.view_path);
+  const bool plotting = !args.plot_path.empty() || !args.svg_path.empty();
+  const bool drawing = plotting || !args.frames_dir.empty();
+  std::vector<NamedPath> outputs, inputs;
+  if (!args.report_path.empty()) outputs.push_back({"--report", args.report_path});
+  if (!args.plot_path.empty()) outputs.push_back({"--plot", args.plot_path});
+  if (!args.svg_path.empty()) outputs.push_back({"--svg", args.svg_path});
+  if (!args.view_path.empty()) outputs.push_back({"--view", args.view_path});
+  if (loaded.source == args.scene) inputs.push_back({"scene", args.scene});
+  if (!args.net_path.empty()) inputs.push_back({"--net", args.net_path});
+  check_outputs(outputs, inputs);
+  bool create_frames_dir = false;
   if (!args.frames_dir.empty()) {
-    render::check_frame_folder(args.frames_dir);
+    create_frames_dir = render::check_frame_folder(args.frames_dir);
     render::check_fps(args.fps);
   }
   if (args.size != 0) render::check_size(args.size);
+
+  // The cost, estimated from the scene and options, against the budgets (coordination/cost.hpp).
+  const bool report_needed = !args.report_path.empty() || drawing || !args.view_path.empty();
+  RunCostOptions cost_options;
+  cost_options.path_every_s = args.path_every_s;
+  cost_options.report = report_needed;
+  const RunCost cost = estimate_run_cost(loaded.scene, params, cost_options);
+  RunBudget budget;
+  if (!args.max_memory.empty()) budget.max_memory_bytes = parse_byte_count(args.max_memory);
+  budget.max_physics_steps = args.max_steps;
+  if (report_needed) budget.max_report_bytes = render::kMaxInputBytes;
+  const std::string over = check_run_cost(cost, budget);
+  if (!over.empty()) throw UsageError(loaded.source + ": " + over);
+  if (!args.report_path.empty() && cost.report_bytes > free_bytes(args.report_path)) {
+    throw FileError(args.report_path + ": the report could reach " +
+                    format_bytes(cost.report_bytes) + " but only " +
+                    format_bytes(free_bytes(args.report_path)) + " are free there");
+  }
+  for (const NamedPath& out : outputs) sweep_temp_files(out.path);
+  if (!args.frames_dir.empty() && !create_frames_dir) {
+    sweep_temp_files(staged_folder_prefix(args.frames_dir));
+  }
 
   RunOptions options;
   options.strategy = args.strategy == 1 ? Strategy::one : Strategy::two;
@@ -102,26 +140,44 @@ int run_command(const RunArgs& args) {
   options.threads = args.threads;
   const RunResult result = run_scene(loaded.scene, params, *planner, options);
 
+  // All outputs appear together or not at all (a full disk, too many frames: nothing is left).
+  StagedOutputs staged;
   const ReportHeader header{planner_name, options.strategy, preset, !args.no_timings};
   const nlohmann::json report = report_to_json(loaded.scene, params, header, result);
-  if (!args.report_path.empty()) write_file_atomic(args.report_path, report_text(report));
-  if (!args.view_path.empty()) {
-    viewer::write_viewer(render::parse_report(report, loaded.source), args.view_path);
-  }
-  if (!args.plot_path.empty() || !args.svg_path.empty() || !args.frames_dir.empty()) {
-    // Drawn from the report itself, exactly as `multinav render` would draw the saved file.
-    const render::ReportView view = render::parse_report(report, loaded.source);
-    if (!args.plot_path.empty() || !args.svg_path.empty()) {
-      render::PlotOptions plot;
-      if (args.size != 0) plot.size = args.size;
-      render::write_path_plot(view, plot, plot_out);
+  try {
+    if (drawing || !args.view_path.empty()) {
+      // Drawn from the report itself, exactly as `multinav render` would draw the saved file.
+      const render::ReportView view = render::parse_report(report, loaded.source);
+      if (!args.frames_dir.empty()) {
+        check_frame_count(view.end_time_s, render::frame_count(view, args.fps), args.fps,
+                          "--frames");
+      }
+      if (!args.view_path.empty()) viewer::write_viewer(view, staged.stage(args.view_path));
+      if (plotting) {
+        render::PlotOptions plot;
+        if (args.size != 0) plot.size = args.size;
+        render::PlotOutputs staged_plots;
+        for (auto [target, temp] : {std::pair{&plot_out.png, &staged_plots.png},
+                                    std::pair{&plot_out.svg, &staged_plots.svg},
+                                    std::pair{&plot_out.pdf, &staged_plots.pdf}}) {
+          if (!target->empty()) *temp = staged.stage(*target);
+        }
+        render::write_path_plot(view, plot, staged_plots);
+      }
+      if (!args.frames_dir.empty()) {
+        render::FrameOptions frames;
+        frames.fps = args.fps;
+        if (args.size != 0) frames.size = args.size;
+        if (create_frames_dir) std::filesystem::create_directory(args.frames_dir);
+        render::write_frames(view, frames, staged.stage_folder(args.frames_dir), "");
+      }
     }
-    if (!args.frames_dir.empty()) {
-      render::FrameOptions frames;
-      frames.fps = args.fps;
-      if (args.size != 0) frames.size = args.size;
-      render::write_frames(view, frames, args.frames_dir, "");
-    }
+    if (!args.report_path.empty()) staged.write(args.report_path, report_text(report));
+    staged.commit();
+  } catch (const FileError& e) {
+    std::error_code ignored;  // a frame folder made for this run goes too (only if still empty)
+    if (create_frames_dir) std::filesystem::remove(args.frames_dir, ignored);
+    throw FileError(staged.translate(e.what()));  // name the file the user asked for
   }
   if (!args.quiet)
     print_table(loaded.scene, params, result, planner_name, planner->param_defaults(), args);
@@ -146,8 +202,10 @@ void register_run(CLI::App& app, int& exit_code) {
       }() + " (default: the best available)");
   run->add_option("--strategy", args->strategy, "Coordination strategy: 1 or 2 (default 2)");
   run->add_option("--preset", args->preset, "Parameter preset: safe (default) or paper");
-  run->add_option("--report", args->report_path, "Write the report JSON here");
-  run->add_option("--net", args->net_path, "Network file for --planner nn");
+  run->add_option("--report", args->report_path, "Write the report JSON here")->check(file_name());
+  run->add_option("--net", args->net_path,
+                  "Network file for --planner nn (read and checked with any planner)")
+      ->check(file_name());
   run->add_option("--param", args->params,
                   "Override a parameter, NAME=VALUE (repeatable; overrides preset and scene)");
   run->add_option("--path-every", args->path_every_s,
@@ -161,14 +219,23 @@ void register_run(CLI::App& app, int& exit_code) {
                   "depend on it)");
   run->add_flag("--quiet", args->quiet, "Print nothing (exit status and report only)");
   run->add_option("--plot", args->plot_path,
-                  "Also draw the path plot here (PNG; SVG or PDF by extension)");
-  run->add_option("--svg", args->svg_path, "Also draw the path plot as SVG here");
+                  "Also draw the path plot here (PNG; SVG or PDF by extension)")
+      ->check(file_name());
+  run->add_option("--svg", args->svg_path, "Also draw the path plot as SVG here")
+      ->check(file_name());
   run->add_option("--view", args->view_path,
-                  "Also write the interactive HTML viewer here (docs/viewer.md)");
+                  "Also write the interactive HTML viewer here (docs/viewer.md)")
+      ->check(file_name());
   run->add_option("--frames", args->frames_dir,
-                  "Also render frames into this folder (created if missing)");
+                  "Also render frames into this folder (created if missing)")
+      ->check(file_name());
   run->add_option("--fps", args->fps, "Frames per simulated second for --frames (default 10)");
   run->add_option("--size", args->size, "Image size [px] (default 1600 plot, 1024 frames)");
+  run->add_option("--max-memory", args->max_memory,
+                  "Memory budget of the estimate made before the run, e.g. 8G (default 4G)")
+      ->check(byte_count());
+  run->add_option("--max-steps", args->max_steps,
+                  "Budget of physics steps (time_limit_s * physics_hz; default 10000000)");
   run->callback([args, &exit_code] { exit_code = run_command(*args); });
 }
 

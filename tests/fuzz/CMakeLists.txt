@@ -1,15 +1,28 @@
 # Fuzzing (issue 6). fuzz_regressions_test (part of the ordinary suite) replays the seed corpora
 # and every committed finding in regressions/ through the fuzz targets' bodies. With
-# -DMULTINAV_BUILD_FUZZ=ON (clang), the libFuzzer targets fuzz_scene and fuzz_network are built;
+# -DMULTINAV_BUILD_FUZZ=ON (clang), the libFuzzer targets fuzz_scene, fuzz_network, fuzz_report,
+# fuzz_checkpoint and fuzz_curve are built;
 # run them with run_fuzz.sh BUILD_DIR SECONDS.
 if(COMMAND multinav_add_test)
-  multinav_add_test(fuzz_regressions_test fuzz_regressions_test.cpp LIBS multinav_planners)
+  multinav_add_test(fuzz_regressions_test fuzz_regressions_test.cpp LIBS multinav_planners
+                    multinav_coordination multinav_render)
 endif()
 
 if(MULTINAV_BUILD_FUZZ)
-  foreach(_target fuzz_scene fuzz_network)
+  foreach(_target fuzz_scene fuzz_network fuzz_checkpoint)
     add_executable(${_target} ${_target}.cpp)
-    target_link_libraries(${_target} PRIVATE multinav_planners multinav_options)
+    target_link_libraries(${_target} PRIVATE multinav_planners multinav_coordination
+                          multinav_options)
     target_link_options(${_target} PRIVATE -fsanitize=fuzzer)
   endforeach()
+  # The report reader is a library of its own (multinav_report, no OSMesa); the rest of
+  # multinav_render (the rasterizer) does not compile with clang 14 yet, which is why fuzz_curve
+  # (render's CSV reader sits in training_plot.cpp, with the drawing code) is built on request
+  # only and not run by CI.
+  add_executable(fuzz_report fuzz_report.cpp)
+  target_link_libraries(fuzz_report PRIVATE multinav_report multinav_options)
+  target_link_options(fuzz_report PRIVATE -fsanitize=fuzzer)
+  add_executable(fuzz_curve EXCLUDE_FROM_ALL fuzz_curve.cpp)
+  target_link_libraries(fuzz_curve PRIVATE multinav_render multinav_options)
+  target_link_options(fuzz_curve PRIVATE -fsanitize=fuzzer)
 endif()

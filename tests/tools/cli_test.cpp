@@ -161,7 +161,7 @@ TEST_F(Cli, UnusableOutputLocations) {
                    work("nofolder/net.json")},
                   {"nofolder", "does not exist"});
   expect_rejected({"train", "--out", work("a.json"), "--checkpoint", work("a.json")},
-                  {"must be different files"});
+                  {"every output needs its own file"});
   // A missing frame folder is created (issue 15), but not a missing parent.
   expect_rejected({"render", in("r.json"), "--frames", work("nofolder/frames")},
                   {"nofolder", "does not exist"});
