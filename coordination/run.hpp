@@ -22,6 +22,9 @@ struct RunOptions {
   bool record_decisions = true;
   /// Optional observer of every planner call.
   PlanObserver observer;
+  /// Planning threads, the calling thread included (0: all cores). The result does not depend on
+  /// it; planning_cpu_s counts every thread's CPU.
+  int threads = 1;
   /// Optional stop request (a signal), polled before every interval: when it returns true the run
   /// ends there with RunResult::stopped set (its outcome is then incomplete, not a verdict).
   std::function<bool()> stop;
@@ -68,6 +71,8 @@ struct RunResult {
   int planner_calls = 0;
   double planning_cpu_s = 0.0;
   double physics_cpu_s = 0.0;
+  /// Planning threads used.
+  int threads = 1;
   /// RunOptions::stop asked the run to end early.
   bool stopped = false;
 };

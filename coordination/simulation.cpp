@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/cpu_time.hpp"
+#include "engine/parallel.hpp"
 
 namespace multinav {
 
@@ -43,6 +44,10 @@ struct Simulation::Impl {
     }
     executor = options.box2d ? make_box2d_executor(scene.arena_w, scene.arena_h, starts, params)
                              : make_analytic_executor(scene.arena_w, scene.arena_h, starts, params);
+    // One pool for the whole run: its workers wait between intervals.
+    result.threads = std::min(resolve_threads(options.threads), std::max(1, n));
+    if (result.threads > 1) pool = std::make_unique<ThreadPool>(result.threads);
+    context.pool = pool.get();
     memory.resize(n);
     arrival.assign(n, -1.0);
     paths.resize(n);
@@ -62,9 +67,11 @@ struct Simulation::Impl {
     const int k = result.intervals_run;
     context.interval = k;
     const double cpu0 = thread_cpu_seconds();
+    const double workers0 = pool ? pool->worker_cpu_seconds() : 0.0;
     std::vector<RobotPlan> plans = plan_interval(
         context, robots, memory, options.record_decisions ? &result.decisions : nullptr);
     result.planning_cpu_s += thread_cpu_seconds() - cpu0;
+    if (pool) result.planning_cpu_s += pool->worker_cpu_seconds() - workers0;
     for (int i = 0; i < n; ++i) {
       paths[i] = plans[i].path;
       result.robots[i].violations += plans[i].violations;
@@ -138,6 +145,7 @@ struct Simulation::Impl {
   RunResult result;
   Snapshot robots;
   std::unique_ptr<Executor> executor;
+  std::unique_ptr<ThreadPool> pool;
   std::vector<RobotMemory> memory;
   std::vector<double> arrival;
   std::vector<Trajectory> paths;
