@@ -106,4 +106,12 @@ std::string fixed(double value, int digits) {
   return buf;
 }
 
+render::PlotOutputs stage_plots(StagedOutputs& staged, const render::PlotOutputs& plots) {
+  render::PlotOutputs out;
+  if (!plots.png.empty()) out.png = staged.stage(plots.png);
+  if (!plots.svg.empty()) out.svg = staged.stage(plots.svg);
+  if (!plots.pdf.empty()) out.pdf = staged.stage(plots.pdf);
+  return out;
+}
+
 }  // namespace multinav::cli

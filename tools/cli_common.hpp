@@ -7,6 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "render/render.hpp"
+#include "scenes/file_io.hpp"
+
 namespace multinav::cli {
 
 /// Bad command-line usage or input: printed as "multinav: error: ..." with exit status 2.
@@ -35,5 +38,9 @@ void check_frame_count(double end_time_s, long frames, double fps, const std::st
 
 /// Fixed-point formatting with `digits` decimals (locale-independent).
 std::string fixed(double value, int digits);
+
+/// The temporary files (in `staged`) that a path plot's PNG / SVG / PDF are written to, so that
+/// they appear together with the command's other outputs or not at all.
+render::PlotOutputs stage_plots(StagedOutputs& staged, const render::PlotOutputs& plots);
 
 }  // namespace multinav::cli

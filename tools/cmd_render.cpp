@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "render/render.hpp"
@@ -94,13 +93,7 @@ void run_render(const RenderArgs& a, bool size_given, bool fps_given) {
   if (plotting) render::check_robot_subset(report, plot);
   try {
     if (plotting) {
-      render::PlotOutputs staged_plots;
-      for (auto [target, temp] :
-           {std::pair{&plots.png, &staged_plots.png}, std::pair{&plots.svg, &staged_plots.svg},
-            std::pair{&plots.pdf, &staged_plots.pdf}}) {
-        if (!target->empty()) *temp = staged.stage(*target);
-      }
-      render::write_path_plot(report, plot, staged_plots);
+      render::write_path_plot(report, plot, stage_plots(staged, plots));
     }
     if (!a.frames.empty() || !a.video.empty()) {
       if (create_frames_dir) std::filesystem::create_directory(a.frames);

@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <utility>
 
 #include "coordination/cost.hpp"
 #include "coordination/report.hpp"
@@ -156,13 +155,7 @@ int run_command(const RunArgs& args) {
       if (plotting) {
         render::PlotOptions plot;
         if (args.size != 0) plot.size = args.size;
-        render::PlotOutputs staged_plots;
-        for (auto [target, temp] : {std::pair{&plot_out.png, &staged_plots.png},
-                                    std::pair{&plot_out.svg, &staged_plots.svg},
-                                    std::pair{&plot_out.pdf, &staged_plots.pdf}}) {
-          if (!target->empty()) *temp = staged.stage(*target);
-        }
-        render::write_path_plot(view, plot, staged_plots);
+        render::write_path_plot(view, plot, stage_plots(staged, plot_out));
       }
       if (!args.frames_dir.empty()) {
         render::FrameOptions frames;
