@@ -25,9 +25,12 @@ struct Brute {
   double min_max_violation = std::numeric_limits<double>::infinity();
 };
 
-double max_violation(const std::vector<HalfPlane>& planes, int first, const Vec2& v) {
+/// Largest violation of planes [first, last) (last < 0: to the end) at v.
+double max_violation(const std::vector<HalfPlane>& planes, int first, const Vec2& v,
+                     int last = -1) {
+  const std::size_t end = last < 0 ? planes.size() : static_cast<std::size_t>(last);
   double worst = -std::numeric_limits<double>::infinity();
-  for (std::size_t k = static_cast<std::size_t>(first); k < planes.size(); ++k) {
+  for (std::size_t k = static_cast<std::size_t>(first); k < end; ++k) {
     worst = std::max(worst, planes[k].violation(v));
   }
   return worst;
@@ -44,8 +47,7 @@ Brute brute_force(const std::vector<HalfPlane>& planes, int hard, const Vec2& pr
       const double all = max_violation(planes, 0, v);
       if (all <= 0.0) b.best_feasible = std::min(b.best_feasible, d);
       if (all <= 2 * kStep) b.best_relaxed = std::min(b.best_relaxed, d);
-      if (hard == 0 || max_violation(std::vector<HalfPlane>(planes.begin(), planes.begin() + hard),
-                                     0, v) <= 0.0) {
+      if (hard == 0 || max_violation(planes, 0, v, hard) <= 0.0) {
         b.min_max_violation = std::min(b.min_max_violation, max_violation(planes, hard, v));
       }
     }
