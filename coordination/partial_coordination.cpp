@@ -442,7 +442,6 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
       const double turn = wrap_angle(heading - s.heading);
       if (std::abs(turn) > max_turn + 1e-9)
         heading = s.heading + (turn > 0.0 ? max_turn : -max_turn);
-      headings.push_back(heading);
       add(make_segment(s, heading, accel, horizon, params), heading, accel);
       if (moving) {
         add(make_segment_to_speed(s, heading, 0.5 * s.v, params.b_max, horizon, params), heading,
