@@ -69,7 +69,8 @@ if(MULTINAV_BUILD_TESTS)
   enable_testing()
 endif()
 
-# Core (no OSMesa anywhere below render): scenes, engine <- planners <- coordination.
+# Core (no OSMesa anywhere below render): foundation (scenes/foundation), scenes, engine <-
+# planners <- coordination <- studies (coordination/studies).
 add_subdirectory(scenes)
 add_subdirectory(engine)
 add_subdirectory(planners)
@@ -81,18 +82,18 @@ endif()
 
 # The C++ package (issue 12): `cmake --install` puts the headers under include/multinav/, the
 # libraries under lib/, and lib/cmake/multinav/ holds the config with the targets multinav::core
-# (scenes, engine, planners, coordination) and multinav::render (the renderer; OSMesa and cairo
+# (foundation, scenes, engine, planners, coordination, studies) and multinav::render (the renderer; OSMesa and cairo
 # are opened at run time). tests/consumer is a project built against it.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 add_library(multinav_core INTERFACE)
-target_link_libraries(multinav_core INTERFACE multinav_coordination)
+target_link_libraries(multinav_core INTERFACE multinav_studies)
 set_target_properties(multinav_core PROPERTIES EXPORT_NAME core)
-foreach(_lib scenes engine planners coordination)
+foreach(_lib foundation scenes engine planners coordination studies)
   set_target_properties(multinav_${_lib} PROPERTIES EXPORT_NAME ${_lib})
 endforeach()
-set(MULTINAV_INSTALL_TARGETS multinav_core multinav_scenes multinav_engine multinav_planners
-                             multinav_coordination)
+set(MULTINAV_INSTALL_TARGETS multinav_core multinav_foundation multinav_scenes multinav_engine
+                             multinav_planners multinav_coordination multinav_studies)
 if(MULTINAV_RENDER)
   set_target_properties(multinav_report PROPERTIES EXPORT_NAME report)
   set_target_properties(multinav_render PROPERTIES EXPORT_NAME render)
@@ -101,7 +102,7 @@ if(MULTINAV_RENDER)
 endif()
 install(TARGETS ${MULTINAV_INSTALL_TARGETS} EXPORT multinavTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-set(_multinav_header_dirs scenes engine planners coordination)
+set(_multinav_header_dirs scenes scenes/foundation engine planners coordination coordination/studies)
 if(MULTINAV_RENDER)
   list(APPEND _multinav_header_dirs render)
 endif()

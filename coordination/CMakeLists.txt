@@ -8,7 +8,4 @@ add_library(multinav_coordination
   cost.cpp)
 target_include_directories(multinav_coordination PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_coordination PUBLIC multinav_planners)
-# Training of Approach 1's network (issue 3): fitness modes, GA driver, checkpoints.
-target_sources(multinav_coordination PRIVATE training.cpp)
-# Experiments at scale (issue 5): jobs on a thread pool, summaries, multinav compare's output.
-target_sources(multinav_coordination PRIVATE experiment.cpp)
+add_subdirectory(studies)

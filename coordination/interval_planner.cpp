@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "coordination/partial_coordination.hpp"
-#include "engine/parallel.hpp"
+#include "scenes/foundation/parallel.hpp"
 
 namespace multinav {
 

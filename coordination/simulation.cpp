@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/cpu_time.hpp"
-#include "engine/parallel.hpp"
+#include "scenes/foundation/cpu_time.hpp"
+#include "scenes/foundation/parallel.hpp"
 
 namespace multinav {
 

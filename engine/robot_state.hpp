@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "scenes/geometry.hpp"
+#include "scenes/foundation/geometry.hpp"
 
 namespace multinav {
 

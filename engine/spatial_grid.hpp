@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "scenes/geometry.hpp"
+#include "scenes/foundation/geometry.hpp"
 
 namespace multinav {
 

@@ -8,8 +8,8 @@
 #include <set>
 #include <utility>
 
-#include "engine/cpu_time.hpp"
 #include "engine/spatial_grid.hpp"
+#include "scenes/foundation/cpu_time.hpp"
 
 // Box2D 2.4 times every island solve with b2Timer (gettimeofday, up to six reads per island per
 // step) for b2World::GetProfile(), which multinav never reads. An isolated robot is an island of

@@ -12,9 +12,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "engine/parallel.hpp"
 #include "planners/genome.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/parallel.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 
@@ -65,7 +65,7 @@ using FitnessFunction = std::function<double(const BitString&)>;
 /// Optional: a canonical form such that equal forms have equal fitness (evaluations are reused).
 using CanonicalFunction = std::function<BitString(const BitString&)>;
 
-// parallel_for and resolve_threads: engine/parallel.hpp.
+// parallel_for and resolve_threads: scenes/foundation/parallel.hpp.
 
 class GeneticAlgorithm {
  public:

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scenes/geometry.hpp"
+#include "scenes/foundation/geometry.hpp"
 
 namespace multinav {
 

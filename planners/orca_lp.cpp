@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "scenes/rng.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 namespace {

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "scenes/geometry.hpp"
+#include "scenes/foundation/geometry.hpp"
 
 namespace multinav {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/critical.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 namespace {

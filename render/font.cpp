@@ -6,7 +6,7 @@
 #include <array>
 #include <filesystem>
 
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 
 namespace multinav::render {
 

@@ -19,7 +19,7 @@
 
 #include "render/drawings.hpp"
 #include "render/rasterizer.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 
 extern char** environ;
 

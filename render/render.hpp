@@ -17,7 +17,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "scenes/geometry.hpp"
+#include "scenes/foundation/geometry.hpp"
 
 namespace multinav::render {
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/render.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 
 namespace multinav::render {
 namespace {

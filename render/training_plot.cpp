@@ -9,7 +9,7 @@
 #include "render/drawings.hpp"
 #include "render/marks.hpp"
 #include "render/rasterizer.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 
 namespace multinav::render {
 namespace {

@@ -7,7 +7,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "scenes/geometry.hpp"
+#include "scenes/foundation/geometry.hpp"
 
 namespace multinav {
 namespace {

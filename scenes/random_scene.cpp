@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "scenes/point_grid.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/point_grid.hpp"
+#include "scenes/foundation/rng.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav {

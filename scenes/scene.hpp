@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenes/geometry.hpp"
+#include "scenes/foundation/geometry.hpp"
 #include "scenes/params.hpp"
 
 namespace multinav {

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav {

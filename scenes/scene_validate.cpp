@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include "scenes/point_grid.hpp"
+#include "scenes/foundation/point_grid.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav {

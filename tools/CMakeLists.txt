@@ -6,7 +6,7 @@ add_library(multinav_cli
   cmd_scene.cpp
   cmd_render.cpp)
 target_include_directories(multinav_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(multinav_cli PUBLIC multinav_coordination multinav_render CLI11::CLI11)
+target_link_libraries(multinav_cli PUBLIC multinav_studies multinav_render CLI11::CLI11)
 
 add_executable(multinav main.cpp)
 target_link_libraries(multinav PRIVATE multinav_cli)

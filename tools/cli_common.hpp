@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "render/render.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 
 namespace multinav::cli {
 

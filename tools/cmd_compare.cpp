@@ -1,6 +1,7 @@
 // multinav compare: run scenes x planners x strategies x presets in parallel and print the paper's
 // Table 1 layout (a handful of scenes) or the many-scene summary with pairwise wins. The work is
-// in coordination/experiment; this file parses options, shows progress and writes the output.
+// in coordination/studies/experiment; this file parses options, shows progress and writes the
+// output.
 //
 // Exit status: 0 done (whatever the runs' outcomes: compare measures, it does not judge); 2 bad
 // options or input (nothing written); 130 / 143 stopped by SIGINT / SIGTERM: the runs in progress
@@ -14,9 +15,9 @@
 #include <string>
 #include <thread>
 
-#include "coordination/experiment.hpp"
+#include "coordination/studies/experiment.hpp"
 #include "planners/planner.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 #include "tools/run_setup.hpp"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "render/render.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 

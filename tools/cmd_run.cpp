@@ -10,7 +10,7 @@
 #include "planners/planner.hpp"
 #include "render/render.hpp"
 #include "render/viewer/viewer.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 #include "tools/run_setup.hpp"

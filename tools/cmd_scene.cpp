@@ -3,7 +3,7 @@
 #include <iostream>
 #include <memory>
 
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "scenes/scene.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"

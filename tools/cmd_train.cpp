@@ -12,9 +12,9 @@
 #include <optional>
 #include <string>
 
-#include "coordination/training.hpp"
+#include "coordination/studies/training.hpp"
 #include "planners/genome.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "render/render.hpp"
 #include "render/viewer/viewer.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "tools/commands.hpp"
 
 namespace multinav::cli {

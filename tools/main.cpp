@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "scenes/scene.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"

@@ -2,7 +2,7 @@
 
 #include <sys/stat.h>
 
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "tools/cli_common.hpp"
 
 namespace multinav::cli {

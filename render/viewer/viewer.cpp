@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/viewer/viewer_assets.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 
 namespace multinav::viewer {
 namespace {

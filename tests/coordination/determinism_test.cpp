@@ -20,7 +20,7 @@
 
 #include "coordination/report.hpp"
 #include "coordination/run.hpp"
-#include "coordination/training.hpp"
+#include "coordination/studies/training.hpp"
 #include "planners/ga.hpp"
 #include "planners/planner.hpp"
 

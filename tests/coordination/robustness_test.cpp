@@ -17,7 +17,7 @@
 #include "coordination/report.hpp"
 #include "coordination/run.hpp"
 #include "planners/planner.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 namespace {

@@ -1,5 +1,4 @@
-# tests for engine: kinematics, neighbour search and critical robots, the Box2D world, the parallel-for.
+# tests for engine: kinematics, neighbour search and critical robots, the Box2D world.
 multinav_add_test(engine_trajectory_test trajectory_test.cpp LIBS multinav_engine)
 multinav_add_test(engine_critical_test critical_test.cpp LIBS multinav_engine)
 multinav_add_test(engine_world_test world_test.cpp LIBS multinav_engine)
-multinav_add_test(engine_parallel_test parallel_test.cpp LIBS multinav_engine)

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <set>
 
-#include "scenes/rng.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 namespace {

@@ -5,13 +5,13 @@
 # run them with run_fuzz.sh BUILD_DIR SECONDS.
 if(COMMAND multinav_add_test)
   multinav_add_test(fuzz_regressions_test fuzz_regressions_test.cpp LIBS multinav_planners
-                    multinav_coordination multinav_render)
+                    multinav_studies multinav_render)
 endif()
 
 if(MULTINAV_BUILD_FUZZ)
   foreach(_target fuzz_scene fuzz_network fuzz_checkpoint)
     add_executable(${_target} ${_target}.cpp)
-    target_link_libraries(${_target} PRIVATE multinav_planners multinav_coordination
+    target_link_libraries(${_target} PRIVATE multinav_planners multinav_studies
                           multinav_options)
     target_link_options(${_target} PRIVATE -fsanitize=fuzzer)
   endforeach()

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "coordination/training.hpp"
+#include "coordination/studies/training.hpp"
 #include "planners/nn_file.hpp"
 #include "render/render.hpp"
 #include "scenes/scene.hpp"

@@ -12,7 +12,7 @@
 #include "planners/nn_file.hpp"
 #include "planners/nn_network.hpp"
 #include "planners/nn_planner.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 namespace {

@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "scenes/rng.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "coordination/experiment.hpp"
 #include "coordination/run.hpp"
+#include "coordination/studies/experiment.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav {

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "planners/straight_planner.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 namespace {

@@ -25,7 +25,7 @@
 #include "render/font.hpp"
 #include "render/rasterizer.hpp"
 #include "render/render.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 
 namespace multinav::render {
 namespace {

@@ -1,8 +1,8 @@
 # tests for scenes: parameters, scene files (parse, validate, write), generated and built-in
-# scenes, file IO.
+# scenes.
 multinav_add_test(scenes_params_test params_test.cpp LIBS multinav_scenes)
 multinav_add_test(scenes_parse_test scene_parse_test.cpp LIBS multinav_scenes)
 multinav_add_test(scenes_validate_test scene_validate_test.cpp LIBS multinav_scenes)
 multinav_add_test(scenes_random_test random_scene_test.cpp LIBS multinav_scenes)
 multinav_add_test(scenes_builtin_test builtin_scenes_test.cpp LIBS multinav_scenes)
-multinav_add_test(scenes_file_io_test file_io_test.cpp LIBS multinav_scenes)
+add_subdirectory(foundation)

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 
 namespace multinav {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "scene_test_util.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav {

@@ -18,13 +18,13 @@
 
 #include "coordination/interval_planner.hpp"
 #include "coordination/run.hpp"
-#include "coordination/training.hpp"
-#include "engine/cpu_time.hpp"
+#include "coordination/studies/training.hpp"
 #include "engine/critical.hpp"
 #include "engine/world.hpp"
 #include "planners/nn_file.hpp"
 #include "planners/planner.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/cpu_time.hpp"
+#include "scenes/foundation/rng.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav {

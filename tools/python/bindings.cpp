@@ -18,7 +18,7 @@
 #include "coordination/simulation.hpp"
 #include "planners/planner.hpp"
 #include "render/render.hpp"
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "scenes/scene.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/run_setup.hpp"

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "coordination/experiment.hpp"
+#include "coordination/studies/experiment.hpp"
 
 namespace multinav {
 namespace {

@@ -1,8 +1,8 @@
-#include "engine/parallel.hpp"
+#include "scenes/foundation/parallel.hpp"
 
 #include <algorithm>
 
-#include "engine/cpu_time.hpp"
+#include "scenes/foundation/cpu_time.hpp"
 
 namespace multinav {
 

@@ -1,4 +1,4 @@
-#include "coordination/training.hpp"
+#include "coordination/studies/training.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "planners/nn_path.hpp"
 #include "planners/nn_planner.hpp"
 #include "planners/oracle_planner.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 

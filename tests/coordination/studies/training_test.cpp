@@ -3,9 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "coordination/training.hpp"
+#include "coordination/studies/training.hpp"
 #include "planners/genome.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 namespace {

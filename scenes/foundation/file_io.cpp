@@ -1,4 +1,4 @@
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

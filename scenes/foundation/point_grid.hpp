@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "scenes/geometry.hpp"
+#include "scenes/foundation/geometry.hpp"
 
 namespace multinav::detail {
 

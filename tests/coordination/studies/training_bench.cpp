@@ -6,10 +6,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "coordination/training.hpp"
+#include "coordination/studies/training.hpp"
 #include "planners/genome.hpp"
 #include "planners/oracle_planner.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/rng.hpp"
 
 using namespace multinav;
 

@@ -1,4 +1,4 @@
-#include "coordination/experiment.hpp"
+#include "coordination/studies/experiment.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -12,8 +12,8 @@
 #include <stdexcept>
 
 #include "coordination/run.hpp"
-#include "engine/parallel.hpp"
-#include "scenes/rng.hpp"
+#include "scenes/foundation/parallel.hpp"
+#include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 namespace {
@@ -147,8 +147,8 @@ ExperimentRun run_experiment(const ExperimentSpec& spec, int threads,
   int done = 0;
   int error_index = total;
   std::exception_ptr error;
-  // Jobs on the project's parallel-for (engine/parallel.hpp); a stop request or a failed job
-  // makes every job not yet begun return at once.
+  // Jobs on the project's parallel-for (scenes/foundation/parallel.hpp); a stop request or a failed
+  // job makes every job not yet begun return at once.
   auto work = [&](int i) {
     if (stop && stop()) stopped = true;
     if (stopped) return;

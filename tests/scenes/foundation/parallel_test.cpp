@@ -1,6 +1,6 @@
 // The project's parallel-for: every index exactly once, on a pool that is reused across calls,
 // the lowest index's exception rethrown after all indices ran, and serial pools alike.
-#include "engine/parallel.hpp"
+#include "scenes/foundation/parallel.hpp"
 
 #include <gtest/gtest.h>
 

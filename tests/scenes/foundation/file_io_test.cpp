@@ -1,5 +1,5 @@
 // read_text_file, write_file_atomic, check_writable: errors name the file, failures leave nothing.
-#include "scenes/file_io.hpp"
+#include "scenes/foundation/file_io.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-#include "scene_test_util.hpp"
+#include "tests/scenes/scene_test_util.hpp"  // test::TempDir
 
 namespace multinav {
 namespace {

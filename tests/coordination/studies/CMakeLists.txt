@@ -1,0 +1,7 @@
+# tests for studies
+# Approach 1 training (issue 3). training_bench times the pieces; it is not a test.
+add_executable(training_bench training_bench.cpp)
+target_link_libraries(training_bench PRIVATE multinav_studies multinav_options)
+multinav_add_test(training_test training_test.cpp LIBS multinav_studies)
+# multinav compare's experiment library (issue 5).
+multinav_add_test(experiment_test experiment_test.cpp LIBS multinav_studies)

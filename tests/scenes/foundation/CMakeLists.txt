@@ -1,0 +1,3 @@
+# tests for foundation: atomic file IO and signals, the parallel-for.
+multinav_add_test(foundation_file_io_test file_io_test.cpp LIBS multinav_scenes)  # scenes: the shared test::TempDir
+multinav_add_test(foundation_parallel_test parallel_test.cpp LIBS multinav_foundation)
