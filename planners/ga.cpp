@@ -1,6 +1,7 @@
 #include "planners/ga.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
@@ -10,16 +11,47 @@
 
 namespace multinav {
 
+namespace {
+
+using options::Integer;
+using options::Real;
+
+// Tournament and elitism are bounded by the population; the rows hold the widest value and
+// check_ga_params tests the relation.
+constexpr std::array<GaOption, 6> kGaOptions{{
+    {{"population", "", "GA individuals per generation (paper 120)."},
+     Integer<GaParams>{&GaParams::population, 2, 100000}},
+    {{"generations", "", "GA generations after the initial population, generation 0 (paper 170)."},
+     Integer<GaParams>{&GaParams::generations, 0, 1000000}},
+    {{"crossover", "",
+      "Probability that a selected pair is recombined by uniform crossover, each bit swapped with "
+      "probability 1/2 (paper 0.5)."},
+     Real<GaParams>{&GaParams::crossover, 0, 1}},
+    {{"mutation", "", "Probability that each bit of a child flips (paper 0.003)."},
+     Real<GaParams>{&GaParams::mutation, 0, 1}},
+    {{"tournament", "", "Tournament size: individuals drawn with replacement, the fittest wins."},
+     Integer<GaParams>{&GaParams::tournament, 1, 100000, "population"}},
+    {{"elitism", "", "Best individuals copied unchanged into the next generation."},
+     Integer<GaParams>{&GaParams::elitism, 0, 99999, "population - 1"}},
+}};
+
+}  // namespace
+
+std::span<const GaOption> ga_option_table() {
+  return kGaOptions;
+}
+
 std::string check_ga_params(const GaParams& p) {
-  if (p.population < 2 || p.population > 100000) return "population must be in [2, 100000]";
-  if (p.generations < 0 || p.generations > 1000000) return "generations must be in [0, 1000000]";
-  if (!(p.crossover >= 0.0 && p.crossover <= 1.0)) return "crossover must be in [0, 1]";
-  if (!(p.mutation >= 0.0 && p.mutation <= 1.0)) return "mutation must be in [0, 1]";
-  if (p.tournament < 1 || p.tournament > p.population) {
-    return "tournament must be in [1, population]";
+  const std::string problem = options::check(ga_option_table(), p);
+  if (!problem.empty()) return problem;
+  if (p.tournament > p.population) {
+    return "tournament: " + std::to_string(p.tournament) + " exceeds population (" +
+           std::to_string(p.population) + ")";
   }
-  if (p.elitism < 0 || p.elitism > p.population - 1)
-    return "elitism must be in [0, population - 1]";
+  if (p.elitism > p.population - 1) {
+    return "elitism: " + std::to_string(p.elitism) + " is not below population (" +
+           std::to_string(p.population) + ")";
+  }
   return {};
 }
 

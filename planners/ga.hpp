@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -13,28 +14,28 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "planners/genome.hpp"
+#include "scenes/foundation/options.hpp"
 #include "scenes/foundation/parallel.hpp"
 #include "scenes/foundation/rng.hpp"
 
 namespace multinav {
 
+/// The GA's settings. Units, limits and meaning of each: ga_option_table() (planners/ga.cpp), the
+/// one place they are written; the defaults are the paper's.
 struct GaParams {
-  /// Individuals per generation, in [2, 100000]; paper 120.
   int population = 120;
-  /// Generations after the initial population (generation 0), in [0, 1000000]; paper 170.
   int generations = 170;
-  /// Probability that a selected pair is recombined by uniform crossover (each bit swapped with
-  /// probability 1/2), in [0, 1]; paper 0.5.
   double crossover = 0.5;
-  /// Probability that each bit of a child flips, in [0, 1]; paper 0.003.
   double mutation = 0.003;
-  /// Tournament size (individuals drawn with replacement; the fittest wins), in [1, population].
   int tournament = 2;
-  /// Best individuals copied unchanged into the next generation, in [0, population - 1].
   int elitism = 1;
-  /// Seed of the GA's random stream.
+  /// Seed of the GA's random stream: not an option of the table (training derives it).
   std::uint64_t seed = 1;
 };
+
+using GaOption = options::Option<GaParams>;
+/// population, generations, crossover, mutation, tournament, elitism.
+std::span<const GaOption> ga_option_table();
 
 /// Empty when valid, else the first problem (naming the field).
 std::string check_ga_params(const GaParams& params);

@@ -152,8 +152,8 @@ std::string_view rest_turn_name(RestTurn v);
 struct ParamInfo {
   std::string_view name;
   std::string_view unit;
-  std::string_view
-      allowed;  ///< human-readable allowed values, e.g. "[0.1, 120]" or "tangent|sampled"
+  /// Human-readable allowed values, from the row's limits: "[0.1, 120]", "tangent|sampled|scored".
+  std::string allowed;
   std::string_view doc;
   /// The one planner that reads it (e.g. "orca"); empty: the model or coordination, read by all.
   std::string_view planner = {};

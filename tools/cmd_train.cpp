@@ -8,8 +8,10 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "coordination/studies/training.hpp"
@@ -33,17 +35,10 @@ extern "C" void on_stop_signal(int sig) {
 }
 
 struct TrainArgs {
-  std::string fitness = "imitation";
-  std::string preset = "safe";
-  int population = 120;
-  int generations = 170;
-  int scenes = 200;
-  int robots = 8;
-  std::uint64_t seed = 1;
-  double crossover = 0.5;
-  double mutation = 0.003;
-  int tournament = 2;
-  int elitism = 1;
+  /// The options that shape the result, one per row of training_option_table() and
+  /// ga_option_table(), as given on the command line (CLI::Option::count() says whether given).
+  std::map<std::string, std::string, std::less<>> text;
+  std::vector<std::pair<std::string, CLI::Option*>> result_options;
   bool signed_weights = false;
   int threads = 0;
   std::string out;
@@ -51,8 +46,6 @@ struct TrainArgs {
   std::string checkpoint;
   std::string resume;
   bool quiet = false;
-  // Options given explicitly (they must agree with a resumed checkpoint).
-  std::vector<std::pair<std::string, CLI::Option*>> result_options;
 };
 
 std::string format_duration(double s) {
@@ -67,28 +60,47 @@ std::string format_duration(double s) {
   return buf;
 }
 
+/// Sets `target`'s option `name` from its command-line text, through the option's row.
+template <typename Row, typename Target>
+void apply_option_text(std::span<const Row> rows, Target& target, const std::string& name,
+                       const std::string& text) {
+  const Row* row = options::find(rows, name);
+  if (row == nullptr) return;
+  const std::string problem = options::apply(*row, target, options::from_text(*row, text));
+  if (!problem.empty()) throw UsageError("--" + name + ": " + problem);
+}
+
 TrainingOptions options_from_args(const TrainArgs& a) {
   TrainingOptions o;
-  const auto mode = parse_fitness_mode(a.fitness);
-  if (!mode)
-    throw UsageError("--fitness " + a.fitness + ": allowed values are imitation, travel-time");
-  o.fitness = *mode;
-  const auto preset = parse_preset(a.preset);
-  if (!preset) throw UsageError("--preset " + a.preset + ": allowed values are safe, paper");
-  o.preset = *preset;
-  o.scenes = a.scenes;
-  o.robots = a.robots;
-  o.seed = a.seed;
-  o.weights = a.signed_weights ? WeightRange::symmetric : WeightRange::unit;
-  o.ga.population = a.population;
-  o.ga.generations = a.generations;
-  o.ga.crossover = a.crossover;
-  o.ga.mutation = a.mutation;
-  o.ga.tournament = a.tournament;
-  o.ga.elitism = a.elitism;
+  bool weights_given = false;
+  for (const auto& [flag, opt] : a.result_options) {
+    if (opt->count() == 0 || flag == "--signed-weights") continue;
+    const std::string name = flag.substr(2);
+    const std::string& text = a.text.at(name);
+    apply_option_text(training_option_table(), o, name, text);
+    apply_option_text(ga_option_table(), o.ga, name, text);
+    weights_given = weights_given || name == "weights";
+  }
+  if (a.signed_weights) {
+    if (weights_given && o.weights != WeightRange::symmetric) {
+      throw UsageError("--signed-weights contradicts --weights " + a.text.at("weights"));
+    }
+    o.weights = WeightRange::symmetric;
+  }
   const std::string problem = check_training_options(o);
   if (!problem.empty()) throw UsageError(problem);
   return o;
+}
+
+/// Whether option `name` has the same value in both (rows of either table).
+bool same_option(const TrainingOptions& a, const TrainingOptions& b, const std::string& name) {
+  if (const auto* row = options::find(training_option_table(), name)) {
+    return options::value_of(*row, a) == options::value_of(*row, b);
+  }
+  if (const auto* row = options::find(ga_option_table(), name)) {
+    return options::value_of(*row, a.ga) == options::value_of(*row, b.ga);
+  }
+  return true;
 }
 
 void progress(const GaState& state, const TrainingOptions& o, double elapsed_s, int done_here,
@@ -127,23 +139,11 @@ int train_command(TrainArgs& args) {
     // Options that shape the result come from the checkpoint; a differing one is a mistake.
     const TrainingOptions given = options_from_args(args);
     const TrainingOptions& c = cp.options;
-    for (const auto& [name, opt] : args.result_options) {
+    for (const auto& [flag, opt] : args.result_options) {
       if (opt->count() == 0) continue;
-      const bool same = name == "--fitness"          ? given.fitness == c.fitness
-                        : name == "--preset"         ? given.preset == c.preset
-                        : name == "--population"     ? given.ga.population == c.ga.population
-                        : name == "--generations"    ? given.ga.generations == c.ga.generations
-                        : name == "--scenes"         ? given.scenes == c.scenes
-                        : name == "--robots"         ? given.robots == c.robots
-                        : name == "--seed"           ? given.seed == c.seed
-                        : name == "--crossover"      ? given.ga.crossover == c.ga.crossover
-                        : name == "--mutation"       ? given.ga.mutation == c.ga.mutation
-                        : name == "--tournament"     ? given.ga.tournament == c.ga.tournament
-                        : name == "--elitism"        ? given.ga.elitism == c.ga.elitism
-                        : name == "--signed-weights" ? given.weights == c.weights
-                                                     : true;
-      if (!same) {
-        throw UsageError(name + " differs from the checkpoint " + args.resume +
+      const std::string name = flag == "--signed-weights" ? "weights" : flag.substr(2);
+      if (!same_option(given, c, name)) {
+        throw UsageError(flag + " differs from the checkpoint " + args.resume +
                          " (resume takes the training options from the checkpoint)");
       }
     }
@@ -278,37 +278,26 @@ void register_train(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand(
       "train", "Tune the nn planner's network with the GA (see docs/training.md)");
-  auto result_opt = [&](const std::string& name, CLI::Option* opt) {
-    args->result_options.emplace_back(name, opt);
+  // One flag per row of the two option tables, its help from the row: meaning, limits, default.
+  auto add_rows = [&](auto rows, const nlohmann::json& defaults) {
+    for (const auto& row : rows) {
+      const std::string name(row.info.name);
+      const std::string help = std::string(row.info.doc) + " Allowed " +
+                               options::allowed_text(row) + ", default " +
+                               options::command_text(defaults.at(name)) + ".";
+      std::string& text = args->text[name];
+      text = options::command_text(defaults.at(name));
+      const char first = options::allowed_text(row).front();
+      const bool numeric = first == '[' || first == '(';
+      args->result_options.emplace_back(
+          "--" + name, cmd->add_option("--" + name, text, help)->type_name(numeric ? "N" : "NAME"));
+    }
   };
-  result_opt("--fitness", cmd->add_option("--fitness", args->fitness,
-                                          "imitation (default: oracle targets, paper eq. 2) or "
-                                          "travel-time (paper eq. 1, slow)"));
-  result_opt("--preset", cmd->add_option("--preset", args->preset,
-                                         "Parameter preset of the training scenes: safe (default) "
-                                         "or paper"));
-  result_opt("--population", cmd->add_option("--population", args->population,
-                                             "GA population, in [2, 100000] (default 120)"));
-  result_opt("--generations",
-             cmd->add_option("--generations", args->generations,
-                             "Generations after the initial one, in [0, 1000000] (default 170)"));
-  result_opt("--scenes", cmd->add_option("--scenes", args->scenes,
-                                         "Random training scenes, in [1, 100000] (default 200)"));
-  result_opt("--robots", cmd->add_option("--robots", args->robots,
-                                         "Robots per training scene, in [1, 1000] (default 8)"));
-  result_opt("--seed", cmd->add_option("--seed", args->seed,
-                                       "Seed of the training scenes and the GA (default 1)")
-                           ->check(seed_text()));
-  result_opt("--crossover", cmd->add_option("--crossover", args->crossover,
-                                            "Uniform crossover probability, in [0, 1] (0.5)"));
-  result_opt("--mutation", cmd->add_option("--mutation", args->mutation,
-                                           "Bit-flip probability, in [0, 1] (0.003)"));
-  result_opt("--tournament", cmd->add_option("--tournament", args->tournament,
-                                             "Tournament size, in [1, population] (2)"));
-  result_opt("--elitism", cmd->add_option("--elitism", args->elitism,
-                                          "Elites kept, in [0, population - 1] (1)"));
-  result_opt("--signed-weights", cmd->add_flag("--signed-weights", args->signed_weights,
-                                               "Weights in [-1, 1] instead of the paper's [0, 1]"));
+  add_rows(training_option_table(), options::to_json(training_option_table(), TrainingOptions{}));
+  add_rows(ga_option_table(), options::to_json(ga_option_table(), GaParams{}));
+  args->result_options.emplace_back(
+      "--signed-weights",
+      cmd->add_flag("--signed-weights", args->signed_weights, "Shorthand for --weights -1..1"));
   cmd->add_option("--threads", args->threads,
                   "Fitness threads, in [0, 256] (0: all cores; results do not depend on it)");
   cmd->add_option("--out", args->out, "Network file to write (default net.json)")

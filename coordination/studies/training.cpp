@@ -1,6 +1,7 @@
 #include "coordination/studies/training.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <mutex>
@@ -18,45 +19,85 @@
 
 namespace multinav {
 
+namespace {
+
+constexpr std::array<std::pair<FitnessMode, std::string_view>, 2> kFitnessNames{{
+    {FitnessMode::imitation, "imitation"},
+    {FitnessMode::travel_time, "travel-time"},
+}};
+constexpr std::array<std::pair<Preset, std::string_view>, 2> kPresetNames{{
+    {Preset::safe, "safe"},
+    {Preset::paper, "paper"},
+}};
+constexpr std::array<std::pair<WeightRange, std::string_view>, 2> kWeightNames{{
+    {WeightRange::unit, "0..1"},
+    {WeightRange::symmetric, "-1..1"},
+}};
+
+using options::Choice;
+using options::Integer;
+using options::Unsigned;
+
+constexpr std::array<TrainingOption, 6> kTrainingOptions{{
+    {{"fitness", "",
+      "imitation: oracle targets, paper eq. 2; travel-time: the robots follow the network, paper "
+      "eq. 1 (slow)."},
+     Choice<TrainingOptions, FitnessMode>{&TrainingOptions::fitness, kFitnessNames}},
+    {{"preset", "", "Parameter preset of the training scenes."},
+     Choice<TrainingOptions, Preset>{&TrainingOptions::preset, kPresetNames}},
+    {{"scenes", "", "Random training scenes (paper 200)."},
+     Integer<TrainingOptions>{&TrainingOptions::scenes, 1, 100000}},
+    {{"robots", "", "Robots per training scene (paper 8)."},
+     Integer<TrainingOptions>{&TrainingOptions::robots, 1, 1000}},
+    {{"seed", "", "Seed of the training scenes and of the GA."},
+     Unsigned<TrainingOptions>{&TrainingOptions::seed}},
+    {{"weights", "", "Range of the network's weights: the paper's 0..1, or -1..1."},
+     Choice<TrainingOptions, WeightRange>{&TrainingOptions::weights, kWeightNames}},
+}};
+
+}  // namespace
+
+std::span<const TrainingOption> training_option_table() {
+  return kTrainingOptions;
+}
+
 std::string_view fitness_mode_name(FitnessMode mode) {
-  return mode == FitnessMode::imitation ? "imitation" : "travel-time";
+  return options::choice_name<FitnessMode>(kFitnessNames, mode);
 }
 
 std::optional<FitnessMode> parse_fitness_mode(std::string_view name) {
-  if (name == "imitation") return FitnessMode::imitation;
-  if (name == "travel-time") return FitnessMode::travel_time;
+  for (const auto& [mode, text] : kFitnessNames) {
+    if (text == name) return mode;
+  }
   return std::nullopt;
 }
 
 std::string check_training_options(const TrainingOptions& o) {
-  if (o.scenes < 1 || o.scenes > 100000) return "scenes must be in [1, 100000]";
-  if (o.robots < 1 || o.robots > 1000) return "robots must be in [1, 1000]";
-  return check_ga_params(o.ga);
+  const std::string problem = options::check(training_option_table(), o);
+  return problem.empty() ? check_ga_params(o.ga) : problem;
 }
-
-namespace {
-
-// Shortest text that reads back as the same double ("0.5", "0.003").
-std::string number_text(double x) {
-  return nlohmann::json(x).dump();
-}
-
-}  // namespace
 
 std::string training_command(const TrainingOptions& o) {
-  std::string cmd = "multinav train --fitness " + std::string(fitness_mode_name(o.fitness)) +
-                    " --preset " + std::string(preset_name(o.preset)) + " --seed " +
-                    std::to_string(o.seed) + " --scenes " + std::to_string(o.scenes) +
-                    " --population " + std::to_string(o.ga.population) + " --generations " +
-                    std::to_string(o.ga.generations);
-  const GaParams defaults;
-  if (o.ga.crossover != defaults.crossover) cmd += " --crossover " + number_text(o.ga.crossover);
-  if (o.ga.mutation != defaults.mutation) cmd += " --mutation " + number_text(o.ga.mutation);
-  if (o.ga.tournament != defaults.tournament) {
-    cmd += " --tournament " + std::to_string(o.ga.tournament);
+  // The options that always appear, then those that differ from their defaults, in the order
+  // earlier versions wrote them (the command is part of the network file).
+  const nlohmann::json given = options::to_json(training_option_table(), o);
+  const nlohmann::json given_ga = options::to_json(ga_option_table(), o.ga);
+  const nlohmann::json defaults = options::to_json(training_option_table(), TrainingOptions{});
+  const nlohmann::json defaults_ga = options::to_json(ga_option_table(), GaParams{});
+  std::string cmd = "multinav train";
+  auto add = [&](const nlohmann::json& values, const char* name) {
+    cmd += std::string(" --") + name + " " + options::command_text(values.at(name));
+  };
+  add(given, "fitness");
+  add(given, "preset");
+  add(given, "seed");
+  add(given, "scenes");
+  add(given_ga, "population");
+  add(given_ga, "generations");
+  for (const char* name : {"crossover", "mutation", "tournament", "elitism"}) {
+    if (given_ga.at(name) != defaults_ga.at(name)) add(given_ga, name);
   }
-  if (o.ga.elitism != defaults.elitism) cmd += " --elitism " + std::to_string(o.ga.elitism);
-  if (o.robots != 8) cmd += " --robots " + std::to_string(o.robots);
+  if (given.at("robots") != defaults.at("robots")) add(given, "robots");
   if (o.weights == WeightRange::symmetric) cmd += " --signed-weights";
   return cmd;
 }
@@ -319,8 +360,8 @@ NetworkFile trained_network_file(const TrainingOptions& o, const GaState& state)
 std::string format_curve_csv(const GaState& state) {
   std::string csv = "generation,best_fitness,mean_fitness\n";
   for (const GaCurvePoint& c : state.curve) {
-    csv +=
-        std::to_string(c.generation) + "," + number_text(c.best) + "," + number_text(c.mean) + "\n";
+    csv += std::to_string(c.generation) + "," + options::number_text(c.best) + "," +
+           options::number_text(c.mean) + "\n";
   }
   return csv;
 }

@@ -23,6 +23,7 @@
 #include "planners/ga.hpp"
 #include "planners/nn_file.hpp"
 #include "planners/nn_network.hpp"
+#include "scenes/foundation/options.hpp"
 #include "scenes/params.hpp"
 #include "scenes/scene.hpp"
 
@@ -46,20 +47,22 @@ struct FitnessPenalties {
 };
 
 /// Everything that determines a training's result (and nothing that does not, such as threads).
+/// Units, limits and meaning of each option: training_option_table() and ga_option_table(), the
+/// one place they are written; the defaults are the paper's.
 struct TrainingOptions {
   FitnessMode fitness = FitnessMode::imitation;
-  /// Preset of the training scenes' parameters.
   Preset preset = Preset::safe;
-  /// Training scenes, in [1, 100000]; paper 200.
   int scenes = 200;
-  /// Robots per training scene, in [1, 1000]; paper 8.
   int robots = 8;
-  /// Seed of the training scenes and of the GA.
   std::uint64_t seed = 1;
   WeightRange weights = WeightRange::unit;
   /// GA settings; ga.seed is ignored (the GA's stream is derived from `seed`).
   GaParams ga;
 };
+
+using TrainingOption = options::Option<TrainingOptions, FitnessMode, Preset, WeightRange>;
+/// fitness, preset, scenes, robots, seed, weights (the GA's own: ga_option_table()).
+std::span<const TrainingOption> training_option_table();
 
 /// Empty when valid, else the first problem.
 std::string check_training_options(const TrainingOptions& options);

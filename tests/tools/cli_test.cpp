@@ -121,7 +121,10 @@ TEST_F(Cli, CommandLineValues) {
   expect_rejected({"scene", "show", "nosuch"}, {"nosuch"});
   expect_rejected({"train", "--population", "-1"}, {"population", "[2, 100000]"});
   expect_rejected({"train", "--threads", "-3"}, {"--threads", "[0, 256]"});
-  expect_rejected({"train", "--fitness", "speed"}, {"--fitness speed", "imitation, travel-time"});
+  expect_rejected({"train", "--fitness", "speed"},
+                  {"--fitness: \"speed\" is not allowed", "\"imitation\", \"travel-time\""});
+  expect_rejected({"train", "--seed", "-2"}, {"--seed", "unsigned integer"});
+  expect_rejected({"train", "--weights", "0..1", "--signed-weights"}, {"--signed-weights"});
   expect_rejected({"train", "--mutation", "2"}, {"mutation", "[0, 1]"});
   expect_rejected({"render", in("r.json"), "--size", "10", "--plot", work("p.png")},
                   {"10", "[64, 8192]"});

@@ -1,10 +1,16 @@
 // Training of Approach 1: scene seeds, penalties, fitness, determinism and checkpoint/resume.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <variant>
+
 #include <nlohmann/json.hpp>
 
 #include "coordination/studies/training.hpp"
 #include "planners/genome.hpp"
+#include "scenes/foundation/file_io.hpp"
 #include "scenes/foundation/rng.hpp"
 
 namespace multinav {
@@ -228,6 +234,99 @@ TEST(Training, OptionsAreChecked) {
   EXPECT_THROW(Trainer(o, 1), std::invalid_argument);
   EXPECT_EQ(parse_fitness_mode("travel-time"), FitnessMode::travel_time);
   EXPECT_FALSE(parse_fitness_mode("fast").has_value());
+}
+
+// Every limit of the option tables is the one the checks apply: each numeric option is accepted
+// at its bounds and rejected just beyond them (relations to the population are checked apart).
+TEST(TrainingOptionTables, LimitsAreTheCheckedLimits) {
+  int checked = 0;
+  auto probe = [&](auto rows, auto make) {
+    for (const auto& row : rows) {
+      const auto* integer = std::get_if<1>(&row.field);
+      const auto* real = std::get_if<0>(&row.field);
+      if (integer == nullptr && real == nullptr) continue;
+      const double lo = integer ? integer->lo : real->lo;
+      const double hi = integer ? integer->hi : real->hi;
+      const double step = integer ? 1.0 : 1e-9;
+      const bool related = integer && !integer->hi_name.empty();
+      for (const auto& [value, ok] : {std::pair{lo, true}, std::pair{lo - step, false},
+                                      std::pair{hi, true}, std::pair{hi + step, false}}) {
+        auto target = make();
+        const nlohmann::json v =
+            integer ? nlohmann::json(static_cast<long long>(value)) : nlohmann::json(value);
+        EXPECT_EQ(options::apply(row, target, v).empty(), ok) << row.info.name << " " << value;
+        if (ok && !related) {
+          EXPECT_EQ(options::check(rows, target), "") << row.info.name << " " << value;
+        }
+      }
+      ++checked;
+    }
+  };
+  probe(training_option_table(), [] { return TrainingOptions{}; });
+  probe(ga_option_table(), [] { return GaParams{}; });
+  EXPECT_EQ(checked, 2 + 6);  // scenes, robots; every GA option
+  GaParams ga;
+  ga.population = 4;
+  ga.tournament = 5;
+  EXPECT_NE(check_ga_params(ga).find("population"), std::string::npos);
+  ga.tournament = 2;
+  ga.elitism = 4;
+  EXPECT_NE(check_ga_params(ga).find("population"), std::string::npos);
+  ga.elitism = 3;
+  EXPECT_EQ(check_ga_params(ga), "");
+}
+
+TEST(TrainingOptionTables, CommandListsTheOptionsThatDiffer) {
+  TrainingOptions o;
+  EXPECT_EQ(training_command(o),
+            "multinav train --fitness imitation --preset safe --seed 1 --scenes 200 --population "
+            "120 --generations 170");
+  o.ga.mutation = 0.01;
+  o.robots = 4;
+  o.weights = WeightRange::symmetric;
+  o.seed = 18446744073709551615ull;
+  EXPECT_EQ(training_command(o),
+            "multinav train --fitness imitation --preset safe --seed 18446744073709551615 "
+            "--scenes 200 --population 120 --generations 170 --mutation 0.01 --robots 4 "
+            "--signed-weights");
+}
+
+/// The options table of docs/training.md, as generated from the two option tables.
+std::string markdown_training_options() {
+  std::string table = "| option | allowed | default | meaning |\n|---|---|---|---|\n";
+  auto add = [&](auto rows, const nlohmann::json& defaults) {
+    for (const auto& row : rows) {
+      std::string allowed = options::allowed_text(row);
+      for (std::size_t i = allowed.find('|'); i != std::string::npos;
+           i = allowed.find('|', i + 2)) {
+        allowed.replace(i, 1, "\\|");
+      }
+      table += "| `--" + std::string(row.info.name) + "` | " + allowed + " | " +
+               options::command_text(defaults.at(std::string(row.info.name))) + " | " +
+               std::string(row.info.doc) + " |\n";
+    }
+  };
+  add(training_option_table(), options::to_json(training_option_table(), TrainingOptions{}));
+  add(ga_option_table(), options::to_json(ga_option_table(), GaParams{}));
+  return table;
+}
+
+// Set MULTINAV_UPDATE_GENERATED_FILES=1 to rewrite the table after changing an option table.
+TEST(TrainingOptionTables, TrainingDocumentListsThem) {
+  const std::string path = std::string(MULTINAV_SOURCE_DIR) + "/docs/training.md";
+  std::string doc = read_text_file(path, 1 << 20);
+  const std::string begin = "<!-- training-options-begin -->\n";
+  const std::string end = "<!-- training-options-end -->";
+  const std::size_t from = doc.find(begin);
+  const std::size_t to = doc.find(end);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  const std::size_t body = from + begin.size();
+  if (std::getenv("MULTINAV_UPDATE_GENERATED_FILES") != nullptr) {
+    doc.replace(body, to - body, markdown_training_options());
+    write_file_atomic(path, doc);
+  }
+  EXPECT_EQ(doc.substr(body, to - body), markdown_training_options());
 }
 
 TEST(Training, TravelTimeFitnessRunsTheScenes) {
