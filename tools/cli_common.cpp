@@ -9,6 +9,7 @@
 
 #include "render/render.hpp"
 #include "scenes/foundation/file_io.hpp"
+#include "scenes/foundation/parallel.hpp"
 
 namespace multinav::cli {
 
@@ -44,6 +45,18 @@ std::optional<std::uint64_t> bytes_of(const std::string& text) {
 }
 
 }  // namespace
+
+void add_threads_option(CLI::App* cmd, int& threads, const std::string& who) {
+  cmd->add_option("--threads", threads,
+                  who + ", in [0, " + std::to_string(kMaxThreads) +
+                      "] (0, the default: all cores; results do not depend on it)");
+}
+
+void check_threads(int threads) {
+  if (threads < 0 || threads > kMaxThreads) {
+    throw UsageError("--threads: must be in [0, " + std::to_string(kMaxThreads) + "]");
+  }
+}
 
 const CLI::Validator& seed_text() {
   static const CLI::Validator v(

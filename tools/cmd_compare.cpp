@@ -13,11 +13,11 @@
 #include <cstdio>
 #include <memory>
 #include <string>
-#include <thread>
 
 #include "coordination/studies/experiment.hpp"
 #include "planners/planner.hpp"
 #include "scenes/foundation/file_io.hpp"
+#include "scenes/foundation/parallel.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 #include "tools/run_setup.hpp"
@@ -156,10 +156,8 @@ int compare_command(const CompareArgs& args) {
     throw UsageError("--table " + args.table + ": allowed values are auto, paper, summary");
   }
   output.timings = !args.no_timings;
-  if (args.threads < 0 || args.threads > 256) throw UsageError("--threads: must be in [0, 256]");
-  const int threads = args.threads > 0
-                          ? args.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  check_threads(args.threads);
+  const int threads = resolve_threads(args.threads);
 
   // Everything is checked before the first run: a typo fails now, not after an hour.
   check_experiment(spec);
@@ -234,8 +232,7 @@ void register_compare(CLI::App& app, int& exit_code) {
                   "Layout: auto (default: paper for <= 8 scenes, else summary), paper, summary");
   cmd->add_option("--out", args->out, "Write the output here (atomically) instead of stdout")
       ->check(file_name());
-  cmd->add_option("--threads", args->threads,
-                  "Worker threads, in [0, 256] (0: all cores; results do not depend on it)");
+  add_threads_option(cmd, args->threads, "Worker threads");
   cmd->add_option("--net", args->net_path,
                   "Network file for the nn planner (read and checked with any planner)")
       ->check(file_name());

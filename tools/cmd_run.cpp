@@ -75,7 +75,7 @@ int run_command(const RunArgs& args) {
   if (args.strategy != 1 && args.strategy != 2) {
     throw UsageError("--strategy " + std::to_string(args.strategy) + ": allowed values are 1, 2");
   }
-  if (args.threads < 0 || args.threads > 256) throw UsageError("--threads: must be in [0, 256]");
+  check_threads(args.threads);
   if (!(args.path_every_s >= 0.0 && args.path_every_s <= 0.5)) {
     throw UsageError("--path-every: must be in [0, 0.5] s");
   }
@@ -207,9 +207,7 @@ void register_run(CLI::App& app, int& exit_code) {
                 "Planner-level model instead of Box2D (no physics verification)");
   run->add_flag("--no-timings", args->no_timings,
                 "Write CPU times as null, so identical runs give byte-identical reports");
-  run->add_option("--threads", args->threads,
-                  "Planning threads, in [0, 256] (0, the default: all cores; the report does not "
-                  "depend on it)");
+  add_threads_option(run, args->threads, "Planning threads");
   run->add_flag("--quiet", args->quiet, "Print nothing (exit status and report only)");
   run->add_option("--plot", args->plot_path,
                   "Also draw the path plot here (PNG; SVG or PDF by extension)")

@@ -129,7 +129,7 @@ void progress(const GaState& state, const TrainingOptions& o, double elapsed_s, 
 }
 
 int train_command(TrainArgs& args) {
-  if (args.threads < 0 || args.threads > 256) throw UsageError("--threads must be in [0, 256]");
+  check_threads(args.threads);
   TrainingOptions options;
   GaState resumed;
   bool resuming = false;
@@ -298,8 +298,7 @@ void register_train(CLI::App& app, int& exit_code) {
   args->result_options.emplace_back(
       "--signed-weights",
       cmd->add_flag("--signed-weights", args->signed_weights, "Shorthand for --weights -1..1"));
-  cmd->add_option("--threads", args->threads,
-                  "Fitness threads, in [0, 256] (0: all cores; results do not depend on it)");
+  add_threads_option(cmd, args->threads, "Fitness threads");
   cmd->add_option("--out", args->out, "Network file to write (default net.json)")
       ->check(file_name());
   cmd->add_option("--curve", args->curve, "Write the CSV generation,best_fitness,mean_fitness")

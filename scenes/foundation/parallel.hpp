@@ -11,6 +11,9 @@
 
 namespace multinav {
 
+/// The most threads any option may ask for (0 asks for all cores).
+inline constexpr int kMaxThreads = 256;
+
 /// `requested` > 0, else the hardware's thread count (at least 1).
 int resolve_threads(int requested);
 
