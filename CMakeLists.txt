@@ -43,8 +43,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(multinav_options INTERFACE -Wno-restrict)
 endif()
 if(MULTINAV_SANITIZE)
+  # -O1: at -O0 (Debug) Eigen's expression templates make the Box2D scene tests run some 200x
+  # slower than Release (coordination_test 450 s, orca_lp_test past 30 minutes); -O1 keeps the
+  # asserts of a Debug build and the sanitizers' exact reports at a fraction of that.
   target_compile_options(multinav_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                    -fno-sanitize-recover=undefined)
+                                                    -fno-sanitize-recover=undefined -O1)
   target_link_options(multinav_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(MULTINAV_BUILD_FUZZ)

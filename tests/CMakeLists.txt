@@ -14,6 +14,12 @@ function(multinav_add_test name)
                                              MULTINAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+  # OSMesa (llvmpipe) keeps a few hundred bytes of its context until exit; under LeakSanitizer
+  # every test that renders, itself or through the multinav program it runs, would report them.
+  if(MULTINAV_SANITIZE)
+    set_tests_properties(${name} PROPERTIES
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/osmesa.lsan.supp")
+  endif()
   add_dependencies(multinav_tests ${name})
 endfunction()
 

@@ -8,6 +8,3 @@ multinav_add_test(pfm_test pfm_test.cpp LIBS multinav_planners)
 # The ORCA baseline (issue 10): its linear programs and the planner.
 multinav_add_test(orca_lp_test orca_lp_test.cpp LIBS multinav_planners)
 multinav_add_test(orca_test orca_test.cpp LIBS multinav_studies)
-# The brute-force grid (40000 points for each of 2600 random sets) takes about 9 minutes in the
-# ASan + UBSan Debug build, against about a second in Release: more than ctest's default limit.
-set_tests_properties(orca_lp_test PROPERTIES TIMEOUT 1800)

@@ -1,7 +1,3 @@
-# tests for render
+# tests for render (under the sanitizers, Mesa's own leaks are suppressed with osmesa.lsan.supp:
+# tests/CMakeLists.txt, docs/robustness.md).
 multinav_add_test(render_test render_test.cpp LIBS multinav_render multinav_stb)
-if(MULTINAV_SANITIZE)
-  # Mesa's own leaks (see the file) are suppressed for this test only (docs/robustness.md).
-  set_tests_properties(render_test PROPERTIES
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/osmesa.lsan.supp")
-endif()
