@@ -42,7 +42,7 @@ void for_each_robot(ThreadPool* pool, int n, const std::function<void(int)>& fn)
 // that must not turn it into a violation (seen: dt 120 s, and goals near a wall at dt 16 s).
 RobotPlan free_plan(const RobotView& robot, const Params& params, const Arena& arena) {
   RobotPlan plan;
-  const int steps = std::max(1, static_cast<int>(std::ceil(params.dt_s / params.check_step_s)));
+  const int steps = params.check_steps(params.dt_s);
   const double turn = std::abs(wrap_angle(robot.goal_heading() - robot.state.heading));
   if (turn <= params.omega_max_rad_s() * params.dt_s + 1e-9) {
     const Trajectory raw = make_segment(robot.state, robot.goal_heading(), params.a_max,
@@ -53,7 +53,7 @@ RobotPlan free_plan(const RobotView& robot, const Params& params, const Arena& a
       if (!in_approach_range((robot.goal - s.p).norm(), s.v, params)) continue;
       Trajectory path = raw.truncated(t);
       path.append_all(make_approach(s, robot.goal, params));
-      if (leaves_arena(path, params, arena)) break;
+      if (leaves_arena(path, params, arena, Arena::kPlanGapM)) break;
       plan.path = path;
       plan.approach = true;
       return plan;
@@ -96,8 +96,7 @@ void brake_where_unsafe(ThreadPool* pool, const Snapshot& robots, const Neighbor
                         std::vector<RobotPlan>& plans, const std::vector<char>& stale,
                         std::vector<Decision>* decisions) {
   const int n = static_cast<int>(robots.size());
-  const int committed =
-      std::min(book.count(), static_cast<int>(std::ceil(params.dt_s / book.step() - 1e-9)) + 1);
+  const int committed = std::min(book.count(), params.check_steps(params.dt_s, 1e-9) + 1);
   std::vector<char> braked(n, 0);
   for_each_robot(pool, n, [&](int i) {
     if (stale[i]) book.set(i, plans[i].path);
@@ -152,7 +151,7 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
                                      std::span<const RobotMemory> memory,
                                      std::vector<Decision>* decisions) {
   const Params& params = context.params;
-  const Arena arena{context.arena_w, context.arena_h};
+  const Arena& arena = context.arena;
   const int n = static_cast<int>(robots.size());
   const bool scored = params.partial_coordination == PartialCoordination::scored;
   const PlannerTraits traits = context.planner.traits();
@@ -196,9 +195,9 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   const double theta_max = params.theta_max_rad();
   auto request_of = [&](int i) {
     const CriticalInfo& c = critical[i];
-    return PlanRequest{
-        params,          robots,           i,       c.critical, c.distance_m, c.angle_rad,
-        neighbors.of(i), context.interval, arena.w, arena.h};
+    return PlanRequest{params,          robots,           i,
+                       c.critical,      c.distance_m,     c.angle_rad,
+                       neighbors.of(i), context.interval, arena};
   };
   for_each_robot(pool, n, [&](int i) {
     const RobotView& robot = robots[i];

@@ -77,7 +77,7 @@ struct IntervalContext {
   const Planner& planner;
   Strategy strategy = Strategy::two;
   int interval = 0;
-  double arena_w = 0.0, arena_h = 0.0;
+  Arena arena;
   PlanObserver observer;  ///< optional
   /// Plans the robots of each phase on this pool (optional: null plans on the calling thread).
   /// The result does not depend on it.

@@ -13,25 +13,6 @@ double plan_length_s(const Params& params) {
   return std::max(params.horizon_s, params.dt_s);
 }
 
-double outside_amount(const Vec2& p, double radius, const Arena& arena) {
-  // Box2D's edges carry a 0.01 m skin, so a disk exactly a radius from a wall already touches it;
-  // plans keep a 5 cm gap.
-  constexpr double kWallGap = 0.05;
-  const double r = radius + kWallGap;
-  return std::max({0.0, r - p.x(), r - p.y(), p.x() - (arena.w - r), p.y() - (arena.h - r)});
-}
-
-bool leaves_arena(const Trajectory& path, const Params& params, const Arena& arena) {
-  const double r = params.radius_m;
-  const double start_out = outside_amount(path.start().p, r, arena);
-  const int steps = std::max(1, static_cast<int>(std::ceil(params.dt_s / params.check_step_s)));
-  for (int k = 1; k <= steps; ++k) {
-    const double t = params.dt_s * k / steps;
-    if (outside_amount(path.state_at(t).p, r, arena) > start_out + 1e-9) return true;
-  }
-  return false;
-}
-
 CheckedPath checked_segment(const RobotView& robot, double heading, double accel,
                             const Params& params, const Arena& arena) {
   const RobotState& s = robot.state;
@@ -53,7 +34,7 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
     out.violations = 1;
   }
   Trajectory path = make_segment(s, target, accel, plan_length_s(params), params);
-  if (!leaves_arena(path, params, arena)) {
+  if (!leaves_arena(path, params, arena, Arena::kPlanGapM)) {
     out.path = path;
     out.heading = wrap_angle(target);
     return out;
@@ -67,7 +48,7 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
       const double candidate = target + sign * k * step;
       if (std::abs(wrap_angle(candidate - s.heading)) > max_turn + 1e-9) continue;
       Trajectory p = make_segment(s, candidate, accel, plan_length_s(params), params);
-      if (!leaves_arena(p, params, arena)) {
+      if (!leaves_arena(p, params, arena, Arena::kPlanGapM)) {
         out.path = p;
         out.heading = wrap_angle(candidate);
         return out;
@@ -170,7 +151,7 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
   // Ratio >= 1: keeps every clearance. The largest-clearance fallback only remembers candidates
   // that ask the full clearance of parked robots.
   auto evaluate = [&](const Trajectory& path, double heading, double path_accel, bool squeeze) {
-    if (leaves_arena(path, params, arena)) return false;
+    if (leaves_arena(path, params, arena, Arena::kPlanGapM)) return false;
     for (int k = 0; k < book.count(); ++k) samples[k] = path.state_at(k * book.step()).p;
     double ratio = std::numeric_limits<double>::infinity();
     for (int j : neighbors) {
@@ -264,10 +245,10 @@ class ClearanceTest {
   double ratio(const Trajectory& path) {
     samples_.resize(book_.count());
     const double r = params_.radius_m;
-    const double start_out = outside_amount(path.start().p, r, arena_);
+    const double start_out = arena_.outside_m(path.start().p, r, Arena::kPlanGapM);
     for (int k = 0; k < book_.count(); ++k) {
       samples_[k] = path.state_at(k * book_.step()).p;
-      if (outside_amount(samples_[k], r, arena_) > start_out + 1e-9) return -1.0;
+      if (arena_.outside_m(samples_[k], r, Arena::kPlanGapM) > start_out + 1e-9) return -1.0;
     }
     double worst = std::numeric_limits<double>::infinity();
     for (std::size_t n = 0; n < neighbors_.size(); ++n) {
@@ -282,11 +263,11 @@ class ClearanceTest {
   // sqrt and division). Returns at the first sample that fails.
   bool clear(const Trajectory& path) const {
     const double r = params_.radius_m;
-    const double start_out = outside_amount(path.start().p, r, arena_);
+    const double start_out = arena_.outside_m(path.start().p, r, Arena::kPlanGapM);
     const std::size_t m = neighbors_.size();
     for (int k : order_) {
       const Vec2 p = path.state_at(k * book_.step()).p;
-      if (outside_amount(p, r, arena_) > start_out + 1e-9) return false;
+      if (arena_.outside_m(p, r, Arena::kPlanGapM) > start_out + 1e-9) return false;
       for (std::size_t n = 0; n < m; ++n) {
         const double d2 = (p - book_.samples(neighbors_[n])[k]).squaredNorm();
         if (d2 < near2_[n] && std::sqrt(d2) / required_[n] < 1.0) return false;

@@ -8,13 +8,10 @@
 
 #include "engine/robot_state.hpp"
 #include "engine/trajectory.hpp"
+#include "scenes/arena.hpp"
 #include "scenes/params.hpp"
 
 namespace multinav {
-
-struct Arena {
-  double w = 0.0, h = 0.0;
-};
 
 /// A path with the outcome of its constraint checks.
 struct CheckedPath {
@@ -28,12 +25,6 @@ struct CheckedPath {
 /// How long a plan runs [s]: the look-ahead, or the interval when that is longer (a robot must
 /// not stand still for the part of a long interval beyond the look-ahead).
 double plan_length_s(const Params& params);
-
-/// How far the disk of radius r at p sticks out of the arena [m] (0 inside).
-double outside_amount(const Vec2& p, double r, const Arena& arena);
-
-/// Whether the interval part [0, dT] of `path` goes further out of the arena than it starts.
-bool leaves_arena(const Trajectory& path, const Params& params, const Arena& arena);
 
 /// Builds the path for heading `heading` and acceleration `accel` over the look-ahead, applying the
 /// constraint rules: a turn beyond omega_max dT or a path leaving the arena is a violation; in the

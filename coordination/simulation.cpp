@@ -17,8 +17,7 @@ struct Simulation::Impl {
                 planner,
                 options.strategy,
                 0,
-                scene.arena_w,
-                scene.arena_h,
+                scene.arena(),
                 [this](const PlanRequest& request, const PlanCommand& command) {
                   ++result.planner_calls;
                   if (options.observer) options.observer(request, command);
@@ -42,8 +41,8 @@ struct Simulation::Impl {
             {0.0, spec.start.x(), spec.start.y(), rad_to_deg(robots[i].state.heading)});
       }
     }
-    executor = options.box2d ? make_box2d_executor(scene.arena_w, scene.arena_h, starts, params)
-                             : make_analytic_executor(scene.arena_w, scene.arena_h, starts, params);
+    executor = options.box2d ? make_box2d_executor(scene.arena(), starts, params)
+                             : make_analytic_executor(scene.arena(), starts, params);
     // One pool for the whole run: its workers wait between intervals.
     result.threads = std::min(resolve_threads(options.threads), std::max(1, n));
     if (result.threads > 1) pool = std::make_unique<ThreadPool>(result.threads);

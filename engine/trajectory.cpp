@@ -242,4 +242,15 @@ bool in_approach_range(double goal_distance, double speed, const Params& params)
   return goal_distance <= std::max(params.d_min_m, braking);
 }
 
+bool leaves_arena(const Trajectory& path, const Params& params, const Arena& arena, double gap_m) {
+  const double r = params.radius_m;
+  const double start_out = arena.outside_m(path.start().p, r, gap_m);
+  const int steps = params.check_steps(params.dt_s);
+  for (int k = 1; k <= steps; ++k) {
+    const double t = params.dt_s * k / steps;
+    if (arena.outside_m(path.state_at(t).p, r, gap_m) > start_out + 1e-9) return true;
+  }
+  return false;
+}
+
 }  // namespace multinav

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "engine/robot_state.hpp"
+#include "scenes/arena.hpp"
 #include "scenes/params.hpp"
 
 namespace multinav {
@@ -103,6 +104,11 @@ Trajectory make_approach(const RobotState& s, const Vec2& goal, const Params& pa
 /// Fastest time from rest-or-`v0` to stop on a goal `distance` away along a straight line under the
 /// robot's limits (accelerate at a_max to v_max, brake at b_max): the straight-line lower bound.
 double straight_line_time(double distance, double v0, const Params& params);
+
+/// Whether the interval part [0, dT] of `path` takes the disk (radius_m + gap_m) further out of
+/// the arena than it starts, sampled at dT k / check_steps(dT), k = 1..: the wall rule of plans
+/// (Arena::kPlanGapM says which caller keeps which gap).
+bool leaves_arena(const Trajectory& path, const Params& params, const Arena& arena, double gap_m);
 
 /// Whether the final approach starts: `uniform`: d_goal <= max(d_min, v^2 / (2 b_max)) (SPEC 2);
 /// `fastest`: d_goal <= max(v^2 / (2 b_max) + v check_step_s, 2 radius_m) [ours].

@@ -168,7 +168,7 @@ class ContactRecorder : public b2ContactListener {
 
 class Box2DExecutor final : public Executor {
  public:
-  Box2DExecutor(double arena_w, double arena_h, std::span<const Vec2> starts, const Params& params)
+  Box2DExecutor(const Arena& arena, std::span<const Vec2> starts, const Params& params)
       : params_(params), world_(b2Vec2(0.0f, 0.0f)), probe_(params.d_min_m) {
     world_.SetContactListener(&recorder_);
     world_.SetAllowSleeping(true);
@@ -178,9 +178,9 @@ class Box2DExecutor final : public Executor {
     wall_def.userData.pointer = kWallTag;
     b2Body* walls = world_.CreateBody(&wall_def);
     const b2Vec2 corners[4] = {{0.0f, 0.0f},
-                               {static_cast<float>(arena_w), 0.0f},
-                               {static_cast<float>(arena_w), static_cast<float>(arena_h)},
-                               {0.0f, static_cast<float>(arena_h)}};
+                               {static_cast<float>(arena.w_m), 0.0f},
+                               {static_cast<float>(arena.w_m), static_cast<float>(arena.h_m)},
+                               {0.0f, static_cast<float>(arena.h_m)}};
     for (int k = 0; k < 4; ++k) {
       b2EdgeShape edge;
       edge.SetTwoSided(corners[k], corners[(k + 1) % 4]);
@@ -276,19 +276,16 @@ class Box2DExecutor final : public Executor {
 
 class AnalyticExecutor final : public Executor {
  public:
-  AnalyticExecutor(double arena_w, double arena_h, std::span<const Vec2> starts,
-                   const Params& params)
+  AnalyticExecutor(const Arena& arena, std::span<const Vec2> starts, const Params& params)
       : params_(params),
-        arena_w_(arena_w),
-        arena_h_(arena_h),
+        arena_(arena),
         positions_(starts.begin(), starts.end()),
         probe_(params.d_min_m) {}
 
   void execute(std::span<const Trajectory> plans, double t0, double duration_s,
                double sample_every_s, const SampleCallback& on_sample) override {
     const double cpu0 = thread_cpu_seconds();
-    const int steps =
-        std::max(1, static_cast<int>(std::ceil(duration_s / params_.check_step_s - 1e-9)));
+    const int steps = params_.check_steps(duration_s, 1e-9);
     const double h = duration_s / steps;
     const double r = params_.radius_m;
     Sampler sampler(t0, t0 + duration_s, sample_every_s);
@@ -317,12 +314,12 @@ class AnalyticExecutor final : public Executor {
       overlapping_ = std::move(overlapping);
       for (std::size_t i = 0; i < positions_.size(); ++i) {
         const Vec2& p = positions_[i];
-        const bool touching =
-            p.x() < r || p.y() < r || p.x() > arena_w_ - r || p.y() > arena_h_ - r;
+        // Real overlaps: no gap (Arena::kPlanGapM is for plans).
+        const bool touching = arena_.past_walls_m(p, r, 0.0) > 0.0;
         const bool was = wall_touching_.count(static_cast<int>(i)) > 0;
         if (touching && !was) {
-          const Vec2 q(std::clamp(p.x(), 0.0, arena_w_), std::clamp(p.y(), 0.0, arena_h_));
-          contacts_.push_back({t, static_cast<int>(i), ContactEvent::kWall, q});
+          contacts_.push_back(
+              {t, static_cast<int>(i), ContactEvent::kWall, arena_.nearest_inside(p)});
           wall_touching_.insert(static_cast<int>(i));
         } else if (!touching && was) {
           wall_touching_.erase(static_cast<int>(i));
@@ -340,7 +337,7 @@ class AnalyticExecutor final : public Executor {
 
  private:
   Params params_;
-  double arena_w_, arena_h_;
+  Arena arena_;
   std::vector<Vec2> positions_;
   ClearanceProbe probe_;
   std::vector<ContactEvent> contacts_;
@@ -351,15 +348,14 @@ class AnalyticExecutor final : public Executor {
 
 }  // namespace
 
-std::unique_ptr<Executor> make_box2d_executor(double arena_w, double arena_h,
-                                              std::span<const Vec2> starts, const Params& params) {
-  return std::make_unique<Box2DExecutor>(arena_w, arena_h, starts, params);
+std::unique_ptr<Executor> make_box2d_executor(const Arena& arena, std::span<const Vec2> starts,
+                                              const Params& params) {
+  return std::make_unique<Box2DExecutor>(arena, starts, params);
 }
 
-std::unique_ptr<Executor> make_analytic_executor(double arena_w, double arena_h,
-                                                 std::span<const Vec2> starts,
+std::unique_ptr<Executor> make_analytic_executor(const Arena& arena, std::span<const Vec2> starts,
                                                  const Params& params) {
-  return std::make_unique<AnalyticExecutor>(arena_w, arena_h, starts, params);
+  return std::make_unique<AnalyticExecutor>(arena, starts, params);
 }
 
 }  // namespace multinav

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/trajectory.hpp"
+#include "scenes/arena.hpp"
 #include "scenes/params.hpp"
 
 namespace multinav {
@@ -66,13 +67,12 @@ class Executor {
 };
 
 /// Box2D verification (SPEC 2, 8): 60 Hz sub-steps, 8 velocity / 3 position iterations by default.
-std::unique_ptr<Executor> make_box2d_executor(double arena_w, double arena_h,
-                                              std::span<const Vec2> starts, const Params& params);
+std::unique_ptr<Executor> make_box2d_executor(const Arena& arena, std::span<const Vec2> starts,
+                                              const Params& params);
 
 /// Planner-level executor: robots land exactly on their plans; "contacts" are overlaps
 /// (centre distance < 2 r) beginning at a check step (params.check_step_s).
-std::unique_ptr<Executor> make_analytic_executor(double arena_w, double arena_h,
-                                                 std::span<const Vec2> starts,
+std::unique_ptr<Executor> make_analytic_executor(const Arena& arena, std::span<const Vec2> starts,
                                                  const Params& params);
 
 }  // namespace multinav

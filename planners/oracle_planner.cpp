@@ -30,11 +30,9 @@ bool before(const Candidate& x, const Candidate& y) {
   return x.m > y.m;
 }
 
-// How far the disk is beyond the walls (the rule of coordination's leaves_arena: a path leaves the
-// arena when it gets further outside than it started).
-double outside_amount(const Vec2& p, double r, const OracleOptions& o) {
-  return std::max({0.0, r - p.x(), r - p.y(), p.x() - (o.arena_w - r), p.y() - (o.arena_h - r)});
-}
+// The oracle's walls are the disk itself, with no gap (Arena::kPlanGapM): its rule as documented
+// in the header, and the teacher's targets that the shipped network was trained on.
+constexpr double kOracleWallGapM = 0.0;
 
 }  // namespace
 
@@ -46,15 +44,17 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
   const double dt = params.dt_s, horizon = params.horizon_s;
   const double length = std::max(horizon, dt);
   const double goal_line = self.goal_heading();
-  const bool walls = options.arena_w > 0.0 && options.arena_h > 0.0;
+  const Arena& arena = options.arena;
+  const bool walls = arena.known();
   const double turn_limit = params.omega_max_rad_s() * dt;
-  const int wall_steps = std::max(1, static_cast<int>(std::ceil(dt / params.check_step_s)));
-  const double start_out = walls ? outside_amount(self.state.p, params.radius_m, options) : 0.0;
+  const int wall_steps = params.check_steps(dt);
+  const double start_out =
+      walls ? arena.outside_m(self.state.p, params.radius_m, kOracleWallGapM) : 0.0;
 
   // Clearance sample times over the look-ahead, visited coarse to fine (1/2, 1/4, ... of the
   // horizon first) so that a failing action is usually rejected after a few samples. t = 0 is
   // left out: its distance d0 never decides (feasibility asks for min(d_min, d0)).
-  const int n = std::max(1, static_cast<int>(std::ceil(horizon / params.check_step_s - 1e-9)));
+  const int n = params.check_steps(horizon, 1e-9);
   std::vector<double> times;
   std::vector<Vec2> other_at;
   {
@@ -115,8 +115,8 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
     if (c.violates < 0) {
       c.violates = 0;
       for (int s = 1; s <= wall_steps && !c.violates; ++s) {
-        c.violates = outside_amount(path.position(dt * s / wall_steps), params.radius_m, options) >
-                     start_out + 1e-9;
+        c.violates = arena.outside_m(path.position(dt * s / wall_steps), params.radius_m,
+                                     kOracleWallGapM) > start_out + 1e-9;
       }
     }
     return c.violates == 1;

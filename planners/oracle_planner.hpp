@@ -10,12 +10,11 @@
 namespace multinav {
 
 struct OracleOptions {
-  /// Arena size [m]. When both are > 0, an action whose interval takes the robot's disk outside the
-  /// arena is a violation and never chosen while another exists. <= 0: walls are ignored (a
-  /// PlanRequest carries no arena, so the registered `oracle` planner ignores them; training,
-  /// which knows each scene's arena, sets them).
-  double arena_w = 0.0;
-  double arena_h = 0.0;
+  /// The arena. When known (both sides > 0), an action whose interval takes the robot's disk
+  /// outside the arena is a violation and never chosen while another exists (the disk itself,
+  /// with no gap). Unknown: walls are ignored (the registered `oracle` planner ignores them;
+  /// training, which knows each scene's arena, sets it).
+  Arena arena;
   /// Deviation grid step [deg], in (0, 90]; 1 (SPEC 5).
   double deviation_step_deg = 1.0;
   /// Accelerations on the grid, evenly spaced from a_min to a_max inclusive, in [1, 1000]; 10.

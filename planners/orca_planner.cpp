@@ -9,14 +9,6 @@
 #include "scenes/foundation/rng.hpp"
 
 namespace multinav {
-namespace {
-
-// Coordination keeps plans this far from the walls (coordination/partial_coordination.cpp: Box2D's
-// edges have a skin); ORCA keeps the same gap so that its choices are not clipped there.
-constexpr double kWallGap = 0.05;
-
-}  // namespace
-
 HalfPlane orca_half_plane(const Vec2& relative_position, const Vec2& velocity_a,
                           const Vec2& velocity_b, double combined_radius, double tau, double dt,
                           double responsibility) {
@@ -118,13 +110,14 @@ OrcaLpResult OrcaPlanner::velocity(const PlanRequest& request) const {
   planes.reserve(4 + std::min<std::size_t>(request.neighbors.size(),
                                            static_cast<std::size_t>(p.orca_max_neighbors)));
   // The walls first: they are the hard constraints of the fallback program.
-  if (request.arena_w_m > 0.0 && request.arena_h_m > 0.0) {
-    const double r = p.radius_m + kWallGap;
+  if (request.arena.known()) {
+    // Coordination's gap, so that its checks do not clip ORCA's choices at the walls.
+    const double r = p.radius_m + Arena::kPlanGapM;
     const double tau = p.orca_obstacle_time_horizon_s;
     const std::array<std::pair<Vec2, double>, 4> walls{{{Vec2(1.0, 0.0), 0.0},
-                                                        {Vec2(-1.0, 0.0), -request.arena_w_m},
+                                                        {Vec2(-1.0, 0.0), -request.arena.w_m},
                                                         {Vec2(0.0, 1.0), 0.0},
-                                                        {Vec2(0.0, -1.0), -request.arena_h_m}}};
+                                                        {Vec2(0.0, -1.0), -request.arena.h_m}}};
     for (const auto& [normal, offset] : walls) {
       const HalfPlane h = wall_half_plane(position, normal, offset, r, tau, dt);
       // A wall that could not be reached at top speed within tau constrains nothing.

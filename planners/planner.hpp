@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/robot_state.hpp"
+#include "scenes/arena.hpp"
 #include "scenes/params.hpp"
 
 namespace multinav {
@@ -32,8 +33,8 @@ struct PlanRequest {
   std::span<const int> neighbors;
   /// The interval being planned (a seed for planners that randomise, e.g. ORCA's program order).
   int interval = 0;
-  /// The arena [m] (walls on all four sides; 0: unknown, no walls).
-  double arena_w_m = 0.0, arena_h_m = 0.0;
+  /// The arena (walls on all four sides; sides 0: unknown, no walls).
+  Arena arena;
 };
 
 /// A planner's answer (SPEC section 4).

@@ -3,6 +3,8 @@
 // both. Values are validated once, where they enter (apply_param), against the table below.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
@@ -134,6 +136,14 @@ struct Params {
 
   double theta_max_rad() const;
   double omega_max_rad_s() const;
+  /// Check steps covering `duration_s`: max(1, ceil(duration_s / check_step_s - slack)). The
+  /// interval checks (coordination's leaves_arena and free plans, the oracle's and the training
+  /// penalty's wall and contact samples) use slack 0; the analytic executor, the oracle's
+  /// look-ahead and the last braking pass use 1e-9, which forgives a quotient that rounding lifted
+  /// just above a whole number. Both are kept as they were (the goldens depend on them).
+  int check_steps(double duration_s, double slack = 0.0) const {
+    return std::max(1, static_cast<int>(std::ceil(duration_s / check_step_s - slack)));
+  }
   /// Sub-steps per interval: dt_s * physics_hz rounded up, so that each step is <= 1/physics_hz.
   int substeps_per_interval() const;
 };

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenes/arena.hpp"
 #include "scenes/foundation/geometry.hpp"
 #include "scenes/params.hpp"
 
@@ -34,6 +35,8 @@ struct Scene {
   /// Parameter overrides as given in the file ("params" object), applied over the preset.
   nlohmann::json params = nlohmann::json::object();
   std::vector<RobotSpec> robots;
+
+  Arena arena() const { return {arena_w, arena_h}; }
 };
 
 /// Bad input: the message names the file (or source), the robot or field, and the problem.

@@ -107,14 +107,13 @@ ImitationDecision record_decision(const PlanRequest& req, const PlanCommand& cmd
   d.arena_h = arena_h;
   const double contact = 2.0 * p.radius_m;
   d.may_hit = false;
-  const int steps = std::max(1, static_cast<int>(std::ceil(p.dt_s / p.check_step_s)));
+  const int steps = p.check_steps(p.dt_s);
   for (int k = 1; k <= steps && !d.may_hit; ++k) {
     const double t = p.dt_s * k / steps;
     const Vec2 o = d.other_p + d.other_v * t;
     d.may_hit = (o - d.self.p).norm() - reach_bound(d.self.v, t, p) < contact + 1e-9;
   }
-  const Vec2& s = d.self.p;
-  const double wall = std::min({s.x(), s.y(), arena_w - s.x(), arena_h - s.y()});
+  const double wall = Arena{arena_w, arena_h}.wall_distance_m(d.self.p);
   // Within reach of a wall, or already touching one (then any outward motion counts).
   d.may_leave = wall - reach_bound(d.self.v, p.dt_s, p) < p.radius_m + 1e-6;
   return d;
@@ -138,8 +137,7 @@ ImitationSet build_imitation_set(const TrainingOptions& options, int threads,
   parallel_for(options.scenes, threads, [&](int k) {
     const Scene scene = training_scene(options, set.params, k);
     OracleOptions oo;
-    oo.arena_w = scene.arena_w;
-    oo.arena_h = scene.arena_h;
+    oo.arena = scene.arena();
     const OraclePlanner oracle(oo);
     std::vector<ImitationDecision>& out = per_scene[k];
     std::mutex m;  // the observer's calls are not promised to be on one thread
@@ -175,10 +173,14 @@ DecisionPenalty decision_penalty(const ImitationDecision& d, const PlanCommand& 
   const FastPath path(make_segment(d.self, heading, cmd.accel, p.dt_s, p));
   const double r = p.radius_m;
   const double contact = 2.0 * r;
-  const double leave_at = outside_amount(d.self.p, r, Arena{d.arena_w, d.arena_h}) + 1e-9;
+  const Arena arena{d.arena_w, d.arena_h};
+  // NOTE: the start is measured with coordination's gap (Arena::kPlanGapM) but the samples below
+  // without one, unlike both leaves_arena (gap at both ends) and the oracle (none at either); kept
+  // as it is here, as the training hashes depend on it.
+  const double leave_at = arena.outside_m(d.self.p, r, Arena::kPlanGapM) + 1e-9;
   const double v_self = path.max_speed();
   const double v_rel = v_self + d.other_v.norm();
-  const int steps = std::max(1, static_cast<int>(std::ceil(p.dt_s / p.check_step_s)));
+  const int steps = p.check_steps(p.dt_s);
   const double step_s = p.dt_s / steps;
   // The sample times of coordination's leaves_arena (dT k / steps), so both agree on what a
   // violation is. Samples are skipped only where a check provably passes: the distance to the
@@ -198,8 +200,7 @@ DecisionPenalty decision_penalty(const ImitationDecision& d, const PlanCommand& 
       }
     }
     if (check_leave) {
-      const double past =
-          std::max({r - q.x(), r - q.y(), q.x() - (d.arena_w - r), q.y() - (d.arena_h - r)});
+      const double past = arena.past_walls_m(q, r, 0.0);
       if (past > leave_at) {
         out.violation = true;
         check_leave = false;

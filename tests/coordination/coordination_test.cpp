@@ -43,7 +43,7 @@ std::vector<Decision> decide(const Planner& planner, Strategy strategy, const Pa
   const Snapshot robots = head_on_snapshot();
   std::vector<RobotMemory> memory(robots.size());
   std::vector<Decision> decisions;
-  IntervalContext ctx{params, planner, strategy, 0, 19.95, 19.95, {}};
+  IntervalContext ctx{params, planner, strategy, 0, Arena{19.95, 19.95}, {}};
   plan_interval(ctx, robots, memory, &decisions);
   return decisions;
 }
@@ -222,10 +222,11 @@ TEST(ScoredCoordination, NeverPlansOutOfTheArenaOverTheLookAhead) {
   ASSERT_FALSE(keeps_clear(f.robots, 0, own.path, {}, f.book, f.params, f.arena));
   const SampledChoice choice = f.choose(own);
   ASSERT_TRUE(choice.clear);
-  const double start_out = outside_amount(f.robots[0].state.p, f.params.radius_m, f.arena);
+  const double start_out =
+      f.arena.outside_m(f.robots[0].state.p, f.params.radius_m, Arena::kPlanGapM);
   for (int k = 0; k <= 80; ++k) {
     const Vec2 p = choice.path.path.state_at(0.1 * k).p;
-    EXPECT_LE(outside_amount(p, f.params.radius_m, f.arena), start_out + 1e-9) << k;
+    EXPECT_LE(f.arena.outside_m(p, f.params.radius_m, Arena::kPlanGapM), start_out + 1e-9) << k;
   }
 }
 

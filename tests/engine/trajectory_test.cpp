@@ -181,5 +181,29 @@ TEST(Trajectory, RestTurnArcAcceleratesOnceTheTargetIsAQuarterTurnAway) {
   EXPECT_NEAR(quarter.state_at(2.0).v, 0.1, 1e-12);
 }
 
+TEST(Trajectory, LeavesArenaWhenTheIntervalGoesFurtherOutThanItStarts) {
+  Params p = params();
+  p.dt_s = 2.0;
+  p.check_step_s = 0.25;
+  const Arena arena{10.0, 10.0};
+  const double r = p.radius_m;
+  // Straight east at 0.1 m/s from 0.15 m inside the disk's band: 0.2 m in 2 s crosses the wall.
+  const RobotState s{Vec2(10.0 - r - 0.15, 5.0), 0.0, 0.1};
+  const Trajectory east(s);
+  Trajectory path = east;
+  path.append({p.dt_s, 0.0, 0.0});
+  EXPECT_TRUE(leaves_arena(path, p, arena, 0.0));
+  EXPECT_TRUE(leaves_arena(path, p, arena, Arena::kPlanGapM));
+  // Stopping 0.12 m further: inside without the gap, within the gap with it.
+  Trajectory shorter = east;
+  shorter.append({1.2, 0.0, 0.0});
+  EXPECT_FALSE(leaves_arena(shorter, p, arena, 0.0));
+  EXPECT_TRUE(leaves_arena(shorter, p, arena, Arena::kPlanGapM));
+  // Already out: moving back in, or holding still, does not count.
+  Trajectory back(RobotState{Vec2(10.0 - r + 0.1, 5.0), kPi, 0.1});
+  back.append({p.dt_s, 0.0, 0.0});
+  EXPECT_FALSE(leaves_arena(back, p, arena, Arena::kPlanGapM));
+}
+
 }  // namespace
 }  // namespace multinav

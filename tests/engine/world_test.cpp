@@ -9,7 +9,7 @@ namespace {
 TEST(Box2DExecutor, BodyTracksItsPlan) {
   const Params params;
   const std::vector<Vec2> starts{Vec2(2, 2)};
-  auto world = make_box2d_executor(19.95, 19.95, starts, params);
+  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params);
   const Trajectory plan = make_segment({Vec2(2, 2), 0.0, 0.0}, 0.7, 0.05, 16.0, params);
   int samples = 0;
   world->execute(std::vector<Trajectory>{plan}, 0.0, 16.0, 0.5, [&](double) { ++samples; });
@@ -22,7 +22,7 @@ TEST(Box2DExecutor, BodyTracksItsPlan) {
 TEST(Box2DExecutor, HeadOnCollisionIsRecordedAsAContact) {
   const Params params;
   const std::vector<Vec2> starts{Vec2(5, 10), Vec2(15, 10)};
-  auto world = make_box2d_executor(19.95, 19.95, starts, params);
+  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params);
   const std::vector<Trajectory> plans{make_segment({starts[0], 0.0, 0.3}, 0.0, 0.05, 20.0, params),
                                       make_segment({starts[1], kPi, 0.3}, kPi, 0.05, 20.0, params)};
   world->execute(plans, 0.0, 20.0, 0.0, {});
@@ -44,7 +44,7 @@ TEST(Box2DExecutor, HeadOnCollisionIsRecordedAsAContact) {
 TEST(Box2DExecutor, WallContactIsRecorded) {
   const Params params;
   const std::vector<Vec2> starts{Vec2(2, 10)};
-  auto world = make_box2d_executor(19.95, 19.95, starts, params);
+  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params);
   const std::vector<Trajectory> plans{make_segment({starts[0], kPi, 0.3}, kPi, 0.0, 10.0, params)};
   world->execute(plans, 0.0, 10.0, 0.0, {});
   ASSERT_EQ(world->contacts().size(), 1u);
@@ -56,7 +56,7 @@ TEST(Box2DExecutor, WallContactIsRecorded) {
 TEST(AnalyticExecutor, DetectsOverlapAsContact) {
   const Params params;
   const std::vector<Vec2> starts{Vec2(5, 10), Vec2(15, 10)};
-  auto world = make_analytic_executor(19.95, 19.95, starts, params);
+  auto world = make_analytic_executor(Arena{19.95, 19.95}, starts, params);
   const std::vector<Trajectory> plans{make_segment({starts[0], 0.0, 0.3}, 0.0, 0.0, 20.0, params),
                                       make_segment({starts[1], kPi, 0.3}, kPi, 0.0, 20.0, params)};
   world->execute(plans, 0.0, 20.0, 0.0, {});

@@ -281,7 +281,7 @@ TEST(NnPlanner, PlansWithItsNetwork) {
   const Params p = preset_params(Preset::safe);
   std::vector<RobotView> robots(2);
   robots[1].state.p = Vec2(3, 1);
-  const PlanRequest req{p, robots, 0, 1, 3.16, deg_to_rad(18.0), {}};
+  const PlanRequest req{p, robots, 0, 1, 3.16, deg_to_rad(18.0), {}, 0, {}};
   const PlanCommand c = planner.plan(req);
   const PlanCommand e = network_decision(n, 3.16, deg_to_rad(18.0), p);
   EXPECT_EQ(c.deviation_rad, e.deviation_rad);

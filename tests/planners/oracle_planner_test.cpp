@@ -96,8 +96,7 @@ TEST(Oracle, AvoidsWallsWhenItKnowsTheArena) {
   RobotView other = robot({9.0, 0.6}, 0.0, 0.0, {9.0, 0.6});
   other.phase = RobotPhase::parked;
   OracleOptions walls;
-  walls.arena_w = 19.95;
-  walls.arena_h = 19.95;
+  walls.arena = {19.95, 19.95};
   const OracleResult r = oracle_decision(self, other, p, walls);
   EXPECT_TRUE(r.feasible);
   EXPECT_GT(r.command.deviation_rad, 0.0);  // left, away from the wall
@@ -109,7 +108,8 @@ TEST(Oracle, IsDeterministicAndAPlanner) {
   std::vector<RobotView> robots = {robot({3, 3}, 45.0, 0.1, {17, 17}),
                                    robot({9, 9}, -135.0, 0.3, {2, 2})};
   const OraclePlanner planner;
-  const PlanRequest req{p, robots, 0, 1, (robots[1].state.p - robots[0].state.p).norm(), 0.0, {}};
+  const PlanRequest req{p,   robots, 0, 1, (robots[1].state.p - robots[0].state.p).norm(),
+                        0.0, {},     0, {}};
   const PlanCommand a = planner.plan(req), b = planner.plan(req);
   EXPECT_EQ(a.deviation_rad, b.deviation_rad);
   EXPECT_EQ(a.accel, b.accel);

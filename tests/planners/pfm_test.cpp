@@ -62,7 +62,7 @@ Encounter encounter(const Vec2& other_pos, double other_heading) {
 
 PlanCommand plan(const Encounter& e, const Params& p) {
   const Vec2 r = e.robots[1].state.p - e.robots[0].state.p;
-  const PlanRequest req{p, e.robots, 0, 1, r.norm(), heading_of(r), e.neighbors};
+  const PlanRequest req{p, e.robots, 0, 1, r.norm(), heading_of(r), e.neighbors, 0, {}};
   return PfmPlanner().plan(req);
 }
 
@@ -101,7 +101,7 @@ TEST(PfmPlanner, LargestDeviationIsAbout45DegAtDmin) {
 TEST(StraightPlanner, AlwaysHeadsForTheGoalFlatOut) {
   const Params p;
   const Encounter e = encounter(Vec2(6, 10), kPi);
-  const PlanRequest req{p, e.robots, 0, 1, 1.0, 0.0, e.neighbors};
+  const PlanRequest req{p, e.robots, 0, 1, 1.0, 0.0, e.neighbors, 0, {}};
   const PlanCommand cmd = StraightPlanner().plan(req);
   EXPECT_EQ(cmd.deviation_rad, 0.0);
   EXPECT_EQ(cmd.accel, p.a_max);

@@ -80,8 +80,15 @@ void BM_PlannerDecision(benchmark::State& state, const char* planner_name) {
   for (int i = 0; i < static_cast<int>(c.robots.size()); ++i) {
     const CriticalInfo info = most_critical(c.robots, i, neighbors.of(i), c.params);
     if (info.critical < 0) continue;
-    requests.push_back(
-        {c.params, c.robots, i, info.critical, info.distance_m, info.angle_rad, neighbors.of(i)});
+    requests.push_back({c.params,
+                        c.robots,
+                        i,
+                        info.critical,
+                        info.distance_m,
+                        info.angle_rad,
+                        neighbors.of(i),
+                        0,
+                        {}});
   }
   std::size_t k = 0;
   for (auto _ : state) {
@@ -111,7 +118,7 @@ void BM_OrcaDecision8(benchmark::State& state) {
     robots[k].goal = Vec2(10.0, 10.0);
   }
   const std::vector<int> neighbors{1, 2, 3, 4, 5, 6, 7, 8};
-  PlanRequest request{params, robots, 0, 1, 0.0, 0.0, neighbors, 0, 19.95, 19.95};
+  PlanRequest request{params, robots, 0, 1, 0.0, 0.0, neighbors, 0, Arena{19.95, 19.95}};
   for (auto _ : state) {
     benchmark::DoNotOptimize(planner->plan(request));
     ++request.interval;  // a new seed each decision, as in a run
@@ -125,8 +132,7 @@ void BM_PlanIntervalOrca(benchmark::State& state) {
   const Crowd& c = crowd(n);
   const std::unique_ptr<Planner> planner = make_planner("orca");
   const Params params = planner_preset_params(Preset::safe, *planner);
-  const IntervalContext context{params,          *planner, Strategy::one, 0, c.scene.arena_w,
-                                c.scene.arena_h, {}};
+  const IntervalContext context{params, *planner, Strategy::one, 0, c.scene.arena(), {}};
   std::vector<Decision> decisions;
   for (auto _ : state) {
     decisions.clear();
@@ -142,8 +148,7 @@ void BM_PlanInterval(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const Crowd& c = crowd(n);
   const std::unique_ptr<Planner> planner = make_planner("nn");
-  const IntervalContext context{c.params,        *planner, Strategy::two, 0, c.scene.arena_w,
-                                c.scene.arena_h, {}};
+  const IntervalContext context{c.params, *planner, Strategy::two, 0, c.scene.arena(), {}};
   std::vector<Decision> decisions;
   for (auto _ : state) {
     decisions.clear();
@@ -161,8 +166,7 @@ void BM_Box2DInterval(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const Crowd& c = crowd(n);
   const std::unique_ptr<Planner> planner = make_planner("nn");
-  const IntervalContext context{c.params,        *planner, Strategy::two, 0, c.scene.arena_w,
-                                c.scene.arena_h, {}};
+  const IntervalContext context{c.params, *planner, Strategy::two, 0, c.scene.arena(), {}};
   const std::vector<RobotPlan> plans = plan_interval(context, c.robots, c.memory, nullptr);
   std::vector<Trajectory> paths;
   std::vector<Vec2> starts;
@@ -170,8 +174,7 @@ void BM_Box2DInterval(benchmark::State& state) {
   for (const RobotView& r : c.robots) starts.push_back(r.state.p);
   for (auto _ : state) {
     state.PauseTiming();
-    std::unique_ptr<Executor> executor =
-        make_box2d_executor(c.scene.arena_w, c.scene.arena_h, starts, c.params);
+    std::unique_ptr<Executor> executor = make_box2d_executor(c.scene.arena(), starts, c.params);
     state.ResumeTiming();
     executor->execute(paths, 0.0, c.params.dt_s, 0.0, {});
     state.PauseTiming();

@@ -47,8 +47,7 @@ int main(int argc, char** argv) {
       self.goal = d.self.p + 10.0 * unit_vector(d.goal_line);
       other.state.p = d.other_p;
       OracleOptions oo;
-      oo.arena_w = d.arena_w;
-      oo.arena_h = d.arena_h;
+      oo.arena = {d.arena_w, d.arena_h};
       const OracleResult r = oracle_decision(self, other, set.params, oo);
       std::printf(
           "violating target: p (%.3f, %.3f) heading %.1f v %.3f goal line %.1f target %.1f "
