@@ -4,6 +4,7 @@
 // path checks of coordination, so all three agree on where a plan goes.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -45,6 +46,12 @@ class Trajectory {
   double duration() const { return duration_; }
   int piece_count() const { return count_; }
   const MotionPiece& piece(int k) const { return pieces_[k]; }
+  /// The largest speed along the whole path [m/s]: a piece's speed is monotone, so a knot's.
+  double max_speed() const {
+    double v = knots_[0].s.v;
+    for (int k = 1; k <= count_; ++k) v = std::max(v, knots_[k].s.v);
+    return v;
+  }
 
   /// The same motion seen from local time t0 on: starts at state_at(t0).
   Trajectory suffix(double t0) const;

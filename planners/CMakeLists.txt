@@ -16,7 +16,6 @@ target_sources(multinav_planners PRIVATE
   nn_network.cpp
   nn_file.cpp
   nn_planner.cpp
-  nn_path.cpp
   oracle_planner.cpp)
 target_link_libraries(multinav_planners PUBLIC Threads::Threads)
 set(MULTINAV_DEFAULT_NET_FILE ${CMAKE_CURRENT_SOURCE_DIR}/networks/default.json)

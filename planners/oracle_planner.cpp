@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "engine/trajectory.hpp"
-#include "planners/nn_path.hpp"
 
 namespace multinav {
 
@@ -47,9 +46,6 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
   const Arena& arena = options.arena;
   const bool walls = arena.known();
   const double turn_limit = params.omega_max_rad_s() * dt;
-  const int wall_steps = params.check_steps(dt);
-  const double start_out =
-      walls ? arena.outside_m(self.state.p, params.radius_m, kOracleWallGapM) : 0.0;
 
   // Clearance sample times over the look-ahead, visited coarse to fine (1/2, 1/4, ... of the
   // horizon first) so that a failing action is usually rejected after a few samples. t = 0 is
@@ -111,21 +107,15 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
   }
   std::sort(cands.begin(), cands.end(), before);
 
-  auto violates = [&](Candidate& c, const FastPath& path) {
-    if (c.violates < 0) {
-      c.violates = 0;
-      for (int s = 1; s <= wall_steps && !c.violates; ++s) {
-        c.violates = arena.outside_m(path.position(dt * s / wall_steps), params.radius_m,
-                                     kOracleWallGapM) > start_out + 1e-9;
-      }
-    }
+  auto violates = [&](Candidate& c, const Trajectory& path) {
+    if (c.violates < 0) c.violates = leaves_arena(path, params, arena, kOracleWallGapM) ? 1 : 0;
     return c.violates == 1;
   };
   // Smallest distance over the samples, or some value <= stop_at as soon as one is reached.
-  auto clearance = [&](const FastPath& path, double stop_at) {
+  auto clearance = [&](const Trajectory& path, double stop_at) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t s = 0; s < times.size(); ++s) {
-      best = std::min(best, (path.position(times[s]) - other_at[s]).norm());
+      best = std::min(best, (path.state_at(times[s]).p - other_at[s]).norm());
       if (best <= stop_at) break;
     }
     return best;
@@ -143,7 +133,7 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
   // Candidates are in preference order: the first feasible one is the answer.
   for (Candidate& c : cands) {
     if (c.violates == 1) continue;
-    const FastPath path(paths[c.path]);
+    const Trajectory& path = paths[c.path];
     const double clear = clearance(path, std::nextafter(need, -1.0));
     if (clear >= need && !violates(c, path)) return result_of(c, true, clear);
   }
@@ -155,7 +145,7 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
     double pick_clear = -1.0;
     for (Candidate& c : cands) {
       if (!allow_violations && c.violates == 1) continue;
-      const FastPath path(paths[c.path]);
+      const Trajectory& path = paths[c.path];
       const double clear = clearance(path, pick_clear);
       if (clear <= pick_clear) continue;
       if (!allow_violations && violates(c, path)) continue;

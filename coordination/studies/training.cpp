@@ -11,7 +11,6 @@
 #include "coordination/partial_coordination.hpp"
 #include "coordination/run.hpp"
 #include "engine/trajectory.hpp"
-#include "planners/nn_path.hpp"
 #include "planners/nn_planner.hpp"
 #include "planners/oracle_planner.hpp"
 #include "scenes/foundation/rng.hpp"
@@ -170,7 +169,7 @@ DecisionPenalty decision_penalty(const ImitationDecision& d, const PlanCommand& 
       std::abs(wrap_angle(heading - d.self.heading)) > p.omega_max_rad_s() * p.dt_s + 1e-9;
   bool check_hit = d.may_hit, check_leave = d.may_leave && !out.violation;
   if (!check_hit && !check_leave) return out;
-  const FastPath path(make_segment(d.self, heading, cmd.accel, p.dt_s, p));
+  const Trajectory path = make_segment(d.self, heading, cmd.accel, p.dt_s, p);
   const double r = p.radius_m;
   const double contact = 2.0 * r;
   const Arena arena{d.arena_w, d.arena_h};
@@ -188,7 +187,7 @@ DecisionPenalty decision_penalty(const ImitationDecision& d, const PlanCommand& 
   // at most v_self per second (a 0.999 factor keeps the skip strictly conservative).
   for (int k = 1; k <= steps && (check_hit || check_leave);) {
     const double t = p.dt_s * k / steps;
-    const Vec2 q = path.position(t);
+    const Vec2 q = path.state_at(t).p;
     double skip_s = 1e300;
     if (check_hit) {
       const double gap = (q - (d.other_p + d.other_v * t)).norm() - contact;

@@ -181,6 +181,17 @@ TEST(Trajectory, RestTurnArcAcceleratesOnceTheTargetIsAQuarterTurnAway) {
   EXPECT_NEAR(quarter.state_at(2.0).v, 0.1, 1e-12);
 }
 
+TEST(Trajectory, MaxSpeedIsTheFastestKnot) {
+  Trajectory t(RobotState{Vec2(1.0, 1.0), 0.0, 0.1});
+  EXPECT_EQ(t.max_speed(), 0.1);  // no pieces: the start
+  t.append({2.0, 0.0, 0.1});      // to 0.3 m/s
+  t.append({1.0, 0.2, -0.1});     // braking on an arc to 0.2 m/s
+  EXPECT_EQ(t.max_speed(), t.state_at(2.0).v);
+  EXPECT_NEAR(t.max_speed(), 0.3, 1e-12);
+  const Trajectory stop = make_stop(RobotState{Vec2(5.0, 5.0), 1.0, 0.25}, 0.0, 4.0, params());
+  EXPECT_EQ(stop.max_speed(), 0.25);
+}
+
 TEST(Trajectory, LeavesArenaWhenTheIntervalGoesFurtherOutThanItStarts) {
   Params p = params();
   p.dt_s = 2.0;

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "engine/trajectory.hpp"
-#include "planners/nn_path.hpp"
 #include "planners/oracle_planner.hpp"
 
 namespace multinav {
@@ -114,24 +113,6 @@ TEST(Oracle, IsDeterministicAndAPlanner) {
   EXPECT_EQ(a.deviation_rad, b.deviation_rad);
   EXPECT_EQ(a.accel, b.accel);
   EXPECT_EQ(planner.name(), "oracle");
-}
-
-TEST(FastPath, MatchesStateAtExactly) {
-  const Params p = preset_params(Preset::safe);
-  for (double turn : {-170.0, -30.0, 0.0, 45.0, 120.0}) {
-    for (double v0 : {0.0, 0.1, 0.3}) {
-      RobotState s;
-      s.p = Vec2(3, 4);
-      s.heading = 0.7;
-      s.v = v0;
-      const Trajectory t = make_segment(s, s.heading + deg_to_rad(turn), 0.03, 16.0, p);
-      const FastPath f(t);
-      for (double x = -1.0; x <= 17.0; x += 0.37) {
-        EXPECT_EQ(f.position(x), t.state_at(x).p) << turn << " " << v0 << " " << x;
-      }
-      EXPECT_GE(f.max_speed(), t.end().v);
-    }
-  }
 }
 
 }  // namespace
