@@ -1,6 +1,7 @@
-# coordination: conflicts, Strategies 1 and 2, partial coordination, decision rounds, the run loop and its report.
+# coordination: conflicts, Strategies 1 and 2, partial coordination, decision rounds, the robot life cycle, the run loop and its report.
 add_library(multinav_coordination
   interval_planner.cpp
+  robot_lifecycle.cpp
   partial_coordination.cpp
   run.cpp
   simulation.cpp

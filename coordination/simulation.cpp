@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coordination/robot_lifecycle.hpp"
 #include "scenes/foundation/cpu_time.hpp"
 #include "scenes/foundation/parallel.hpp"
 
@@ -87,21 +88,9 @@ struct Simulation::Impl {
       }
     });
     for (int i = 0; i < n; ++i) {
-      RobotView& robot = robots[i];
-      if (robot.phase == RobotPhase::parked) continue;
-      memory[i].previous = plans[i].choice;
-      const RobotState end = paths[i].state_at(duration);
-      robot.state = {executor->position(i), end.heading, end.v};
-      if (plans[i].approach && paths[i].duration() <= duration + 1e-9) {
-        arrival[i] = t0 + paths[i].duration();
-        robot.phase = RobotPhase::parked;
-        robot.state.v = 0.0;
+      if (finish_interval(robots[i], memory[i], plans[i], executor->position(i), duration)) {
+        arrival[i] = t0 + plans[i].path.duration();
         ++parked;
-      } else if (plans[i].approach) {
-        robot.phase = RobotPhase::approach;
-        memory[i].approach = paths[i].suffix(duration);
-      } else {
-        robot.phase = RobotPhase::moving;
       }
     }
     t = t0 + duration;

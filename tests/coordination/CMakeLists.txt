@@ -7,4 +7,6 @@ multinav_add_test(determinism_test determinism_test.cpp LIBS multinav_studies)
 multinav_add_test(robustness_test robustness_test.cpp LIBS multinav_coordination)
 # The step API (issue 12): Simulation, which run_scene loops over.
 multinav_add_test(simulation_test simulation_test.cpp LIBS multinav_coordination)
+# The robot life cycle (issue 16): courses from phases, phases after an interval.
+multinav_add_test(robot_lifecycle_test robot_lifecycle_test.cpp LIBS multinav_coordination)
 add_subdirectory(studies)
