@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "coordination/partial_coordination.hpp"
+#include "coordination/robot_lifecycle.hpp"
 #include "scenes/foundation/parallel.hpp"
 
 namespace multinav {
@@ -21,8 +22,6 @@ std::string_view role_name(Role role) {
 }
 
 namespace {
-
-enum class Kind { parked, approach, free, planned };
 
 // fn(i) for every robot i, on the run's pool when it has one. fn(i) writes only robot i's
 // results and reads only what the phase froze before, so the thread count never shows.
@@ -83,267 +82,259 @@ bool gives_way(const RobotView& self, const RobotView& other, const Params& para
   return other.id < self.id;
 }
 
-// The last line of defence (scored coordination) [ours]: a plan whose part inside this interval
-// still breaks the separation from the plan of a robot it gives way to (or of one that already
-// braked) is not executed; its robot brakes at b_max instead (a braking robot stays on its old
-// line, behind where it planned to be). Robots are stopped in synchronous passes until no such
-// conflict is left, each at most once, so the result does not depend on the order of robots.
-// Recorded as a decision of the round after the last, with the most threatening robot as the
-// critical one.
-// `stale[i]`: robot i's plan changed since the book last sampled it.
-void brake_where_unsafe(ThreadPool* pool, const Snapshot& robots, const NeighborLists& neighbors,
-                        const Params& params, int interval, PathBook& book,
-                        std::vector<RobotPlan>& plans, const std::vector<char>& stale,
-                        std::vector<Decision>* decisions) {
-  const int n = static_cast<int>(robots.size());
-  const int committed = std::min(book.count(), params.check_steps(params.dt_s, 1e-9) + 1);
-  std::vector<char> braked(n, 0);
-  for_each_robot(pool, n, [&](int i) {
-    if (stale[i]) book.set(i, plans[i].path);
-  });
-  std::vector<int> threat(n, -1);
-  // Braked in the previous pass. After the first pass a robot's threat can only have changed if
-  // a neighbour has just braked: its own path and every other input are as in that pass.
-  std::vector<char> just_braked(n, 0);
-  for (int pass = 0; pass < n; ++pass) {
-    for_each_robot(pool, n, [&](int i) {
-      threat[i] = -1;
-      if (braked[i] || robots[i].phase == RobotPhase::parked) return;
-      const std::span<const int> near = neighbors.of(i);
-      if (pass > 0 && std::none_of(near.begin(), near.end(), [&](int j) { return just_braked[j]; }))
+// One robot's record through the phases of an interval: its course, what it sees, what its
+// planner said and what coordination made of it. A phase run over all robots in parallel writes
+// only robot i's record and reads of the others only what earlier phases (or, in the rounds and
+// braking passes, the previous pass) left, so the thread count never shows.
+struct RobotWork {
+  Course course = Course::free;
+  CriticalInfo critical;
+  /// The planner's command (planned robots), clamped to the limits once the observer saw it.
+  PlanCommand command;
+  Role role = Role::free;
+  /// The chosen heading and acceleration (what decisions record).
+  double heading = 0.0, accel = 0.0;
+  RobotPlan plan;
+  /// A sampled re-pick found no clear path: whoever has right of way over it re-picks too in the
+  /// next decision round, as it cannot get out of the way alone [ours]. `next_stuck`: the same,
+  /// found in the round being run.
+  bool stuck = false, next_stuck = false;
+  /// Decision rounds: the plan changed since the book last sampled it; the robot's inputs to the
+  /// conflict search (its plan or whether it is stuck) changed in the previous round; it
+  /// re-picked in the round being run, recorded as `repick`.
+  bool stale = true, touched = true, repicked = false;
+  Decision repick;
+  /// Braking passes: braked (at most once), and in the previous pass; the robot whose plan it
+  /// threatens in this pass (-1: none).
+  bool braked = false, just_braked = false;
+  int threat = -1;
+};
+
+// plan_interval's phases, in the order run() calls them, over one RobotWork per robot.
+class IntervalPhases {
+ public:
+  IntervalPhases(const IntervalContext& context, const Snapshot& robots,
+                 std::span<const RobotMemory> memory, std::vector<Decision>* decisions)
+      : context_(context),
+        params_(context.params),
+        robots_(robots),
+        memory_(memory),
+        decisions_(decisions),
+        n_(static_cast<int>(robots.size())),
+        scored_(params_.partial_coordination == PartialCoordination::scored),
+        traits_(context.planner.traits()),
+        work_(n_) {
+    find_neighbors(robots_, params_, grid_, neighbors_);
+  }
+
+  std::vector<RobotPlan> run() {
+    find_courses();
+    plan_uncoordinated();
+    observe_commands();
+    assign_roles();
+    check_own_plans();
+    coordinate();
+    record_strategy_decisions();
+    run_decision_rounds();
+    if (scored_ && context_.strategy == Strategy::two) brake_where_unsafe();
+    std::vector<RobotPlan> plans;
+    plans.reserve(work_.size());
+    for (RobotWork& w : work_) plans.push_back(std::move(w.plan));
+    return plans;
+  }
+
+ private:
+  // Phase 1: every robot's course, and its most critical robot, from the frozen snapshot.
+  void find_courses() {
+    for_each_robot(context_.pool, n_, [&](int i) {
+      RobotWork& w = work_[i];
+      const RobotView& robot = robots_[i];
+      if (const std::optional<Course> settled = settled_course(robot, params_)) {
+        w.course = *settled;
         return;
-      double worst_ratio = 1.0;
-      for (int j : neighbors.of(i)) {
-        if (!braked[j] && !gives_way(robots[i], robots[j], params)) continue;
-        const double ratio =
-            clearance_ratio(book.samples(i).first(committed), book.samples(j).first(committed),
-                            required_clearance(robots[i], robots[j], params));
-        if (ratio < worst_ratio) {
-          worst_ratio = ratio;
-          threat[i] = j;
-        }
+      }
+      w.critical = most_critical(robots_, i, neighbors_.of(i), params_);
+      w.course =
+          open_course(robot, w.critical.critical >= 0, traits_.plans_every_interval, params_);
+    });
+  }
+
+  PlanRequest request_of(int i) const {
+    const CriticalInfo& c = work_[i].critical;
+    return PlanRequest{params_,          robots_,           i,
+                       c.critical,       c.distance_m,      c.angle_rad,
+                       neighbors_.of(i), context_.interval, context_.arena};
+  }
+
+  // Phase 2: plans without coordination; planned robots ask their planner.
+  void plan_uncoordinated() {
+    for_each_robot(context_.pool, n_, [&](int i) {
+      RobotWork& w = work_[i];
+      const RobotView& robot = robots_[i];
+      switch (w.course) {
+        case Course::parked:
+          w.plan.path = Trajectory(robot.state);
+          break;
+        case Course::approach:
+          w.plan.path = memory_[i].approach;
+          w.plan.approach = true;
+          break;
+        case Course::free:
+          if (in_approach_range(robot.goal_distance(), robot.state.v, params_)) {
+            w.plan.path = make_approach(robot.state, robot.goal, params_);
+            w.plan.approach = true;
+          } else {
+            w.plan = free_plan(robot, params_, context_.arena);
+          }
+          break;
+        case Course::planned:
+          w.command = context_.planner.plan(request_of(i));  // raw: the observer sees it first
+          break;
       }
     });
-    if (std::all_of(threat.begin(), threat.end(), [](int j) { return j < 0; })) return;
-    for (int i = 0; i < n; ++i) {
-      just_braked[i] = threat[i] >= 0;
-      if (threat[i] < 0) continue;
-      const RobotView& robot = robots[i];
-      braked[i] = 1;
-      plans[i].path = make_stop(robot.state, robot.goal_heading(), plan_length_s(params), params);
-      plans[i].approach = false;
-      plans[i].choice = {};
-      book.set(i, plans[i].path);
-      if (decisions) {
-        const Vec2 r = robots[threat[i]].state.p - robot.state.p;
-        decisions->push_back({interval, params.rounds, i, threat[i], r.norm(),
-                              wrap_angle(heading_of(r) - robot.goal_heading()),
-                              wrap_angle(robot.state.heading - robot.goal_heading()), -params.b_max,
-                              Role::partial});
-      }
-    }
   }
-}
 
-}  // namespace
-
-std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snapshot& robots,
-                                     std::span<const RobotMemory> memory,
-                                     std::vector<Decision>* decisions) {
-  const Params& params = context.params;
-  const Arena& arena = context.arena;
-  const int n = static_cast<int>(robots.size());
-  const bool scored = params.partial_coordination == PartialCoordination::scored;
-  const PlannerTraits traits = context.planner.traits();
-
-  SpatialGrid grid;
-  NeighborLists neighbors;
-  find_neighbors(robots, params, grid, neighbors);
-
-  // Phase 1: every robot's most critical robot, from the frozen snapshot.
-  std::vector<CriticalInfo> critical(n);
-  std::vector<Kind> kind(n, Kind::free);
-  ThreadPool* const pool = context.pool;
-  for_each_robot(pool, n, [&](int i) {
-    const RobotView& robot = robots[i];
-    if (robot.phase == RobotPhase::parked) {
-      kind[i] = Kind::parked;
-      return;
+  // The observer sees every planner call in robot order, on the calling thread; then the commands
+  // are clamped to the limits.
+  void observe_commands() {
+    const double theta_max = params_.theta_max_rad();
+    for (int i = 0; i < n_; ++i) {
+      RobotWork& w = work_[i];
+      if (w.course != Course::planned) continue;
+      if (context_.observer) context_.observer(request_of(i), w.command);
+      w.command.deviation_rad = std::clamp(w.command.deviation_rad, -theta_max, theta_max);
+      w.command.accel = std::clamp(
+          w.command.accel, traits_.may_brake ? -params_.b_max : params_.a_min, params_.a_max);
     }
-    // Scored coordination keeps the end game committed: a robot braking onto its goal has right
-    // of way (others give way to it in the rounds), so it is never pushed off its goal [ours].
-    if (robot.phase == RobotPhase::approach && (!params.approach_sees_others || scored)) {
-      kind[i] = Kind::approach;
-      return;
-    }
-    if (scored && in_approach_range(robot.goal_distance(), robot.state.v, params)) return;
-    critical[i] = most_critical(robots, i, neighbors.of(i), params);
-    if (critical[i].critical >= 0) {
-      kind[i] = Kind::planned;
-    } else if (robot.phase == RobotPhase::approach) {
-      kind[i] = Kind::approach;
-    } else if (traits.plans_every_interval &&
-               !in_approach_range(robot.goal_distance(), robot.state.v, params)) {
-      kind[i] = Kind::planned;  // e.g. ORCA: its constraints hold only if applied every decision
-    }
-  });
-
-  // Phase 2: plans without coordination.
-  std::vector<RobotPlan> plans(n);
-  std::vector<PlanCommand> command(n);
-  std::vector<Role> role(n, Role::free);
-  const double theta_max = params.theta_max_rad();
-  auto request_of = [&](int i) {
-    const CriticalInfo& c = critical[i];
-    return PlanRequest{params,          robots,           i,
-                       c.critical,      c.distance_m,     c.angle_rad,
-                       neighbors.of(i), context.interval, arena};
-  };
-  for_each_robot(pool, n, [&](int i) {
-    const RobotView& robot = robots[i];
-    switch (kind[i]) {
-      case Kind::parked:
-        plans[i].path = Trajectory(robot.state);
-        break;
-      case Kind::approach:
-        plans[i].path = memory[i].approach;
-        plans[i].approach = true;
-        break;
-      case Kind::free:
-        if (in_approach_range(robot.goal_distance(), robot.state.v, params)) {
-          plans[i].path = make_approach(robot.state, robot.goal, params);
-          plans[i].approach = true;
-        } else {
-          plans[i] = free_plan(robot, params, arena);
-        }
-        break;
-      case Kind::planned:
-        command[i] = context.planner.plan(request_of(i));  // raw: the observer sees it first
-        break;
-    }
-  });
-  // The observer sees every planner call in robot order, on the calling thread.
-  for (int i = 0; i < n; ++i) {
-    if (kind[i] != Kind::planned) continue;
-    if (context.observer) context.observer(request_of(i), command[i]);
-    command[i].deviation_rad = std::clamp(command[i].deviation_rad, -theta_max, theta_max);
-    command[i].accel =
-        std::clamp(command[i].accel, traits.may_brake ? -params.b_max : params.a_min, params.a_max);
   }
 
   // Phase 3: roles (SPEC 7). A conflict is two robots that are each other's most critical.
-  for (int i = 0; i < n; ++i) {
-    if (kind[i] != Kind::planned) continue;
-    const int j = critical[i].critical;
-    if (j < 0) continue;  // planned every interval without a critical robot: free
-    const bool mutual = kind[j] == Kind::planned && critical[j].critical == i;
-    if (context.strategy == Strategy::one) {
-      role[i] = mutual ? Role::zero : Role::free;
-      continue;
-    }
-    if (params.yield_to_parked && robots[j].phase != RobotPhase::moving) {
-      role[i] = Role::partial;
-    } else if (mutual) {
-      const double mine = std::abs(command[i].deviation_rad);
-      const double theirs = std::abs(command[j].deviation_rad);
-      const bool yields = mine > theirs || (mine == theirs && robots[i].id > robots[j].id);
-      role[i] = yields ? Role::partial : Role::zero;
+  void assign_roles() {
+    for (int i = 0; i < n_; ++i) {
+      RobotWork& w = work_[i];
+      if (w.course != Course::planned) continue;
+      const int j = w.critical.critical;
+      if (j < 0) continue;  // planned every interval without a critical robot: free
+      const RobotWork& other = work_[j];
+      const bool mutual = other.course == Course::planned && other.critical.critical == i;
+      if (context_.strategy == Strategy::one) {
+        w.role = mutual ? Role::zero : Role::free;
+        continue;
+      }
+      if (params_.yield_to_parked && robots_[j].phase != RobotPhase::moving) {
+        w.role = Role::partial;
+      } else if (mutual) {
+        const double mine = std::abs(w.command.deviation_rad);
+        const double theirs = std::abs(other.command.deviation_rad);
+        const bool yields = mine > theirs || (mine == theirs && robots_[i].id > robots_[j].id);
+        w.role = yields ? Role::partial : Role::zero;
+      }
     }
   }
 
-  // Phase 4: every planned robot's own plan, checked against the constraints. The path goes
-  // into plans[i]; only the heading and acceleration (what decisions record) are kept aside.
-  struct Chosen {
-    double heading = 0.0, accel = 0.0;
-  };
-  std::vector<Chosen> chosen(n);
-  for_each_robot(pool, n, [&](int i) {
-    if (kind[i] != Kind::planned) return;
-    const RobotView& robot = robots[i];
-    CheckedPath seg = checked_segment(robot, robot.goal_heading() + command[i].deviation_rad,
-                                      command[i].accel, params, arena);
-    chosen[i] = {seg.heading, seg.accel};
-    plans[i].path = seg.path;
-    plans[i].violations = seg.violations;
-  });
-
-  // Phase 5: yielding robots re-pick their heading against the others' phase-4 plans.
-  PathBook book;
-  const bool sampled = params.partial_coordination == PartialCoordination::sampled;
-  if (sampled || scored || (context.strategy == Strategy::two && params.rounds > 1)) {
-    book.reset(n, params);
-    for_each_robot(pool, n, [&](int i) { book.set(i, plans[i].path); });
+  // Phase 4: every planned robot's own plan, checked against the constraints.
+  void check_own_plans() {
+    for_each_robot(context_.pool, n_, [&](int i) {
+      RobotWork& w = work_[i];
+      if (w.course != Course::planned) return;
+      const RobotView& robot = robots_[i];
+      const CheckedPath seg = checked_segment(robot, robot.goal_heading() + w.command.deviation_rad,
+                                              w.command.accel, params_, context_.arena);
+      w.heading = seg.heading;
+      w.accel = seg.accel;
+      w.plan.path = seg.path;
+      w.plan.violations = seg.violations;
+    });
   }
-  // Scored and sampled re-picks read the others' phase-4 plans through the book only, so each
-  // robot's plan is replaced in place; tangent coordination reads the other's plan itself, from
-  // this frozen copy.
-  const bool tangent = !sampled && !scored;
-  const std::vector<RobotPlan> frozen = tangent ? plans : std::vector<RobotPlan>();
-  // A robot whose sampled re-pick found no clear path: whoever has right of way over it re-picks
-  // too in the next decision round, as it cannot get out of the way alone [ours].
-  std::vector<char> stuck(n, 0);
+
   // The accelerations coordination works with: the planner's, or a_max for a free robot.
-  auto planned_accel = [&](int i) {
-    return kind[i] == Kind::planned ? command[i].accel : params.a_max;
-  };
-  // Scored: the choice, which the next interval's hysteresis reads.
-  auto scored_repick = [&](int i, const CheckedPath& own, RobotPlan& plan) {
-    const SampledChoice choice = scored_motion(robots, i, planned_accel(i), own, neighbors.of(i),
-                                               book, memory[i].previous, params, arena);
+  double planned_accel(int i) const {
+    return work_[i].course == Course::planned ? work_[i].command.accel : params_.a_max;
+  }
+
+  // Scored: robot i's best safe motion, and the choice the next interval's hysteresis reads.
+  SampledChoice scored_repick(int i, const CheckedPath& own) {
+    RobotPlan& plan = work_[i].plan;
+    const SampledChoice choice = scored_motion(robots_, i, planned_accel(i), own, neighbors_.of(i),
+                                               book_, memory_[i].previous, params_, context_.arena);
     if (!choice.own) {
       plan.choice = {true, choice.path.heading,
-                     wrap_angle(choice.path.heading - robots[i].goal_heading())};
+                     wrap_angle(choice.path.heading - robots_[i].goal_heading())};
     }
     plan.path = choice.path.path;
     plan.approach = choice.approach;
     return choice;
-  };
-  for_each_robot(pool, n, [&](int i) {
-    RobotPlan& plan = plans[i];
-    if (scored && context.strategy == Strategy::two && kind[i] != Kind::parked &&
-        kind[i] != Kind::approach && !plan.approach) {
-      // Scored (Strategy 2): yielding robots, and any robot whose plan would leave the arena
-      // within the look-ahead, take the best safe motion; the planner's command comes first.
-      const bool planned = kind[i] == Kind::planned;
-      const CheckedPath own =
-          planned ? CheckedPath{plan.path, chosen[i].heading, chosen[i].accel, plan.violations}
-                  : CheckedPath{plan.path, robots[i].goal_heading(), params.a_max, 0};
-      const bool inside = keeps_clear(robots, i, own.path, {}, book, params, arena);
-      if (role[i] != Role::partial && inside) return;
-      const int own_violations = plan.violations;
-      const SampledChoice choice = scored_repick(i, own, plan);
-      if (planned) chosen[i] = {choice.path.heading, choice.path.accel};
-      stuck[i] = !choice.clear;
-      plan.violations = std::max(own_violations, choice.path.violations);
-      return;
-    }
-    if (role[i] != Role::partial) return;
-    const RobotView& robot = robots[i];
-    CheckedPath repicked;
-    if (sampled) {
-      SampledChoice choice =
-          sampled_heading(robots, i, command[i].accel, neighbors.of(i), book, params, arena);
-      repicked = std::move(choice.path);
-      stuck[i] = !choice.clear;
-    } else {
-      const int j = critical[i].critical;
-      const Vec2 other_velocity = frozen[j].path.state_at(params.dt_s).velocity();
-      const double heading =
-          tangent_heading(robot, command[i].accel, robots[j], other_velocity, params);
-      repicked = checked_segment(robot, heading, command[i].accel, params, arena);
-    }
-    chosen[i] = {repicked.heading, repicked.accel};
-    plan.path = repicked.path;
-    plan.violations = repicked.violations;
-  });
+  }
 
-  if (decisions) {
-    for (int i = 0; i < n; ++i) {
-      if (kind[i] != Kind::planned) continue;
-      const CriticalInfo& c = critical[i];
-      decisions->push_back({context.interval, 0, i, c.critical, c.distance_m, c.angle_rad,
-                            wrap_angle(chosen[i].heading - robots[i].goal_heading()),
-                            chosen[i].accel, role[i]});
+  // Phase 5: yielding robots re-pick their heading against the others' phase-4 plans.
+  void coordinate() {
+    const bool sampled = params_.partial_coordination == PartialCoordination::sampled;
+    if (sampled || scored_ || (context_.strategy == Strategy::two && params_.rounds > 1)) {
+      book_.reset(n_, params_);
+      for_each_robot(context_.pool, n_, [&](int i) { book_.set(i, work_[i].plan.path); });
+    }
+    // Scored and sampled re-picks read the others' phase-4 plans through the book only, so each
+    // robot's plan is replaced in place; tangent coordination reads the other's plan itself, from
+    // this frozen copy.
+    const bool tangent = !sampled && !scored_;
+    std::vector<Trajectory> frozen;
+    if (tangent) {
+      frozen.reserve(work_.size());
+      for (const RobotWork& w : work_) frozen.push_back(w.plan.path);
+    }
+    for_each_robot(context_.pool, n_, [&](int i) {
+      RobotWork& w = work_[i];
+      RobotPlan& plan = w.plan;
+      if (scored_ && context_.strategy == Strategy::two && w.course != Course::parked &&
+          w.course != Course::approach && !plan.approach) {
+        // Scored (Strategy 2): yielding robots, and any robot whose plan would leave the arena
+        // within the look-ahead, take the best safe motion; the planner's command comes first.
+        const bool planned = w.course == Course::planned;
+        const CheckedPath own =
+            planned ? CheckedPath{plan.path, w.heading, w.accel, plan.violations}
+                    : CheckedPath{plan.path, robots_[i].goal_heading(), params_.a_max, 0};
+        const bool inside = keeps_clear(robots_, i, own.path, {}, book_, params_, context_.arena);
+        if (w.role != Role::partial && inside) return;
+        const int own_violations = plan.violations;
+        const SampledChoice choice = scored_repick(i, own);
+        if (planned) {
+          w.heading = choice.path.heading;
+          w.accel = choice.path.accel;
+        }
+        w.stuck = !choice.clear;
+        plan.violations = std::max(own_violations, choice.path.violations);
+        return;
+      }
+      if (w.role != Role::partial) return;
+      const RobotView& robot = robots_[i];
+      CheckedPath repicked;
+      if (sampled) {
+        SampledChoice choice = sampled_heading(robots_, i, w.command.accel, neighbors_.of(i), book_,
+                                               params_, context_.arena);
+        repicked = std::move(choice.path);
+        w.stuck = !choice.clear;
+      } else {
+        const int j = w.critical.critical;
+        const Vec2 other_velocity = frozen[j].state_at(params_.dt_s).velocity();
+        const double heading =
+            tangent_heading(robot, w.command.accel, robots_[j], other_velocity, params_);
+        repicked = checked_segment(robot, heading, w.command.accel, params_, context_.arena);
+      }
+      w.heading = repicked.heading;
+      w.accel = repicked.accel;
+      plan.path = repicked.path;
+      plan.violations = repicked.violations;
+    });
+  }
+
+  void record_strategy_decisions() {
+    if (!decisions_) return;
+    for (int i = 0; i < n_; ++i) {
+      const RobotWork& w = work_[i];
+      if (w.course != Course::planned) continue;
+      const CriticalInfo& c = w.critical;
+      decisions_->push_back({context_.interval, 0, i, c.critical, c.distance_m, c.angle_rad,
+                             wrap_angle(w.heading - robots_[i].goal_heading()), w.accel, w.role});
     }
   }
 
@@ -351,78 +342,154 @@ std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snaps
   // re-pick by sampling, all from the previous round's paths (two-phase: order-independent). Of
   // each close pair only the one that gives way re-picks: when both did, two robots blocking each
   // other both stopped, every interval, forever [ours].
-  // A robot's plan changes only when it re-picks: the book re-samples only those (stale).
-  const int rounds = context.strategy == Strategy::two ? params.rounds : 1;
-  std::vector<char> stale(n, 1);
-  // Per robot: whether it re-picked in this round, and its decision; concatenated in robot order.
-  std::vector<char> repicked(n, 0);
-  std::vector<Decision> repick(n);
-  // Whose inputs to the conflict search changed in the previous round (its plan or whether it
-  // is stuck): a robot none of whose neighbours, nor itself, changed finds what it found then,
-  // which was no conflict (else it re-picked and changed), so it is not searched again.
-  std::vector<char> touched(n, 1);
-  for (int round = 1; round < rounds; ++round) {
-    for_each_robot(pool, n, [&](int i) {
-      if (stale[i]) book.set(i, plans[i].path);
+  // A robot's plan changes only when it re-picks: the book re-samples only those (stale). A robot
+  // none of whose neighbours, nor itself, was touched in the previous round finds what it found
+  // then, which was no conflict (else it re-picked and changed), so it is not searched again.
+  void run_decision_rounds() {
+    const int rounds = context_.strategy == Strategy::two ? params_.rounds : 1;
+    for (int round = 1; round < rounds; ++round) {
+      for_each_robot(context_.pool, n_, [&](int i) {
+        if (work_[i].stale) book_.set(i, work_[i].plan.path);
+      });
+      // Each robot reads the others only through the book and their `stuck` and `touched` (the
+      // previous round's), so its plan is replaced in place.
+      for_each_robot(context_.pool, n_, [&](int i) { repick_in_round(i, round); });
+      bool changed = false;
+      for (int i = 0; i < n_; ++i) {
+        RobotWork& w = work_[i];
+        w.stale = w.repicked;
+        w.touched = w.repicked || w.next_stuck != w.stuck;
+        w.stuck = w.next_stuck;
+        if (!w.repicked) continue;
+        changed = true;
+        if (decisions_) decisions_->push_back(w.repick);
+      }
+      if (!changed) break;
+    }
+  }
+
+  void repick_in_round(int i, int round) {
+    RobotWork& w = work_[i];
+    w.repicked = false;
+    w.next_stuck = false;
+    if (robots_[i].phase != RobotPhase::moving || w.plan.approach) return;
+    const std::span<const int> near = neighbors_.of(i);
+    if (!w.touched &&
+        std::none_of(near.begin(), near.end(), [&](int j) { return work_[j].touched; })) {
+      return;
+    }
+    int worst = -1;
+    double worst_ratio = 1.0;
+    for (int j : near) {
+      if (!work_[j].stuck && !gives_way(robots_[i], robots_[j], params_)) continue;
+      const double ratio = clearance_ratio(book_.samples(i), book_.samples(j),
+                                           required_clearance(robots_[i], robots_[j], params_));
+      if (ratio < worst_ratio) {
+        worst_ratio = ratio;
+        worst = j;
+      }
+    }
+    if (worst < 0) return;
+    const double accel = planned_accel(i);
+    RobotPlan& plan = w.plan;
+    const SampledChoice choice =
+        scored_ ? scored_repick(i, CheckedPath{plan.path, 0.0, accel, 0})
+                : sampled_heading(robots_, i, accel, near, book_, params_, context_.arena);
+    plan.path = choice.path.path;
+    plan.violations = std::max(plan.violations, choice.path.violations);
+    plan.approach = choice.approach;
+    w.next_stuck = !choice.clear;
+    w.repicked = true;
+    const Vec2 r = robots_[worst].state.p - robots_[i].state.p;
+    w.repick = {context_.interval,
+                round,
+                i,
+                worst,
+                r.norm(),
+                wrap_angle(heading_of(r) - robots_[i].goal_heading()),
+                wrap_angle(choice.path.heading - robots_[i].goal_heading()),
+                choice.path.accel,
+                Role::partial};
+  }
+
+  // The last line of defence (scored coordination) [ours]: a plan whose part inside this interval
+  // still breaks the separation from the plan of a robot it gives way to (or of one that already
+  // braked) is not executed; its robot brakes at b_max instead (a braking robot stays on its old
+  // line, behind where it planned to be). Robots are stopped in synchronous passes until no such
+  // conflict is left, each at most once, so the result does not depend on the order of robots.
+  // Recorded as a decision of the round after the last, with the most threatening robot as the
+  // critical one.
+  void brake_where_unsafe() {
+    const int committed = std::min(book_.count(), params_.check_steps(params_.dt_s, 1e-9) + 1);
+    for_each_robot(context_.pool, n_, [&](int i) {
+      if (work_[i].stale) book_.set(i, work_[i].plan.path);
     });
-    std::vector<char> next_stuck(n, 0);
-    // Each robot reads the others only through the book and `stuck` (the previous round's), so
-    // its plan is replaced in place.
-    for_each_robot(pool, n, [&](int i) {
-      repicked[i] = 0;
-      if (robots[i].phase != RobotPhase::moving || plans[i].approach) return;
-      const std::span<const int> near = neighbors.of(i);
-      if (!touched[i] && std::none_of(near.begin(), near.end(), [&](int j) { return touched[j]; }))
+    // After the first pass a robot's threat can only have changed if a neighbour has just
+    // braked: its own path and every other input are as in that pass.
+    for (int pass = 0; pass < n_; ++pass) {
+      for_each_robot(context_.pool, n_, [&](int i) {
+        RobotWork& w = work_[i];
+        w.threat = -1;
+        if (w.braked || robots_[i].phase == RobotPhase::parked) return;
+        const std::span<const int> near = neighbors_.of(i);
+        if (pass > 0 &&
+            std::none_of(near.begin(), near.end(), [&](int j) { return work_[j].just_braked; }))
+          return;
+        double worst_ratio = 1.0;
+        for (int j : near) {
+          if (!work_[j].braked && !gives_way(robots_[i], robots_[j], params_)) continue;
+          const double ratio =
+              clearance_ratio(book_.samples(i).first(committed), book_.samples(j).first(committed),
+                              required_clearance(robots_[i], robots_[j], params_));
+          if (ratio < worst_ratio) {
+            worst_ratio = ratio;
+            w.threat = j;
+          }
+        }
+      });
+      if (std::all_of(work_.begin(), work_.end(), [](const RobotWork& w) { return w.threat < 0; }))
         return;
-      int worst = -1;
-      double worst_ratio = 1.0;
-      for (int j : neighbors.of(i)) {
-        if (!stuck[j] && !gives_way(robots[i], robots[j], params)) continue;
-        const double ratio = clearance_ratio(book.samples(i), book.samples(j),
-                                             required_clearance(robots[i], robots[j], params));
-        if (ratio < worst_ratio) {
-          worst_ratio = ratio;
-          worst = j;
+      for (int i = 0; i < n_; ++i) {
+        RobotWork& w = work_[i];
+        w.just_braked = w.threat >= 0;
+        if (w.threat < 0) continue;
+        const RobotView& robot = robots_[i];
+        w.braked = true;
+        w.plan.path = make_stop(robot.state, robot.goal_heading(), plan_length_s(params_), params_);
+        w.plan.approach = false;
+        w.plan.choice = {};
+        book_.set(i, w.plan.path);
+        if (decisions_) {
+          const Vec2 r = robots_[w.threat].state.p - robot.state.p;
+          decisions_->push_back({context_.interval, params_.rounds, i, w.threat, r.norm(),
+                                 wrap_angle(heading_of(r) - robot.goal_heading()),
+                                 wrap_angle(robot.state.heading - robot.goal_heading()),
+                                 -params_.b_max, Role::partial});
         }
       }
-      if (worst < 0) return;
-      const double accel = planned_accel(i);
-      RobotPlan& plan = plans[i];
-      const SampledChoice choice =
-          scored ? scored_repick(i, CheckedPath{plan.path, 0.0, accel, 0}, plan)
-                 : sampled_heading(robots, i, accel, neighbors.of(i), book, params, arena);
-      plan.path = choice.path.path;
-      plan.violations = std::max(plan.violations, choice.path.violations);
-      plan.approach = choice.approach;
-      next_stuck[i] = !choice.clear;
-      repicked[i] = 1;
-      const Vec2 r = robots[worst].state.p - robots[i].state.p;
-      repick[i] = {context.interval,
-                   round,
-                   i,
-                   worst,
-                   r.norm(),
-                   wrap_angle(heading_of(r) - robots[i].goal_heading()),
-                   wrap_angle(choice.path.heading - robots[i].goal_heading()),
-                   choice.path.accel,
-                   Role::partial};
-    });
-    bool changed = false;
-    for (int i = 0; i < n; ++i) {
-      stale[i] = repicked[i];
-      touched[i] = repicked[i] || next_stuck[i] != stuck[i];
-      if (!repicked[i]) continue;
-      changed = true;
-      if (decisions) decisions->push_back(repick[i]);
     }
-    stuck = std::move(next_stuck);
-    if (!changed) break;
   }
-  if (scored && context.strategy == Strategy::two) {
-    brake_where_unsafe(pool, robots, neighbors, params, context.interval, book, plans, stale,
-                       decisions);
-  }
-  return plans;
+
+  const IntervalContext& context_;
+  const Params& params_;
+  const Snapshot& robots_;
+  std::span<const RobotMemory> memory_;
+  std::vector<Decision>* decisions_;
+  const int n_;
+  const bool scored_;
+  const PlannerTraits traits_;
+  SpatialGrid grid_;
+  NeighborLists neighbors_;
+  PathBook book_;
+  std::vector<RobotWork> work_;
+};
+
+}  // namespace
+
+std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snapshot& robots,
+                                     std::span<const RobotMemory> memory,
+                                     std::vector<Decision>* decisions) {
+  return IntervalPhases(context, robots, memory, decisions).run();
 }
 
 }  // namespace multinav
