@@ -83,8 +83,9 @@ bool gives_way(const RobotView& self, const RobotView& other, const Params& para
 }
 
 // One robot's record through the phases of an interval: its course, what it sees, what its
-// planner said and what coordination made of it. A phase run over all robots in parallel writes
-// only robot i's record and reads of the others only what earlier phases (or, in the rounds and
+// planner said and what coordination made of it (its plan, the phases' output, is built in place
+// in the vector plan_interval returns). A phase run over all robots in parallel writes only robot
+// i's record and plan and reads of the others only what earlier phases (or, in the rounds and
 // braking passes, the previous pass) left, so the thread count never shows.
 struct RobotWork {
   Course course = Course::free;
@@ -94,20 +95,12 @@ struct RobotWork {
   Role role = Role::free;
   /// The chosen heading and acceleration (what decisions record).
   double heading = 0.0, accel = 0.0;
-  RobotPlan plan;
   /// A sampled re-pick found no clear path: whoever has right of way over it re-picks too in the
-  /// next decision round, as it cannot get out of the way alone [ours]. `next_stuck`: the same,
-  /// found in the round being run.
-  bool stuck = false, next_stuck = false;
-  /// Decision rounds: the plan changed since the book last sampled it; the robot's inputs to the
-  /// conflict search (its plan or whether it is stuck) changed in the previous round; it
-  /// re-picked in the round being run, recorded as `repick`.
-  bool stale = true, touched = true, repicked = false;
-  Decision repick;
-  /// Braking passes: braked (at most once), and in the previous pass; the robot whose plan it
-  /// threatens in this pass (-1: none).
-  bool braked = false, just_braked = false;
-  int threat = -1;
+  /// next decision round, as it cannot get out of the way alone [ours].
+  bool stuck = false;
+  /// The plan changed since the book last sampled it (the rounds and the braking passes
+  /// re-sample only those).
+  bool stale = true;
 };
 
 // plan_interval's phases, in the order run() calls them, over one RobotWork per robot.
@@ -123,7 +116,8 @@ class IntervalPhases {
         n_(static_cast<int>(robots.size())),
         scored_(params_.partial_coordination == PartialCoordination::scored),
         traits_(context.planner.traits()),
-        work_(n_) {
+        work_(n_),
+        plans_(n_) {
     find_neighbors(robots_, params_, grid_, neighbors_);
   }
 
@@ -137,10 +131,7 @@ class IntervalPhases {
     record_strategy_decisions();
     run_decision_rounds();
     if (scored_ && context_.strategy == Strategy::two) brake_where_unsafe();
-    std::vector<RobotPlan> plans;
-    plans.reserve(work_.size());
-    for (RobotWork& w : work_) plans.push_back(std::move(w.plan));
-    return plans;
+    return std::move(plans_);
   }
 
  private:
@@ -173,18 +164,18 @@ class IntervalPhases {
       const RobotView& robot = robots_[i];
       switch (w.course) {
         case Course::parked:
-          w.plan.path = Trajectory(robot.state);
+          plans_[i].path = Trajectory(robot.state);
           break;
         case Course::approach:
-          w.plan.path = memory_[i].approach;
-          w.plan.approach = true;
+          plans_[i].path = memory_[i].approach;
+          plans_[i].approach = true;
           break;
         case Course::free:
           if (in_approach_range(robot.goal_distance(), robot.state.v, params_)) {
-            w.plan.path = make_approach(robot.state, robot.goal, params_);
-            w.plan.approach = true;
+            plans_[i].path = make_approach(robot.state, robot.goal, params_);
+            plans_[i].approach = true;
           } else {
-            w.plan = free_plan(robot, params_, context_.arena);
+            plans_[i] = free_plan(robot, params_, context_.arena);
           }
           break;
         case Course::planned:
@@ -242,8 +233,8 @@ class IntervalPhases {
                                               w.command.accel, params_, context_.arena);
       w.heading = seg.heading;
       w.accel = seg.accel;
-      w.plan.path = seg.path;
-      w.plan.violations = seg.violations;
+      plans_[i].path = seg.path;
+      plans_[i].violations = seg.violations;
     });
   }
 
@@ -254,7 +245,7 @@ class IntervalPhases {
 
   // Scored: robot i's best safe motion, and the choice the next interval's hysteresis reads.
   SampledChoice scored_repick(int i, const CheckedPath& own) {
-    RobotPlan& plan = work_[i].plan;
+    RobotPlan& plan = plans_[i];
     const SampledChoice choice = scored_motion(robots_, i, planned_accel(i), own, neighbors_.of(i),
                                                book_, memory_[i].previous, params_, context_.arena);
     if (!choice.own) {
@@ -271,7 +262,7 @@ class IntervalPhases {
     const bool sampled = params_.partial_coordination == PartialCoordination::sampled;
     if (sampled || scored_ || (context_.strategy == Strategy::two && params_.rounds > 1)) {
       book_.reset(n_, params_);
-      for_each_robot(context_.pool, n_, [&](int i) { book_.set(i, work_[i].plan.path); });
+      for_each_robot(context_.pool, n_, [&](int i) { book_.set(i, plans_[i].path); });
     }
     // Scored and sampled re-picks read the others' phase-4 plans through the book only, so each
     // robot's plan is replaced in place; tangent coordination reads the other's plan itself, from
@@ -279,12 +270,12 @@ class IntervalPhases {
     const bool tangent = !sampled && !scored_;
     std::vector<Trajectory> frozen;
     if (tangent) {
-      frozen.reserve(work_.size());
-      for (const RobotWork& w : work_) frozen.push_back(w.plan.path);
+      frozen.reserve(plans_.size());
+      for (const RobotPlan& plan : plans_) frozen.push_back(plan.path);
     }
     for_each_robot(context_.pool, n_, [&](int i) {
       RobotWork& w = work_[i];
-      RobotPlan& plan = w.plan;
+      RobotPlan& plan = plans_[i];
       if (scored_ && context_.strategy == Strategy::two && w.course != Course::parked &&
           w.course != Course::approach && !plan.approach) {
         // Scored (Strategy 2): yielding robots, and any robot whose plan would leave the arena
@@ -345,37 +336,51 @@ class IntervalPhases {
   // A robot's plan changes only when it re-picks: the book re-samples only those (stale). A robot
   // none of whose neighbours, nor itself, was touched in the previous round finds what it found
   // then, which was no conflict (else it re-picked and changed), so it is not searched again.
+  // The rounds' own per-robot flags, scanned in full every round: compact arrays, not records.
+  struct RoundFlags {
+    // Whose inputs to the conflict search (its plan or whether it is stuck) changed in the
+    // previous round.
+    std::vector<char> touched;
+    // Per robot, in the round being run: whether it re-picked, with this decision, and whether
+    // it is stuck now.
+    std::vector<char> repicked, next_stuck;
+    std::vector<Decision> repick;
+  };
+
   void run_decision_rounds() {
     const int rounds = context_.strategy == Strategy::two ? params_.rounds : 1;
+    if (rounds <= 1) return;
+    RoundFlags flags{std::vector<char>(n_, 1), std::vector<char>(n_, 0), std::vector<char>(n_, 0),
+                     std::vector<Decision>(n_)};
     for (int round = 1; round < rounds; ++round) {
       for_each_robot(context_.pool, n_, [&](int i) {
-        if (work_[i].stale) book_.set(i, work_[i].plan.path);
+        if (work_[i].stale) book_.set(i, plans_[i].path);
       });
       // Each robot reads the others only through the book and their `stuck` and `touched` (the
       // previous round's), so its plan is replaced in place.
-      for_each_robot(context_.pool, n_, [&](int i) { repick_in_round(i, round); });
+      for_each_robot(context_.pool, n_, [&](int i) { repick_in_round(i, round, flags); });
       bool changed = false;
       for (int i = 0; i < n_; ++i) {
         RobotWork& w = work_[i];
-        w.stale = w.repicked;
-        w.touched = w.repicked || w.next_stuck != w.stuck;
-        w.stuck = w.next_stuck;
-        if (!w.repicked) continue;
+        const bool repicked = flags.repicked[i], next_stuck = flags.next_stuck[i];
+        w.stale = repicked;
+        flags.touched[i] = repicked || next_stuck != w.stuck;
+        w.stuck = next_stuck;
+        if (!repicked) continue;
         changed = true;
-        if (decisions_) decisions_->push_back(w.repick);
+        if (decisions_) decisions_->push_back(flags.repick[i]);
       }
       if (!changed) break;
     }
   }
 
-  void repick_in_round(int i, int round) {
-    RobotWork& w = work_[i];
-    w.repicked = false;
-    w.next_stuck = false;
-    if (robots_[i].phase != RobotPhase::moving || w.plan.approach) return;
+  void repick_in_round(int i, int round, RoundFlags& flags) {
+    flags.repicked[i] = 0;
+    flags.next_stuck[i] = 0;
+    if (robots_[i].phase != RobotPhase::moving || plans_[i].approach) return;
     const std::span<const int> near = neighbors_.of(i);
-    if (!w.touched &&
-        std::none_of(near.begin(), near.end(), [&](int j) { return work_[j].touched; })) {
+    if (!flags.touched[i] &&
+        std::none_of(near.begin(), near.end(), [&](int j) { return flags.touched[j]; })) {
       return;
     }
     int worst = -1;
@@ -391,25 +396,25 @@ class IntervalPhases {
     }
     if (worst < 0) return;
     const double accel = planned_accel(i);
-    RobotPlan& plan = w.plan;
+    RobotPlan& plan = plans_[i];
     const SampledChoice choice =
         scored_ ? scored_repick(i, CheckedPath{plan.path, 0.0, accel, 0})
                 : sampled_heading(robots_, i, accel, near, book_, params_, context_.arena);
     plan.path = choice.path.path;
     plan.violations = std::max(plan.violations, choice.path.violations);
     plan.approach = choice.approach;
-    w.next_stuck = !choice.clear;
-    w.repicked = true;
+    flags.next_stuck[i] = !choice.clear;
+    flags.repicked[i] = 1;
     const Vec2 r = robots_[worst].state.p - robots_[i].state.p;
-    w.repick = {context_.interval,
-                round,
-                i,
-                worst,
-                r.norm(),
-                wrap_angle(heading_of(r) - robots_[i].goal_heading()),
-                wrap_angle(choice.path.heading - robots_[i].goal_heading()),
-                choice.path.accel,
-                Role::partial};
+    flags.repick[i] = {context_.interval,
+                       round,
+                       i,
+                       worst,
+                       r.norm(),
+                       wrap_angle(heading_of(r) - robots_[i].goal_heading()),
+                       wrap_angle(choice.path.heading - robots_[i].goal_heading()),
+                       choice.path.accel,
+                       Role::partial};
   }
 
   // The last line of defence (scored coordination) [ours]: a plan whose part inside this interval
@@ -422,46 +427,49 @@ class IntervalPhases {
   void brake_where_unsafe() {
     const int committed = std::min(book_.count(), params_.check_steps(params_.dt_s, 1e-9) + 1);
     for_each_robot(context_.pool, n_, [&](int i) {
-      if (work_[i].stale) book_.set(i, work_[i].plan.path);
+      if (work_[i].stale) book_.set(i, plans_[i].path);
     });
+    // The passes' own per-robot flags, scanned in full every pass: compact arrays, not records.
+    // Braked (each robot at most once); the robot whose plan it threatens in this pass (-1:
+    // none); braked in the previous pass.
+    std::vector<char> braked(n_, 0), just_braked(n_, 0);
+    std::vector<int> threat(n_, -1);
     // After the first pass a robot's threat can only have changed if a neighbour has just
     // braked: its own path and every other input are as in that pass.
     for (int pass = 0; pass < n_; ++pass) {
       for_each_robot(context_.pool, n_, [&](int i) {
-        RobotWork& w = work_[i];
-        w.threat = -1;
-        if (w.braked || robots_[i].phase == RobotPhase::parked) return;
+        threat[i] = -1;
+        if (braked[i] || robots_[i].phase == RobotPhase::parked) return;
         const std::span<const int> near = neighbors_.of(i);
         if (pass > 0 &&
-            std::none_of(near.begin(), near.end(), [&](int j) { return work_[j].just_braked; }))
+            std::none_of(near.begin(), near.end(), [&](int j) { return just_braked[j]; }))
           return;
         double worst_ratio = 1.0;
         for (int j : near) {
-          if (!work_[j].braked && !gives_way(robots_[i], robots_[j], params_)) continue;
+          if (!braked[j] && !gives_way(robots_[i], robots_[j], params_)) continue;
           const double ratio =
               clearance_ratio(book_.samples(i).first(committed), book_.samples(j).first(committed),
                               required_clearance(robots_[i], robots_[j], params_));
           if (ratio < worst_ratio) {
             worst_ratio = ratio;
-            w.threat = j;
+            threat[i] = j;
           }
         }
       });
-      if (std::all_of(work_.begin(), work_.end(), [](const RobotWork& w) { return w.threat < 0; }))
-        return;
+      if (std::all_of(threat.begin(), threat.end(), [](int j) { return j < 0; })) return;
       for (int i = 0; i < n_; ++i) {
-        RobotWork& w = work_[i];
-        w.just_braked = w.threat >= 0;
-        if (w.threat < 0) continue;
+        just_braked[i] = threat[i] >= 0;
+        if (threat[i] < 0) continue;
         const RobotView& robot = robots_[i];
-        w.braked = true;
-        w.plan.path = make_stop(robot.state, robot.goal_heading(), plan_length_s(params_), params_);
-        w.plan.approach = false;
-        w.plan.choice = {};
-        book_.set(i, w.plan.path);
+        braked[i] = 1;
+        plans_[i].path =
+            make_stop(robot.state, robot.goal_heading(), plan_length_s(params_), params_);
+        plans_[i].approach = false;
+        plans_[i].choice = {};
+        book_.set(i, plans_[i].path);
         if (decisions_) {
-          const Vec2 r = robots_[w.threat].state.p - robot.state.p;
-          decisions_->push_back({context_.interval, params_.rounds, i, w.threat, r.norm(),
+          const Vec2 r = robots_[threat[i]].state.p - robot.state.p;
+          decisions_->push_back({context_.interval, params_.rounds, i, threat[i], r.norm(),
                                  wrap_angle(heading_of(r) - robot.goal_heading()),
                                  wrap_angle(robot.state.heading - robot.goal_heading()),
                                  -params_.b_max, Role::partial});
@@ -482,6 +490,7 @@ class IntervalPhases {
   NeighborLists neighbors_;
   PathBook book_;
   std::vector<RobotWork> work_;
+  std::vector<RobotPlan> plans_;
 };
 
 }  // namespace
