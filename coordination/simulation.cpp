@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coordination/robot_lifecycle.hpp"
 #include "scenes/foundation/cpu_time.hpp"
 #include "scenes/foundation/parallel.hpp"
 
@@ -17,8 +18,7 @@ struct Simulation::Impl {
                 planner,
                 options.strategy,
                 0,
-                scene.arena_w,
-                scene.arena_h,
+                scene.arena(),
                 [this](const PlanRequest& request, const PlanCommand& command) {
                   ++result.planner_calls;
                   if (options.observer) options.observer(request, command);
@@ -42,8 +42,8 @@ struct Simulation::Impl {
             {0.0, spec.start.x(), spec.start.y(), rad_to_deg(robots[i].state.heading)});
       }
     }
-    executor = options.box2d ? make_box2d_executor(scene.arena_w, scene.arena_h, starts, params)
-                             : make_analytic_executor(scene.arena_w, scene.arena_h, starts, params);
+    executor = options.box2d ? make_box2d_executor(scene.arena(), starts, params)
+                             : make_analytic_executor(scene.arena(), starts, params);
     // One pool for the whole run: its workers wait between intervals.
     result.threads = std::min(resolve_threads(options.threads), std::max(1, n));
     if (result.threads > 1) pool = std::make_unique<ThreadPool>(result.threads);
@@ -88,21 +88,9 @@ struct Simulation::Impl {
       }
     });
     for (int i = 0; i < n; ++i) {
-      RobotView& robot = robots[i];
-      if (robot.phase == RobotPhase::parked) continue;
-      memory[i].previous = plans[i].choice;
-      const RobotState end = paths[i].state_at(duration);
-      robot.state = {executor->position(i), end.heading, end.v};
-      if (plans[i].approach && paths[i].duration() <= duration + 1e-9) {
-        arrival[i] = t0 + paths[i].duration();
-        robot.phase = RobotPhase::parked;
-        robot.state.v = 0.0;
+      if (finish_interval(robots[i], memory[i], plans[i], executor->position(i), duration)) {
+        arrival[i] = t0 + plans[i].path.duration();
         ++parked;
-      } else if (plans[i].approach) {
-        robot.phase = RobotPhase::approach;
-        memory[i].approach = paths[i].suffix(duration);
-      } else {
-        robot.phase = RobotPhase::moving;
       }
     }
     t = t0 + duration;

@@ -4,10 +4,12 @@
 // path checks of coordination, so all three agree on where a plan goes.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "engine/robot_state.hpp"
+#include "scenes/arena.hpp"
 #include "scenes/params.hpp"
 
 namespace multinav {
@@ -44,6 +46,12 @@ class Trajectory {
   double duration() const { return duration_; }
   int piece_count() const { return count_; }
   const MotionPiece& piece(int k) const { return pieces_[k]; }
+  /// The largest speed along the whole path [m/s]: a piece's speed is monotone, so a knot's.
+  double max_speed() const {
+    double v = knots_[0].s.v;
+    for (int k = 1; k <= count_; ++k) v = std::max(v, knots_[k].s.v);
+    return v;
+  }
 
   /// The same motion seen from local time t0 on: starts at state_at(t0).
   Trajectory suffix(double t0) const;
@@ -103,6 +111,11 @@ Trajectory make_approach(const RobotState& s, const Vec2& goal, const Params& pa
 /// Fastest time from rest-or-`v0` to stop on a goal `distance` away along a straight line under the
 /// robot's limits (accelerate at a_max to v_max, brake at b_max): the straight-line lower bound.
 double straight_line_time(double distance, double v0, const Params& params);
+
+/// Whether the interval part [0, dT] of `path` takes the disk (radius_m + gap_m) further out of
+/// the arena than it starts, sampled at dT k / check_steps(dT), k = 1..: the wall rule of plans
+/// (Arena::kPlanGapM says which caller keeps which gap).
+bool leaves_arena(const Trajectory& path, const Params& params, const Arena& arena, double gap_m);
 
 /// Whether the final approach starts: `uniform`: d_goal <= max(d_min, v^2 / (2 b_max)) (SPEC 2);
 /// `fastest`: d_goal <= max(v^2 / (2 b_max) + v check_step_s, 2 radius_m) [ours].

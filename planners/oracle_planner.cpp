@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "engine/trajectory.hpp"
-#include "planners/nn_path.hpp"
 
 namespace multinav {
 
@@ -30,11 +29,9 @@ bool before(const Candidate& x, const Candidate& y) {
   return x.m > y.m;
 }
 
-// How far the disk is beyond the walls (the rule of coordination's leaves_arena: a path leaves the
-// arena when it gets further outside than it started).
-double outside_amount(const Vec2& p, double r, const OracleOptions& o) {
-  return std::max({0.0, r - p.x(), r - p.y(), p.x() - (o.arena_w - r), p.y() - (o.arena_h - r)});
-}
+// The oracle's walls are the disk itself, with no gap (Arena::kPlanGapM): its rule as documented
+// in the header, and the teacher's targets that the shipped network was trained on.
+constexpr double kOracleWallGapM = 0.0;
 
 }  // namespace
 
@@ -46,15 +43,14 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
   const double dt = params.dt_s, horizon = params.horizon_s;
   const double length = std::max(horizon, dt);
   const double goal_line = self.goal_heading();
-  const bool walls = options.arena_w > 0.0 && options.arena_h > 0.0;
+  const Arena& arena = options.arena;
+  const bool walls = arena.known();
   const double turn_limit = params.omega_max_rad_s() * dt;
-  const int wall_steps = std::max(1, static_cast<int>(std::ceil(dt / params.check_step_s)));
-  const double start_out = walls ? outside_amount(self.state.p, params.radius_m, options) : 0.0;
 
   // Clearance sample times over the look-ahead, visited coarse to fine (1/2, 1/4, ... of the
   // horizon first) so that a failing action is usually rejected after a few samples. t = 0 is
   // left out: its distance d0 never decides (feasibility asks for min(d_min, d0)).
-  const int n = std::max(1, static_cast<int>(std::ceil(horizon / params.check_step_s - 1e-9)));
+  const int n = params.check_steps(horizon, 1e-9);
   std::vector<double> times;
   std::vector<Vec2> other_at;
   {
@@ -111,21 +107,15 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
   }
   std::sort(cands.begin(), cands.end(), before);
 
-  auto violates = [&](Candidate& c, const FastPath& path) {
-    if (c.violates < 0) {
-      c.violates = 0;
-      for (int s = 1; s <= wall_steps && !c.violates; ++s) {
-        c.violates = outside_amount(path.position(dt * s / wall_steps), params.radius_m, options) >
-                     start_out + 1e-9;
-      }
-    }
+  auto violates = [&](Candidate& c, const Trajectory& path) {
+    if (c.violates < 0) c.violates = leaves_arena(path, params, arena, kOracleWallGapM) ? 1 : 0;
     return c.violates == 1;
   };
   // Smallest distance over the samples, or some value <= stop_at as soon as one is reached.
-  auto clearance = [&](const FastPath& path, double stop_at) {
+  auto clearance = [&](const Trajectory& path, double stop_at) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t s = 0; s < times.size(); ++s) {
-      best = std::min(best, (path.position(times[s]) - other_at[s]).norm());
+      best = std::min(best, (path.state_at(times[s]).p - other_at[s]).norm());
       if (best <= stop_at) break;
     }
     return best;
@@ -143,7 +133,7 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
   // Candidates are in preference order: the first feasible one is the answer.
   for (Candidate& c : cands) {
     if (c.violates == 1) continue;
-    const FastPath path(paths[c.path]);
+    const Trajectory& path = paths[c.path];
     const double clear = clearance(path, std::nextafter(need, -1.0));
     if (clear >= need && !violates(c, path)) return result_of(c, true, clear);
   }
@@ -155,7 +145,7 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
     double pick_clear = -1.0;
     for (Candidate& c : cands) {
       if (!allow_violations && c.violates == 1) continue;
-      const FastPath path(paths[c.path]);
+      const Trajectory& path = paths[c.path];
       const double clear = clearance(path, pick_clear);
       if (clear <= pick_clear) continue;
       if (!allow_violations && violates(c, path)) continue;

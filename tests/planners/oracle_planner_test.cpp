@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "engine/trajectory.hpp"
-#include "planners/nn_path.hpp"
 #include "planners/oracle_planner.hpp"
 
 namespace multinav {
@@ -96,8 +95,7 @@ TEST(Oracle, AvoidsWallsWhenItKnowsTheArena) {
   RobotView other = robot({9.0, 0.6}, 0.0, 0.0, {9.0, 0.6});
   other.phase = RobotPhase::parked;
   OracleOptions walls;
-  walls.arena_w = 19.95;
-  walls.arena_h = 19.95;
+  walls.arena = {19.95, 19.95};
   const OracleResult r = oracle_decision(self, other, p, walls);
   EXPECT_TRUE(r.feasible);
   EXPECT_GT(r.command.deviation_rad, 0.0);  // left, away from the wall
@@ -109,29 +107,12 @@ TEST(Oracle, IsDeterministicAndAPlanner) {
   std::vector<RobotView> robots = {robot({3, 3}, 45.0, 0.1, {17, 17}),
                                    robot({9, 9}, -135.0, 0.3, {2, 2})};
   const OraclePlanner planner;
-  const PlanRequest req{p, robots, 0, 1, (robots[1].state.p - robots[0].state.p).norm(), 0.0, {}};
+  const PlanRequest req{p,   robots, 0, 1, (robots[1].state.p - robots[0].state.p).norm(),
+                        0.0, {},     0, {}};
   const PlanCommand a = planner.plan(req), b = planner.plan(req);
   EXPECT_EQ(a.deviation_rad, b.deviation_rad);
   EXPECT_EQ(a.accel, b.accel);
   EXPECT_EQ(planner.name(), "oracle");
-}
-
-TEST(FastPath, MatchesStateAtExactly) {
-  const Params p = preset_params(Preset::safe);
-  for (double turn : {-170.0, -30.0, 0.0, 45.0, 120.0}) {
-    for (double v0 : {0.0, 0.1, 0.3}) {
-      RobotState s;
-      s.p = Vec2(3, 4);
-      s.heading = 0.7;
-      s.v = v0;
-      const Trajectory t = make_segment(s, s.heading + deg_to_rad(turn), 0.03, 16.0, p);
-      const FastPath f(t);
-      for (double x = -1.0; x <= 17.0; x += 0.37) {
-        EXPECT_EQ(f.position(x), t.state_at(x).p) << turn << " " << v0 << " " << x;
-      }
-      EXPECT_GE(f.max_speed(), t.end().v);
-    }
-  }
 }
 
 }  // namespace
