@@ -1,3 +1,4 @@
-# tests for foundation: atomic file IO and signals, the parallel-for.
+# tests for foundation: atomic file IO and signals, the parallel-for, the input reader.
 multinav_add_test(foundation_file_io_test file_io_test.cpp LIBS multinav_scenes)  # scenes: the shared test::TempDir
 multinav_add_test(foundation_parallel_test parallel_test.cpp LIBS multinav_foundation)
+multinav_add_test(foundation_json_input_test json_input_test.cpp LIBS multinav_foundation)
