@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <initializer_list>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "scenes/foundation/json_input.hpp"
 
 namespace multinav {
 
@@ -192,98 +193,56 @@ nlohmann::json ga_state_to_json(const GaState& state) {
 
 namespace {
 
-[[noreturn]] void bad(const std::string& source, const std::string& field,
-                      const std::string& problem) {
-  throw std::invalid_argument(source + ": " + field + ": " + problem);
-}
-
-/// Rejects keys `j` (an object) has beyond `known`, as the network reader does.
-void only_keys(const nlohmann::json& j, std::initializer_list<const char*> known,
-               const std::string& source, const std::string& prefix) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    bool ok = false;
-    for (const char* k : known) ok = ok || it.key() == k;
-    if (!ok) bad(source, prefix + it.key(), "unknown key");
-  }
-}
-
-const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& source,
-                            const std::string& prefix) {
-  auto it = j.find(key);
-  if (it == j.end()) bad(source, prefix + key, "missing");
-  return *it;
-}
-
-double finite_number(const nlohmann::json& v, const std::string& source, const std::string& name) {
-  if (!v.is_number()) bad(source, name, "expected a number");
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) bad(source, name, "not finite");
-  return x;
-}
-
 /// A fitness: finite and >= 0 (both fitness modes sum non-negative terms; lower is better).
-double fitness_value(const nlohmann::json& v, const std::string& source, const std::string& name) {
-  const double x = finite_number(v, source, name);
-  if (x < 0.0) bad(source, name, "a fitness is >= 0");
+double fitness_value(const JsonReader& in, const nlohmann::json& v, const std::string& field) {
+  const double x = in.number(v, field);
+  if (x < 0.0) in.fail(field, "a fitness is >= 0");
   return x;
-}
-
-BitString bit_field(const nlohmann::json& v, int bits, const std::string& source,
-                    const std::string& name) {
-  if (!v.is_string()) bad(source, name, "expected a bit string");
-  const std::string s = v.get<std::string>();
-  if (s.size() != static_cast<std::size_t>(bits)) {
-    bad(source, name,
-        "has " + std::to_string(s.size()) + " bits, expected " + std::to_string(bits));
-  }
-  return bits_from_string(s, source + ": " + name);
 }
 
 }  // namespace
 
 GaState ga_state_from_json(const nlohmann::json& j, int bits, int population,
                            const std::string& source) {
+  const JsonReader in(source);
   const std::string p = "ga.";
-  if (!j.is_object()) bad(source, "ga", "expected an object");
-  only_keys(j,
-            {"generation", "rng_state", "best_fitness", "best", "curve", "fitness", "population"},
-            source, p);
+  in.object(j, "ga");
+  in.only_keys(
+      j, {"generation", "rng_state", "best_fitness", "best", "curve", "fitness", "population"},
+      "ga");
   GaState s;
-  const auto& gen = field(j, "generation", source, p);
-  if (!gen.is_number_integer() || gen.get<long long>() < 0 || gen.get<long long>() > 1000000) {
-    bad(source, p + "generation", "expected an integer in [0, 1000000]");
+  s.generation = static_cast<int>(
+      in.integer_in(in.required(j, "generation", p + "generation"), p + "generation", 0, 1000000));
+  const std::string rng = in.string(in.required(j, "rng_state", p + "rng_state"), p + "rng_state");
+  if (rng.size() != 16 || rng.find_first_not_of("0123456789abcdef") != std::string::npos) {
+    in.fail(p + "rng_state", "expected 16 lowercase hexadecimal digits");
   }
-  s.generation = gen.get<int>();
-  const auto& rs = field(j, "rng_state", source, p);
-  if (!rs.is_string() || rs.get<std::string>().size() != 16 ||
-      rs.get<std::string>().find_first_not_of("0123456789abcdef") != std::string::npos) {
-    bad(source, p + "rng_state", "expected 16 lowercase hexadecimal digits");
-  }
-  s.rng_state = std::stoull(rs.get<std::string>(), nullptr, 16);
-  s.best_fitness = fitness_value(field(j, "best_fitness", source, p), source, p + "best_fitness");
-  s.best = bit_field(field(j, "best", source, p), bits, source, p + "best");
+  s.rng_state = std::stoull(rng, nullptr, 16);
+  s.best_fitness =
+      fitness_value(in, in.required(j, "best_fitness", p + "best_fitness"), p + "best_fitness");
+  s.best = read_bit_string(in, in.required(j, "best", p + "best"), bits, p + "best");
 
-  const auto& curve = field(j, "curve", source, p);
-  if (!curve.is_array() || curve.size() != static_cast<std::size_t>(s.generation) + 1) {
-    bad(source, p + "curve", "expected an array of generation + 1 rows");
+  const nlohmann::json& curve = in.array(in.required(j, "curve", p + "curve"), p + "curve");
+  if (curve.size() != static_cast<std::size_t>(s.generation) + 1) {
+    in.fail(p + "curve", "expected an array of generation + 1 rows");
   }
   for (std::size_t r = 0; r < curve.size(); ++r) {
     const std::string name = p + "curve[" + std::to_string(r) + "]";
     const auto& row = curve[r];
     if (!row.is_array() || row.size() != 3 || !row[0].is_number_integer() ||
         row[0].get<long long>() != static_cast<long long>(r)) {
-      bad(source, name, "expected [generation, best, mean] with generation " + std::to_string(r));
+      in.fail(name, "expected [generation, best, mean] with generation " + std::to_string(r));
     }
-    s.curve.push_back({static_cast<int>(r), fitness_value(row[1], source, name + "[1]"),
-                       fitness_value(row[2], source, name + "[2]")});
+    s.curve.push_back({static_cast<int>(r), fitness_value(in, row[1], name + "[1]"),
+                       fitness_value(in, row[2], name + "[2]")});
   }
 
-  const auto& fit = field(j, "fitness", source, p);
-  if (!fit.is_array() || fit.size() != static_cast<std::size_t>(population)) {
-    bad(source, p + "fitness", "expected an array of " + std::to_string(population) + " numbers");
+  const nlohmann::json& fit = in.array(in.required(j, "fitness", p + "fitness"), p + "fitness");
+  if (fit.size() != static_cast<std::size_t>(population)) {
+    in.fail(p + "fitness", "expected an array of " + std::to_string(population) + " numbers");
   }
   for (std::size_t i = 0; i < fit.size(); ++i) {
-    s.fitness.push_back(fitness_value(fit[i], source, p + "fitness[" + std::to_string(i) + "]"));
+    s.fitness.push_back(fitness_value(in, fit[i], p + "fitness[" + std::to_string(i) + "]"));
   }
   // What step() derives from the fitness values must agree with them: the last curve row is the
   // population's best and mean, and best_fitness is the best of every generation's best.
@@ -294,27 +253,27 @@ GaState ga_state_from_json(const nlohmann::json& j, int bits, int population,
   }
   const GaCurvePoint& last = s.curve.back();
   if (last.best != lowest) {
-    bad(source, p + "curve[" + std::to_string(s.generation) + "][1]",
-        "is not the lowest of ga.fitness");
+    in.fail(p + "curve[" + std::to_string(s.generation) + "][1]",
+            "is not the lowest of ga.fitness");
   }
   const double mean = sum / static_cast<double>(s.fitness.size());
   if (std::abs(last.mean - mean) > 1e-9 * std::max(1.0, std::abs(mean))) {
-    bad(source, p + "curve[" + std::to_string(s.generation) + "][2]",
-        "is not the mean of ga.fitness");
+    in.fail(p + "curve[" + std::to_string(s.generation) + "][2]", "is not the mean of ga.fitness");
   }
   double best_ever = s.curve[0].best;
   for (const GaCurvePoint& c : s.curve) best_ever = std::min(best_ever, c.best);
   if (s.best_fitness != best_ever) {
-    bad(source, p + "best_fitness", "is not the lowest best fitness in ga.curve");
+    in.fail(p + "best_fitness", "is not the lowest best fitness in ga.curve");
   }
-  const auto& pop = field(j, "population", source, p);
-  if (!pop.is_array() || pop.size() != static_cast<std::size_t>(population)) {
-    bad(source, p + "population",
-        "expected an array of " + std::to_string(population) + " bit strings");
+  const nlohmann::json& pop =
+      in.array(in.required(j, "population", p + "population"), p + "population");
+  if (pop.size() != static_cast<std::size_t>(population)) {
+    in.fail(p + "population",
+            "expected an array of " + std::to_string(population) + " bit strings");
   }
   for (std::size_t i = 0; i < pop.size(); ++i) {
     s.population.push_back(
-        bit_field(pop[i], bits, source, p + "population[" + std::to_string(i) + "]"));
+        read_bit_string(in, pop[i], bits, p + "population[" + std::to_string(i) + "]"));
   }
   return s;
 }

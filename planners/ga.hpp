@@ -98,7 +98,7 @@ class GeneticAlgorithm {
 };
 
 /// GA state as JSON (checkpoints) and back. from_json validates every field against `bits` and
-/// `population`, throwing std::invalid_argument naming `source` and the field.
+/// `population`, throwing InputError naming `source` and the field.
 nlohmann::json ga_state_to_json(const GaState& state);
 GaState ga_state_from_json(const nlohmann::json& j, int bits, int population,
                            const std::string& source);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scenes/foundation/json_input.hpp"
+
 namespace multinav {
 
 unsigned read_field(std::span<const std::uint8_t> bits, int offset) {
@@ -103,6 +105,19 @@ std::string bits_to_string(std::span<const std::uint8_t> bits) {
   std::string s(bits.size(), '0');
   for (std::size_t i = 0; i < bits.size(); ++i) s[i] = bits[i] ? '1' : '0';
   return s;
+}
+
+BitString read_bit_string(const JsonReader& in, const nlohmann::json& value, int bits,
+                          const std::string& field) {
+  const std::string text = in.string(value, field);
+  if (text.size() != static_cast<std::size_t>(bits)) {
+    in.fail(field,
+            "has " + std::to_string(text.size()) + " bits, expected " + std::to_string(bits));
+  }
+  if (const std::size_t i = text.find_first_not_of("01"); i != std::string::npos) {
+    in.fail(field, "character " + std::to_string(i) + " is not '0' or '1'");
+  }
+  return bits_from_string(text, field);
 }
 
 BitString bits_from_string(const std::string& text, const std::string& what) {

@@ -21,9 +21,13 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "planners/nn_network.hpp"
 
 namespace multinav {
+
+class JsonReader;
 
 inline constexpr int kGenomeBits = 850;
 inline constexpr int kFieldBits = 10;
@@ -72,5 +76,9 @@ BitString canonical_genome(std::span<const std::uint8_t> bits);
 std::string bits_to_string(std::span<const std::uint8_t> bits);
 /// Parses a '0'/'1' string; throws std::invalid_argument naming `what` on any other character.
 BitString bits_from_string(const std::string& text, const std::string& what);
+/// A file's bit string of exactly `bits` '0'/'1' characters (a genome in a network file or a GA
+/// checkpoint); throws InputError naming `field`.
+BitString read_bit_string(const JsonReader& in, const nlohmann::json& value, int bits,
+                          const std::string& field);
 
 }  // namespace multinav

@@ -1,12 +1,13 @@
 #include "planners/nn_file.hpp"
 
 #include <cmath>
+#include <optional>
 #include <set>
-#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "scenes/foundation/file_io.hpp"
+#include "scenes/foundation/json_input.hpp"
 
 namespace multinav {
 
@@ -19,69 +20,17 @@ using nlohmann::ordered_json;
 // hand-edited file with rounded numbers still loads while a real mismatch is caught.
 constexpr double kListTolerance = 1e-6;
 
-[[noreturn]] void fail(const std::string& source, const std::string& field,
-                       const std::string& problem) {
-  throw std::invalid_argument(source + ": " + field + ": " + problem);
-}
-
-const json& member(const json& obj, const char* key, const std::string& source,
-                   const std::string& where) {
-  auto it = obj.find(key);
-  if (it == obj.end()) fail(source, where.empty() ? key : where + "." + key, "missing");
-  return *it;
-}
-
-void check_keys(const json& obj, std::initializer_list<const char*> allowed,
-                const std::string& source, const std::string& where) {
-  for (auto it = obj.begin(); it != obj.end(); ++it) {
-    bool ok = false;
-    for (const char* k : allowed) ok = ok || it.key() == k;
-    if (!ok) {
-      fail(source, where.empty() ? it.key() : where + "." + it.key(), "unknown key");
-    }
-  }
-}
-
-double get_number(const json& v, const std::string& source, const std::string& field, double lo,
-                  double hi) {
-  if (!v.is_number()) fail(source, field, "expected a number");
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) fail(source, field, "not finite");
-  if (x < lo || x > hi) {
-    fail(
-        source, field,
-        std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return x;
-}
-
-long long get_int(const json& v, const std::string& source, const std::string& field, long long lo,
-                  long long hi) {
-  if (!v.is_number_integer()) fail(source, field, "expected an integer");
-  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) {
-    fail(source, field, "too large");
-  }
-  const long long x = v.get<long long>();
-  if (x < lo || x > hi) {
-    fail(
-        source, field,
-        std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return x;
-}
-
-std::string get_string(const json& v, const std::string& source, const std::string& field) {
-  if (!v.is_string()) fail(source, field, "expected a string");
-  return v.get<std::string>();
-}
-
-void check_matches(double listed, double decoded, const std::string& source,
-                   const std::string& field) {
+void check_matches(double listed, double decoded, const JsonReader& in, const std::string& field) {
   if (std::abs(listed - decoded) > kListTolerance) {
-    fail(source, field,
-         "listed value " + std::to_string(listed) + " does not match the genome's " +
-             std::to_string(decoded));
+    in.fail(field, "listed value " + number_text(listed) + " does not match the genome's " +
+                       number_text(decoded));
   }
+}
+
+int int_field(const JsonReader& in, const json& object, const char* key, std::int64_t lo,
+              std::int64_t hi) {
+  const std::string field = std::string("training.") + key;
+  return static_cast<int>(in.integer_in(in.required(object, key, field), field, lo, hi));
 }
 
 }  // namespace
@@ -132,145 +81,100 @@ std::string format_network_file(const NetworkFile& file) {
 }
 
 NetworkFile parse_network_file(const std::string& text, const std::string& source) {
-  json j;
-  // A NUL byte would end nlohmann's parse early and silently accept what follows it.
-  if (text.find('\0') != std::string::npos) {
-    throw std::invalid_argument(source + ": not valid JSON: NUL byte at offset " +
-                                std::to_string(text.find('\0')));
-  }
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
-    throw std::invalid_argument(source + ": not valid JSON: " + e.what());
-  }
-  if (!j.is_object()) fail(source, "(top level)", "expected a JSON object");
-  check_keys(j, {"format", "about", "weight_range", "constants", "hidden", "genome", "training"},
-             source, "");
-  const std::string format = get_string(member(j, "format", source, ""), source, "format");
-  if (format != kNetworkFormat) {
-    fail(source, "format",
-         "\"" + format + "\" is not supported (expected \"" + std::string(kNetworkFormat) + "\")");
-  }
-  if (j.contains("about")) get_string(j["about"], source, "about");
+  const JsonReader in(source);
+  const json j = in.parse(text);
+  in.object(j, "top level");
+  in.only_keys(j, {"format", "about", "weight_range", "constants", "hidden", "genome", "training"},
+               "top level");
+  in.format(j, kNetworkFormat);
+  if (const json* about = in.optional(j, "about")) in.string(*about, "about");
 
   const std::string range_name =
-      get_string(member(j, "weight_range", source, ""), source, "weight_range");
-  WeightRange range;
-  if (range_name == weight_range_name(WeightRange::unit)) {
-    range = WeightRange::unit;
-  } else if (range_name == weight_range_name(WeightRange::symmetric)) {
-    range = WeightRange::symmetric;
-  } else {
-    fail(source, "weight_range", "\"" + range_name + "\" is not \"0..1\" or \"-1..1\"");
-  }
+      in.string(in.required(j, "weight_range", "weight_range"), "weight_range");
+  const std::optional<WeightRange> range = parse_weight_range(range_name);
+  if (!range) in.fail("weight_range", not_one_of_problem(range_name, "0..1, -1..1"));
 
-  const std::string genome_text = get_string(member(j, "genome", source, ""), source, "genome");
-  if (genome_text.size() != static_cast<std::size_t>(kGenomeBits)) {
-    fail(source, "genome",
-         "has " + std::to_string(genome_text.size()) + " bits, expected " +
-             std::to_string(kGenomeBits));
-  }
   NetworkFile file;
-  file.genome = bits_from_string(genome_text, source + ": genome");
-  file.net = decode_genome(file.genome, range);
+  file.genome = read_bit_string(in, in.required(j, "genome", "genome"), kGenomeBits, "genome");
+  file.net = decode_genome(file.genome, *range);
 
-  const json& constants = member(j, "constants", source, "");
-  if (!constants.is_object()) fail(source, "constants", "expected an object");
-  check_keys(constants, {"c1", "c2", "c3"}, source, "constants");
+  const json& constants = in.object(in.required(j, "constants", "constants"), "constants");
+  in.only_keys(constants, {"c1", "c2", "c3"}, "constants");
   const char* cnames[3] = {"c1", "c2", "c3"};
   for (int k = 0; k < 3; ++k) {
     const std::string field = std::string("constants.") + cnames[k];
-    const double c = get_number(member(constants, cnames[k], source, "constants"), source, field,
-                                kActivationMin, kActivationMax);
-    check_matches(c, file.net.c[k], source, field);
+    const double c = in.number_in(in.required(constants, cnames[k], field), field, kActivationMin,
+                                  kActivationMax);
+    check_matches(c, file.net.c[k], in, field);
   }
 
-  const json& hidden = member(j, "hidden", source, "");
-  if (!hidden.is_array()) fail(source, "hidden", "expected an array");
+  const json& hidden = in.array(in.required(j, "hidden", "hidden"), "hidden");
   if (hidden.size() > static_cast<std::size_t>(kMaxHiddenNeurons)) {
-    fail(source, "hidden",
-         "has " + std::to_string(hidden.size()) + " neurons, at most " +
-             std::to_string(kMaxHiddenNeurons) + " allowed");
+    in.fail("hidden", "has " + std::to_string(hidden.size()) + " neurons, at most " +
+                          std::to_string(kMaxHiddenNeurons) + " allowed");
   }
   std::set<int> listed;
-  const double lo = weight_min(range), hi = weight_max(range);
+  const double lo = weight_min(*range), hi = weight_max(*range);
   for (std::size_t i = 0; i < hidden.size(); ++i) {
     const std::string where = "hidden[" + std::to_string(i) + "]";
-    const json& h = hidden[i];
-    if (!h.is_object()) fail(source, where, "expected an object");
-    check_keys(h, {"neuron", "v1", "v2", "w1", "w2"}, source, where);
-    const int k = static_cast<int>(get_int(member(h, "neuron", source, where), source,
-                                           where + ".neuron", 0, kMaxHiddenNeurons - 1));
-    if (!listed.insert(k).second) fail(source, where + ".neuron", "neuron listed twice");
+    const json& h = in.object(hidden[i], where);
+    in.only_keys(h, {"neuron", "v1", "v2", "w1", "w2"}, where);
+    const std::string neuron = where + ".neuron";
+    const int k = static_cast<int>(
+        in.integer_in(in.required(h, "neuron", neuron), neuron, 0, kMaxHiddenNeurons - 1));
+    if (!listed.insert(k).second) in.fail(neuron, "neuron listed twice");
     const HiddenNeuron& n = file.net.hidden[k];
     if (!n.present) {
-      fail(source, where + ".neuron",
-           "neuron " + std::to_string(k) + " is absent in the genome (presence bit " +
-               std::to_string(presence_bit(k)) + " is 0)");
+      in.fail(neuron, "neuron " + std::to_string(k) + " is absent in the genome (presence bit " +
+                          std::to_string(presence_bit(k)) + " is 0)");
     }
     const char* wnames[4] = {"v1", "v2", "w1", "w2"};
     const double decoded[4] = {n.v1, n.v2, n.w1, n.w2};
     for (int f = 0; f < 4; ++f) {
       const std::string field = where + "." + wnames[f];
-      const double w = get_number(member(h, wnames[f], source, where), source, field, lo, hi);
-      check_matches(w, decoded[f], source, field);
+      const double w = in.number_in(in.required(h, wnames[f], field), field, lo, hi);
+      check_matches(w, decoded[f], in, field);
     }
   }
   for (int k = 0; k < kMaxHiddenNeurons; ++k) {
     if (file.net.hidden[k].present && !listed.count(k)) {
-      fail(source, "hidden",
-           "neuron " + std::to_string(k) + " is present in the genome but not listed");
+      in.fail("hidden", "neuron " + std::to_string(k) + " is present in the genome but not listed");
     }
   }
 
-  const json& t = member(j, "training", source, "");
-  if (!t.is_object()) fail(source, "training", "expected an object");
-  check_keys(t,
-             {"fitness", "preset", "seed", "generations", "population", "scenes", "robots",
-              "crossover", "mutation", "tournament", "elitism", "best_fitness", "command"},
-             source, "training");
+  const json& t = in.object(in.required(j, "training", "training"), "training");
+  in.only_keys(t,
+               {"fitness", "preset", "seed", "generations", "population", "scenes", "robots",
+                "crossover", "mutation", "tournament", "elitism", "best_fitness", "command"},
+               "training");
   TrainingRecord& r = file.training;
-  r.fitness = get_string(member(t, "fitness", source, "training"), source, "training.fitness");
+  r.fitness = in.string(in.required(t, "fitness", "training.fitness"), "training.fitness");
   if (r.fitness != "imitation" && r.fitness != "travel-time") {
-    fail(source, "training.fitness", "\"" + r.fitness + "\" is not imitation or travel-time");
+    in.fail("training.fitness", not_one_of_problem(r.fitness, "imitation, travel-time"));
   }
-  r.preset = get_string(member(t, "preset", source, "training"), source, "training.preset");
-  if (r.preset != "safe" && r.preset != "paper") {
-    fail(source, "training.preset", "\"" + r.preset + "\" is not safe or paper");
+  r.preset = in.string(in.required(t, "preset", "training.preset"), "training.preset");
+  if (!parse_preset(r.preset)) {
+    in.fail("training.preset", not_one_of_problem(r.preset, "safe, paper"));
   }
-  const json& seed = member(t, "seed", source, "training");
-  if (!seed.is_number_unsigned()) fail(source, "training.seed", "expected an unsigned integer");
-  r.seed = seed.get<std::uint64_t>();
-  r.generations = static_cast<int>(get_int(member(t, "generations", source, "training"), source,
-                                           "training.generations", 0, 1000000));
-  r.population = static_cast<int>(get_int(member(t, "population", source, "training"), source,
-                                          "training.population", 2, 100000));
-  r.scenes = static_cast<int>(
-      get_int(member(t, "scenes", source, "training"), source, "training.scenes", 1, 1000000));
-  r.robots = static_cast<int>(
-      get_int(member(t, "robots", source, "training"), source, "training.robots", 1, 100000));
+  r.seed = in.unsigned_integer(in.required(t, "seed", "training.seed"), "training.seed");
+  r.generations = int_field(in, t, "generations", 0, 1000000);
+  r.population = int_field(in, t, "population", 2, 100000);
+  r.scenes = int_field(in, t, "scenes", 1, 1000000);
+  r.robots = int_field(in, t, "robots", 1, 100000);
   r.crossover =
-      get_number(member(t, "crossover", source, "training"), source, "training.crossover", 0, 1);
+      in.number_in(in.required(t, "crossover", "training.crossover"), "training.crossover", 0, 1);
   r.mutation =
-      get_number(member(t, "mutation", source, "training"), source, "training.mutation", 0, 1);
-  r.tournament = static_cast<int>(get_int(member(t, "tournament", source, "training"), source,
-                                          "training.tournament", 1, 100000));
-  r.elitism = static_cast<int>(
-      get_int(member(t, "elitism", source, "training"), source, "training.elitism", 0, 100000));
-  r.best_fitness = get_number(member(t, "best_fitness", source, "training"), source,
-                              "training.best_fitness", -1e300, 1e300);
-  r.command = get_string(member(t, "command", source, "training"), source, "training.command");
+      in.number_in(in.required(t, "mutation", "training.mutation"), "training.mutation", 0, 1);
+  r.tournament = int_field(in, t, "tournament", 1, 100000);
+  r.elitism = int_field(in, t, "elitism", 0, 100000);
+  r.best_fitness = in.number_in(in.required(t, "best_fitness", "training.best_fitness"),
+                                "training.best_fitness", -1e300, 1e300);
+  r.command = in.string(in.required(t, "command", "training.command"), "training.command");
   return file;
 }
 
 NetworkFile load_network_file(const std::string& path) {
-  std::string text;
-  try {
-    text = read_text_file(path, kMaxNetworkFileBytes);
-  } catch (const FileError& e) {
-    throw std::invalid_argument(e.what());
-  }
-  return parse_network_file(text, path);
+  return parse_network_file(read_text_file(path, kMaxNetworkFileBytes), path);
 }
 
 }  // namespace multinav

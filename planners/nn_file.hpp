@@ -56,12 +56,12 @@ NetworkFile make_network_file(const BitString& genome, WeightRange range,
 std::string format_network_file(const NetworkFile& file);
 
 /// Parses and validates a network file's text; `source` names the file in messages. Throws
-/// std::invalid_argument naming the source and the field (wrong type, length, non-finite or
+/// InputError naming the source and the field (wrong type, length, non-finite or
 /// out-of-range value, listed weights or neurons not matching the genome, unknown keys).
 NetworkFile parse_network_file(const std::string& text, const std::string& source);
 
 /// Reads and parses a network file; every problem (also a missing or unreadable file) is thrown as
-/// std::invalid_argument naming the file.
+/// InputError naming the file.
 NetworkFile load_network_file(const std::string& path);
 
 /// The network shipped with multinav (planners/networks/default.json, embedded at build time);

@@ -17,6 +17,13 @@ const char* weight_range_name(WeightRange range) {
   return range == WeightRange::unit ? "0..1" : "-1..1";
 }
 
+std::optional<WeightRange> parse_weight_range(std::string_view name) {
+  for (WeightRange range : {WeightRange::unit, WeightRange::symmetric}) {
+    if (name == weight_range_name(range)) return range;
+  }
+  return std::nullopt;
+}
+
 int Network::hidden_count() const {
   int n = 0;
   for (const HiddenNeuron& h : hidden) n += h.present ? 1 : 0;

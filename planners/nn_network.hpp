@@ -10,6 +10,8 @@
 #pragma once
 
 #include <array>
+#include <optional>
+#include <string_view>
 
 #include "planners/planner.hpp"
 #include "scenes/params.hpp"
@@ -28,6 +30,8 @@ double weight_min(WeightRange range);
 double weight_max(WeightRange range);
 /// "0..1" / "-1..1", as in network files and on the command line.
 const char* weight_range_name(WeightRange range);
+/// The range weight_range_name gives `name`, if any.
+std::optional<WeightRange> parse_weight_range(std::string_view name);
 
 /// One slot of the hidden layer; absent slots keep their weights (they are part of the genome) but
 /// do not take part in the forward pass.

@@ -3,7 +3,7 @@
 // or draw a training curve. Everything here works from the saved report alone, so any report can
 // be drawn again later; the core libraries never include this header (only render/ uses OSMesa).
 //
-// Errors: bad input (report, CSV, options) throws RenderError (an std::invalid_argument, exit 2 in
+// Errors: bad input (report, CSV, options) throws RenderError (a multinav::InputError, exit 2 in
 // the CLI); file problems throw multinav::FileError. Nothing is written when an error is detected
 // before rendering starts: every output path is checked first and every file is written atomically.
 #pragma once
@@ -18,20 +18,19 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "scenes/foundation/geometry.hpp"
+#include "scenes/foundation/input_error.hpp"
 
 namespace multinav::render {
 
 /// Bad input to the renderer (options, CSV, missing tool); the message says what and where.
-class RenderError : public std::invalid_argument {
+class RenderError : public InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using InputError::InputError;
 };
 
 /// A report that does not follow "multinav-report/1"; the message names the source and the field.
-class ReportError : public RenderError {
- public:
-  using RenderError::RenderError;
-};
+/// The input error of every file (input_error.hpp), under the name render code has always used.
+using ReportError = InputError;
 
 inline constexpr const char* kReportFormat = "multinav-report/1";
 /// Image side limits [px] and frame-rate limits [frames per simulated second].
@@ -249,7 +248,7 @@ struct TrainingCurve {
 };
 
 /// Parses "generation,best_fitness,mean_fitness" CSV text strictly (exact header, three fields per
-/// row, integer increasing generations, finite numbers). Throws RenderError "source:line: ...".
+/// row, integer increasing generations, finite numbers). Throws RenderError "source: line N: ...".
 TrainingCurve parse_training_csv(std::string_view text, const std::string& source);
 
 /// Reads and parses a training CSV file.

@@ -9,33 +9,21 @@
 
 #include "render/render.hpp"
 #include "scenes/foundation/file_io.hpp"
+#include "scenes/foundation/json_input.hpp"
 
 namespace multinav::render {
 namespace {
 
 using nlohmann::json;
 
-class Checker {
+/// The shared JSON reader plus what reports need: required keys by object path, nullable numbers,
+/// and positions bounded for drawing.
+class Checker : public JsonReader {
  public:
-  explicit Checker(const std::string& source) : source_(source) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw ReportError(source_ + ": " + (field.empty() ? "" : field + ": ") + what);
-  }
-
-  static std::string type_name(const json& v) {
-    if (v.is_null()) return "null";
-    if (v.is_boolean()) return "a boolean";
-    if (v.is_number()) return "a number";
-    if (v.is_string()) return "a string";
-    if (v.is_array()) return "an array";
-    return "an object";
-  }
+  using JsonReader::JsonReader;
 
   const json& key(const json& obj, const std::string& where, const char* name) const {
-    const auto it = obj.find(name);
-    if (it == obj.end()) fail(where, std::string("missing key \"") + name + "\"");
-    return *it;
+    return required(obj, name, sub(where, name));
   }
   static std::string sub(const std::string& where, const char* name) {
     return where.empty() ? std::string(name) : where + "." + name;
@@ -44,39 +32,13 @@ class Checker {
     return where + "[" + std::to_string(i) + "]";
   }
 
-  const json& object(const json& v, const std::string& field) const {
-    if (!v.is_object()) fail(field, "expected an object, got " + type_name(v));
-    return v;
-  }
-  const json& array(const json& v, const std::string& field) const {
-    if (!v.is_array()) fail(field, "expected an array, got " + type_name(v));
-    return v;
-  }
-  double number(const json& v, const std::string& field) const {
-    if (!v.is_number()) fail(field, "expected a number, got " + type_name(v));
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(field, "expected a finite number");
-    return d;
-  }
   std::optional<double> number_or_null(const json& v, const std::string& field) const {
     if (v.is_null()) return std::nullopt;
     return number(v, field);
   }
   int integer(const json& v, const std::string& field) const {
-    if (!v.is_number_integer()) fail(field, "expected an integer, got " + type_name(v));
-    const auto i = v.get<std::int64_t>();
-    if (i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max()) {
-      fail(field, "integer out of range");
-    }
-    return static_cast<int>(i);
-  }
-  std::string string(const json& v, const std::string& field) const {
-    if (!v.is_string()) fail(field, "expected a string, got " + type_name(v));
-    return v.get<std::string>();
-  }
-  bool boolean(const json& v, const std::string& field) const {
-    if (!v.is_boolean()) fail(field, "expected true or false, got " + type_name(v));
-    return v.get<bool>();
+    return static_cast<int>(
+        integer_in(v, field, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
   }
   Vec2 vec2(const json& v, const std::string& field) const {
     if (!v.is_array() || v.size() != 2) fail(field, "expected [x, y]");
@@ -87,8 +49,9 @@ class Checker {
   double coordinate(const json& v, const std::string& field) const {
     const double d = number(v, field);
     if (std::abs(d) > kMaxCoordinate) {
-      fail(field,
-           "position " + json(d).dump() + " m is beyond +-" + json(kMaxCoordinate).dump() + " m");
+      fail(field, out_of_range_problem("position " + number_text(d) + " m",
+                                       "[-" + number_text(kMaxCoordinate) + ", " +
+                                           number_text(kMaxCoordinate) + "] m"));
     }
     return d;
   }
@@ -96,16 +59,13 @@ class Checker {
     if (!v.is_array() || v.size() != 2) fail(field, "expected [x, y]");
     return {coordinate(v[0], field + "[0]"), coordinate(v[1], field + "[1]")};
   }
-
- private:
-  const std::string& source_;
 };
 
 Role parse_role(const Checker& c, const std::string& s, const std::string& field) {
   if (s == "free") return Role::free;
   if (s == "zero") return Role::zero;
   if (s == "partial") return Role::partial;
-  c.fail(field, "\"" + s + "\" is not a role (free, zero or partial)");
+  c.fail(field, not_one_of_problem(s, "free, zero, partial"));
 }
 
 }  // namespace
@@ -119,14 +79,10 @@ int ReportView::index_of(int id) const {
 
 ReportView parse_report(const json& r, const std::string& source) {
   const Checker c(source);
-  if (!r.is_object()) c.fail("", "a report must be a JSON object, got " + Checker::type_name(r));
+  c.object(r, "top level");
   ReportView v;
   v.source = source;
-  const std::string format = c.string(c.key(r, "", "format"), "format");
-  if (format != kReportFormat) {
-    c.fail("format", "\"" + format + "\" is not a report format this version reads (expected \"" +
-                         kReportFormat + "\")");
-  }
+  c.format(r, kReportFormat);
   v.scene = c.string(c.key(r, "", "scene"), "scene");
   v.planner = c.string(c.key(r, "", "planner"), "planner");
   v.strategy = c.integer(c.key(r, "", "strategy"), "strategy");
@@ -135,7 +91,9 @@ ReportView parse_report(const json& r, const std::string& source) {
   }
   const Vec2 arena = c.vec2(c.key(r, "", "arena"), "arena");
   if (arena.x() <= 0 || arena.y() <= 0 || arena.x() > 1e6 || arena.y() > 1e6) {
-    c.fail("arena", "sides must be in (0, 1e6] m");
+    c.fail("arena", out_of_range_problem(
+                        "sides " + number_text(arena.x()) + " x " + number_text(arena.y()) + " m",
+                        "(0, 1e6]"));
   }
   v.arena_w = arena.x();
   v.arena_h = arena.y();
@@ -268,15 +226,7 @@ ReportView parse_report(const json& r, const std::string& source) {
 }
 
 ReportView load_report(const std::string& path) {
-  const std::string text = read_text_file(path, kMaxInputBytes);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
-    // nlohmann's message carries the line and column.
-    throw ReportError(path + ": invalid JSON: " + e.what());
-  }
-  return parse_report(j, path);
+  return parse_report(JsonReader(path).parse(read_text_file(path, kMaxInputBytes)), path);
 }
 
 PathSample sample_at(const RobotView& robot, double t_s) {

@@ -19,18 +19,24 @@ constexpr Rgba kInk{30, 30, 30, 255};
 constexpr Rgba kGrey{90, 90, 90, 255};
 constexpr Rgba kGridGrey{225, 225, 225, 255};
 
+std::string line_field(std::size_t line) {
+  return "line " + std::to_string(line);
+}
+
+// The JSON readers' field and wording (json_input.hpp), with the line as the field.
 [[noreturn]] void csv_fail(const std::string& source, std::size_t line, const std::string& what) {
-  throw RenderError(source + ":" + std::to_string(line) + ": " + what);
+  throw RenderError(source, line_field(line), what);
 }
 
 double parse_double(std::string_view f, const std::string& source, std::size_t line,
                     const char* name) {
   double v = 0;
   const auto res = std::from_chars(f.data(), f.data() + f.size(), v);
+  const std::string field = line_field(line) + ": " + name;
   if (f.empty() || res.ec != std::errc() || res.ptr != f.data() + f.size()) {
-    csv_fail(source, line, std::string(name) + " \"" + std::string(f) + "\" is not a number");
+    throw RenderError(source, field, "expected a number, got \"" + std::string(f) + "\"");
   }
-  if (!std::isfinite(v)) csv_fail(source, line, std::string(name) + " is not finite");
+  if (!std::isfinite(v)) throw RenderError(source, field, "expected a finite number");
   return v;
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenes/foundation/geometry.hpp"
+#include "scenes/foundation/json_input.hpp"
 
 namespace multinav {
 namespace {
@@ -240,27 +241,11 @@ std::string enum_choices() {
   return out;
 }
 
-/// Shortest text that reads back as the same double (nlohmann's number output).
-std::string number_text(double v) {
-  return nlohmann::json(v).dump();
-}
-
 bool in_range(const DoubleField& f, double v) {
   if (!std::isfinite(v)) return false;
   if (f.lo_open ? !(v > f.lo) : !(v >= f.lo)) return false;
   if (f.hi_open ? !(v < f.hi) : !(v <= f.hi)) return false;
   return true;
-}
-
-std::string json_type_name(const nlohmann::json& value) {
-  if (value.is_number_float()) return "a non-integer number";
-  if (value.is_number()) return "an integer";
-  if (value.is_string()) return "a string";
-  if (value.is_boolean()) return "a boolean";
-  if (value.is_null()) return "null";
-  if (value.is_array()) return "an array";
-  if (value.is_object()) return "an object";
-  return value.type_name();
 }
 
 /// Levenshtein distance, for "did you mean" suggestions; names are short.
@@ -303,8 +288,8 @@ std::string set_field(Params& params, const DoubleField& f, std::string_view all
                       const nlohmann::json& value) {
   if (!value.is_number()) return "expected a number, got " + json_type_name(value);
   const double v = value.get<double>();
-  if (!std::isfinite(v)) return "value is not a finite number";
-  if (!in_range(f, v)) return number_text(v) + " is out of range: allowed " + std::string(allowed);
+  if (!std::isfinite(v)) return "expected a finite number";
+  if (!in_range(f, v)) return out_of_range_problem(number_text(v), allowed);
   params.*f.member = v;
   return {};
 }
@@ -314,17 +299,17 @@ std::string set_field(Params& params, const IntField& f, std::string_view allowe
   if (!value.is_number_integer() && !value.is_number_unsigned()) {
     return "expected an integer, got " + json_type_name(value);
   }
-  const std::string range(allowed);
   if (value.is_number_unsigned()) {
     const auto v = value.get<std::uint64_t>();
-    if (v > static_cast<std::uint64_t>(f.hi)) {
-      return std::to_string(v) + " is out of range: allowed " + range;
+    // nlohmann stores every non-negative integer as unsigned, so the lower limit applies here too.
+    if (v < static_cast<std::uint64_t>(f.lo) || v > static_cast<std::uint64_t>(f.hi)) {
+      return out_of_range_problem(value.dump(), allowed);
     }
     params.*f.member = static_cast<int>(v);
     return {};
   }
   const auto v = value.get<std::int64_t>();
-  if (v < f.lo || v > f.hi) return std::to_string(v) + " is out of range: allowed " + range;
+  if (v < f.lo || v > f.hi) return out_of_range_problem(value.dump(), allowed);
   params.*f.member = static_cast<int>(v);
   return {};
 }
@@ -347,7 +332,7 @@ std::string set_field(Params& params, const EnumField<Enum>& f, std::string_view
         return {};
       }
     }
-    return "\"" + text + "\" is not allowed: expected one of " + enum_choices<Enum>();
+    return not_one_of_problem(text, enum_choices<Enum>());
   }
   return "expected a string (one of " + enum_choices<Enum>() + "), got " + json_type_name(value);
 }
@@ -369,14 +354,12 @@ nlohmann::json get_field(const Params& params, const EnumField<Enum>& f) {
 /// Range check of a value already in a Params (which code may have set directly).
 std::string check_field(const Params& params, const DoubleField& f, std::string_view allowed) {
   const double v = params.*f.member;
-  if (!in_range(f, v)) return number_text(v) + " is out of range: allowed " + std::string(allowed);
+  if (!in_range(f, v)) return out_of_range_problem(number_text(v), allowed);
   return {};
 }
 std::string check_field(const Params& params, const IntField& f, std::string_view allowed) {
   const int v = params.*f.member;
-  if (v < f.lo || v > f.hi) {
-    return std::to_string(v) + " is out of range: allowed " + std::string(allowed);
-  }
+  if (v < f.lo || v > f.hi) return out_of_range_problem(std::to_string(v), allowed);
   return {};
 }
 std::string check_field(const Params&, const BoolField&, std::string_view) {

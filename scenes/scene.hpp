@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenes/foundation/geometry.hpp"
+#include "scenes/foundation/input_error.hpp"
 #include "scenes/params.hpp"
 
 namespace multinav {
@@ -36,11 +37,9 @@ struct Scene {
   std::vector<RobotSpec> robots;
 };
 
-/// Bad input: the message names the file (or source), the robot or field, and the problem.
-class SceneError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// A bad scene: the message names the file (or source), the robot or field, and the problem.
+/// The input error of every file (input_error.hpp), under the name scene code has always used.
+using SceneError = InputError;
 
 /// Largest scene accepted (robots) and largest scene file [bytes]; documented in the README.
 inline constexpr std::size_t kMaxRobots = 200000;

@@ -25,7 +25,7 @@ std::string point_text(const Vec2& p) {
 
 [[noreturn]] void fail(const std::string& source, const std::string& where,
                        const std::string& problem) {
-  throw SceneError(source + ": " + where + ": " + problem);
+  throw SceneError(source, where, problem);
 }
 
 /// A start or goal must lie in the arena with its centre at least 2 radii from every wall: the disk

@@ -13,9 +13,9 @@
 namespace multinav::cli {
 
 /// Bad command-line usage or input: printed as "multinav: error: ..." with exit status 2.
-class UsageError : public std::runtime_error {
+class UsageError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 /// Whether stderr is a terminal (progress bars) or a file/pipe (plain lines).

@@ -1,6 +1,6 @@
 // The `multinav` subcommands. Each registers itself on the CLI11 app and, when it runs, stores its
 // exit status in `exit_code` (0 success, 1 completed but not collision-free / not all arrived,
-// 2 bad input or usage). Bad input is reported by throwing UsageError (or SceneError, FileError).
+// 2 bad input or usage). Bad input is reported by throwing an InputError (UsageError, FileError).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,11 +1,10 @@
 // multinav: the command-line entry point. Thin: subcommands live in cmd_*.cpp.
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 
 #include <CLI/CLI.hpp>
 
-#include "scenes/foundation/file_io.hpp"
-#include "scenes/scene.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 
@@ -28,16 +27,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
-  } catch (const multinav::cli::UsageError& e) {
-    std::fprintf(stderr, "multinav: error: %s\n", e.what());
-    return 2;
-  } catch (const multinav::SceneError& e) {
-    std::fprintf(stderr, "multinav: error: %s\n", e.what());
-    return 2;
-  } catch (const multinav::FileError& e) {
-    std::fprintf(stderr, "multinav: error: %s\n", e.what());
-    return 2;
   } catch (const std::invalid_argument& e) {
+    // multinav::InputError (every input file, the command line, file access) is one; so are the
+    // libraries' argument checks the user's input reaches (an unknown planner name, ...).
     std::fprintf(stderr, "multinav: error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <mutex>
 #include <stdexcept>
 
@@ -14,6 +13,7 @@
 #include "planners/nn_path.hpp"
 #include "planners/nn_planner.hpp"
 #include "planners/oracle_planner.hpp"
+#include "scenes/foundation/json_input.hpp"
 #include "scenes/foundation/rng.hpp"
 
 namespace multinav {
@@ -33,15 +33,6 @@ std::string check_training_options(const TrainingOptions& o) {
   if (o.robots < 1 || o.robots > 1000) return "robots must be in [1, 1000]";
   return check_ga_params(o.ga);
 }
-
-namespace {
-
-// Shortest text that reads back as the same double ("0.5", "0.003").
-std::string number_text(double x) {
-  return nlohmann::json(x).dump();
-}
-
-}  // namespace
 
 std::string training_command(const TrainingOptions& o) {
   std::string cmd = "multinav train --fitness " + std::string(fitness_mode_name(o.fitness)) +
@@ -349,119 +340,63 @@ std::string format_checkpoint(const Checkpoint& c) {
 
 namespace {
 
-[[noreturn]] void bad(const std::string& source, const std::string& field,
-                      const std::string& problem) {
-  throw std::invalid_argument(source + ": " + field + ": " + problem);
+int int_option(const JsonReader& in, const nlohmann::json& options, const char* key,
+               std::int64_t lo, std::int64_t hi) {
+  const std::string field = std::string("options.") + key;
+  return static_cast<int>(in.integer_in(in.required(options, key, field), field, lo, hi));
 }
 
-/// Rejects keys `j` (an object) has beyond `known`, as the network reader does.
-void only_keys(const nlohmann::json& j, std::initializer_list<const char*> known,
-               const std::string& source, const std::string& prefix) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    bool ok = false;
-    for (const char* k : known) ok = ok || it.key() == k;
-    if (!ok) bad(source, prefix + it.key(), "unknown key");
-  }
+double probability_option(const JsonReader& in, const nlohmann::json& options, const char* key) {
+  const std::string field = std::string("options.") + key;
+  return in.number_in(in.required(options, key, field), field, 0, 1);
 }
 
-const nlohmann::json& need(const nlohmann::json& j, const char* key, const std::string& source,
-                           const std::string& prefix) {
-  auto it = j.find(key);
-  if (it == j.end()) bad(source, prefix + key, "missing");
-  return *it;
-}
-
-long long int_in(const nlohmann::json& v, long long lo, long long hi, const std::string& source,
-                 const std::string& name) {
-  if (!v.is_number_integer()) bad(source, name, "expected an integer");
-  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) {
-    bad(source, name, "out of range");
-  }
-  const long long x = v.get<long long>();
-  if (x < lo || x > hi) {
-    bad(source, name, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return x;
-}
-
-std::string text_of(const nlohmann::json& v, const std::string& source, const std::string& name) {
-  if (!v.is_string()) bad(source, name, "expected a string");
-  return v.get<std::string>();
-}
-
-double prob(const nlohmann::json& v, const std::string& source, const std::string& name) {
-  if (!v.is_number()) bad(source, name, "expected a number");
-  const double x = v.get<double>();
-  if (!(x >= 0.0 && x <= 1.0)) bad(source, name, "must be in [0, 1]");
-  return x;
+std::string string_option(const JsonReader& in, const nlohmann::json& options, const char* key) {
+  const std::string field = std::string("options.") + key;
+  return in.string(in.required(options, key, field), field);
 }
 
 }  // namespace
 
 Checkpoint parse_checkpoint(const std::string& text, const std::string& source) {
-  nlohmann::json j;
-  // A NUL byte would end nlohmann's parse early and silently accept what follows it.
-  if (text.find('\0') != std::string::npos) {
-    throw std::invalid_argument(source + ": not valid JSON: NUL byte at offset " +
-                                std::to_string(text.find('\0')));
-  }
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
-    throw std::invalid_argument(source + ": not valid JSON: " + e.what());
-  }
-  if (!j.is_object()) bad(source, "(top level)", "expected a JSON object");
-  only_keys(j, {"format", "options", "ga"}, source, "");
-  const std::string format = text_of(need(j, "format", source, ""), source, "format");
-  if (format != kCheckpointFormat) {
-    bad(source, "format", "\"" + format + "\" is not \"" + std::string(kCheckpointFormat) + "\"");
-  }
-  const nlohmann::json& o = need(j, "options", source, "");
-  if (!o.is_object()) bad(source, "options", "expected an object");
-  const std::string p = "options.";
-  only_keys(o,
-            {"fitness", "preset", "scenes", "robots", "seed", "weights", "population",
-             "generations", "crossover", "mutation", "tournament", "elitism", "out", "curve"},
-            source, p);
+  const JsonReader in(source);
+  const nlohmann::json j = in.parse(text);
+  in.object(j, "top level");
+  in.only_keys(j, {"format", "options", "ga"}, "top level");
+  in.format(j, kCheckpointFormat);
+  const nlohmann::json& o = in.object(in.required(j, "options", "options"), "options");
+  in.only_keys(o,
+               {"fitness", "preset", "scenes", "robots", "seed", "weights", "population",
+                "generations", "crossover", "mutation", "tournament", "elitism", "out", "curve"},
+               "options");
   Checkpoint c;
   TrainingOptions& t = c.options;
-  const std::string fitness = text_of(need(o, "fitness", source, p), source, p + "fitness");
+  const std::string fitness = string_option(in, o, "fitness");
   const auto mode = parse_fitness_mode(fitness);
-  if (!mode) bad(source, p + "fitness", "\"" + fitness + "\" is not imitation or travel-time");
+  if (!mode) in.fail("options.fitness", not_one_of_problem(fitness, "imitation, travel-time"));
   t.fitness = *mode;
-  const std::string preset = text_of(need(o, "preset", source, p), source, p + "preset");
+  const std::string preset = string_option(in, o, "preset");
   const auto pr = parse_preset(preset);
-  if (!pr) bad(source, p + "preset", "\"" + preset + "\" is not safe or paper");
+  if (!pr) in.fail("options.preset", not_one_of_problem(preset, "safe, paper"));
   t.preset = *pr;
-  t.scenes =
-      static_cast<int>(int_in(need(o, "scenes", source, p), 1, 100000, source, p + "scenes"));
-  t.robots = static_cast<int>(int_in(need(o, "robots", source, p), 1, 1000, source, p + "robots"));
-  const nlohmann::json& seed = need(o, "seed", source, p);
-  if (!seed.is_number_unsigned()) bad(source, p + "seed", "expected an unsigned integer");
-  t.seed = seed.get<std::uint64_t>();
-  const std::string weights = text_of(need(o, "weights", source, p), source, p + "weights");
-  if (weights == weight_range_name(WeightRange::unit)) {
-    t.weights = WeightRange::unit;
-  } else if (weights == weight_range_name(WeightRange::symmetric)) {
-    t.weights = WeightRange::symmetric;
-  } else {
-    bad(source, p + "weights", "\"" + weights + "\" is not 0..1 or -1..1");
-  }
-  t.ga.population = static_cast<int>(
-      int_in(need(o, "population", source, p), 2, 100000, source, p + "population"));
-  t.ga.generations = static_cast<int>(
-      int_in(need(o, "generations", source, p), 0, 1000000, source, p + "generations"));
-  t.ga.crossover = prob(need(o, "crossover", source, p), source, p + "crossover");
-  t.ga.mutation = prob(need(o, "mutation", source, p), source, p + "mutation");
-  t.ga.tournament = static_cast<int>(
-      int_in(need(o, "tournament", source, p), 1, t.ga.population, source, p + "tournament"));
-  t.ga.elitism = static_cast<int>(
-      int_in(need(o, "elitism", source, p), 0, t.ga.population - 1, source, p + "elitism"));
-  c.out_path = text_of(need(o, "out", source, p), source, p + "out");
-  c.curve_path = text_of(need(o, "curve", source, p), source, p + "curve");
-  c.state = ga_state_from_json(need(j, "ga", source, ""), kGenomeBits, t.ga.population, source);
+  t.scenes = int_option(in, o, "scenes", 1, 100000);
+  t.robots = int_option(in, o, "robots", 1, 1000);
+  t.seed = in.unsigned_integer(in.required(o, "seed", "options.seed"), "options.seed");
+  const std::string weights = string_option(in, o, "weights");
+  const auto range = parse_weight_range(weights);
+  if (!range) in.fail("options.weights", not_one_of_problem(weights, "0..1, -1..1"));
+  t.weights = *range;
+  t.ga.population = int_option(in, o, "population", 2, 100000);
+  t.ga.generations = int_option(in, o, "generations", 0, 1000000);
+  t.ga.crossover = probability_option(in, o, "crossover");
+  t.ga.mutation = probability_option(in, o, "mutation");
+  t.ga.tournament = int_option(in, o, "tournament", 1, t.ga.population);
+  t.ga.elitism = int_option(in, o, "elitism", 0, t.ga.population - 1);
+  c.out_path = string_option(in, o, "out");
+  c.curve_path = string_option(in, o, "curve");
+  c.state = ga_state_from_json(in.required(j, "ga", "ga"), kGenomeBits, t.ga.population, source);
   if (c.state.generation > t.ga.generations) {
-    bad(source, "ga.generation", "is beyond options.generations");
+    in.fail("ga.generation", "is beyond options.generations");
   }
   return c;
 }

@@ -200,7 +200,7 @@ struct Checkpoint {
 
 /// Checkpoint JSON text (format multinav-train-checkpoint/1).
 std::string format_checkpoint(const Checkpoint& checkpoint);
-/// Parses and validates a checkpoint; throws std::invalid_argument naming `source` and the field.
+/// Parses and validates a checkpoint; throws InputError naming `source` and the field.
 Checkpoint parse_checkpoint(const std::string& text, const std::string& source);
 
 }  // namespace multinav

@@ -10,12 +10,14 @@
 #include <string_view>
 #include <vector>
 
+#include "scenes/foundation/input_error.hpp"
+
 namespace multinav {
 
 /// A file could not be read or written; the message names the file and the reason.
-class FileError : public std::runtime_error {
+class FileError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 /// Reads a whole regular file of at most `max_bytes`. Throws FileError for a missing file, a

@@ -186,7 +186,7 @@ TEST(ReportTest, NullEndTimeFallsBackToLastSample) {
 TEST(ReportTest, RejectsBadReportsNamingTheField) {
   json j = base_report();
   j.erase("arena");
-  EXPECT_NE(expect_report_error(j).find("missing key \"arena\""), std::string::npos);
+  EXPECT_NE(expect_report_error(j).find("bad.json: arena: missing"), std::string::npos);
 
   j = base_report();
   j["format"] = "something-else/2";
@@ -225,7 +225,8 @@ TEST(ReportTest, RejectsBadReportsNamingTheField) {
   j["robots"][1]["id"] = 1;
   EXPECT_NE(expect_report_error(j).find("robots[1].id"), std::string::npos);
 
-  EXPECT_NE(expect_report_error(json::array()).find("JSON object"), std::string::npos);
+  EXPECT_NE(expect_report_error(json::array()).find("top level: expected an object, got an array"),
+            std::string::npos);
 }
 
 TEST(ReportTest, LoadReportErrors) {
@@ -496,21 +497,21 @@ TEST(TrainingCsvTest, ParsesStrictly) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(error("gen,best,mean\n0,1,2\n").find("c.csv:1:"), std::string::npos);
-  EXPECT_NE(error("").find("c.csv:1:"), std::string::npos);
+  EXPECT_NE(error("gen,best,mean\n0,1,2\n").find("c.csv: line 1:"), std::string::npos);
+  EXPECT_NE(error("").find("c.csv: line 1:"), std::string::npos);
   EXPECT_NE(error("generation,best_fitness,mean_fitness\n").find("no generations"),
             std::string::npos);
-  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2\n1,x,2\n").find("c.csv:3:"),
+  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2\n1,x,2\n").find("c.csv: line 3:"),
             std::string::npos);
   EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2\n0,1,2\n").find("must increase"),
             std::string::npos);
-  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1\n").find("c.csv:2:"),
+  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1\n").find("c.csv: line 2:"),
             std::string::npos);
-  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2,3\n").find("c.csv:2:"),
+  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2,3\n").find("c.csv: line 2:"),
             std::string::npos);
   EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,inf\n").find("finite"),
             std::string::npos);
-  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2\n\n1,1,2\n").find("c.csv:3:"),
+  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2\n\n1,1,2\n").find("c.csv: line 3:"),
             std::string::npos);
   EXPECT_NE(error("generation,best_fitness,mean_fitness\n1.5,1,2\n").find("generation"),
             std::string::npos);

@@ -251,18 +251,19 @@ TEST_F(Cli, BadNetworkFiles) {
                   {"hidden[0].v1", "does not match the genome"});
   expect_rejected(net_run(variant("extra.json", [](auto& j) { j["extra"] = 1; })),
                   {"extra", "unknown key"});
-  expect_rejected(net_run(input("array.json", "[1, 2, 3]")), {"array.json", "JSON object"});
-  expect_rejected(net_run(input("junk.json", "{\"format\": ")), {"junk.json", "not valid JSON"});
+  expect_rejected(net_run(input("array.json", "[1, 2, 3]")),
+                  {"array.json: top level", "expected an object"});
+  expect_rejected(net_run(input("junk.json", "{\"format\": ")), {"junk.json", "invalid JSON"});
   // Found by fuzz_network: a number beyond the double range is nlohmann's out_of_range, not a
   // parse_error, and escaped as an internal error (exit 3).
   expect_rejected(net_run(input("overflow.json", R"({"format": 1e999})")),
-                  {"overflow.json", "not valid JSON", "number overflow"});
+                  {"overflow.json", "invalid JSON", "number overflow"});
 }
 
 TEST_F(Cli, BadReportsCsvsAndCheckpoints) {
   const std::string plot = work("plot.png");
   expect_rejected({"render", input("empty.json", "{}"), "--plot", plot},
-                  {"empty.json", "missing key \"format\""});
+                  {"empty.json: format: missing"});
   expect_rejected({"render", input("junk.json", "{\"format\""), "--plot", plot},
                   {"junk.json", "invalid JSON"});
   expect_rejected(
@@ -271,9 +272,9 @@ TEST_F(Cli, BadReportsCsvsAndCheckpoints) {
   expect_rejected(
       {"render-training", input("bad.csv", "generation,best_fitness,mean_fitness\n0,1,x\n"),
        "--plot", plot},
-      {"bad.csv:2:", "mean_fitness", "not a number"});
+      {"bad.csv: line 2: mean_fitness", "expected a number"});
   expect_rejected({"render-training", input("header.csv", "gen,best\n0,1\n"), "--plot", plot},
-                  {"header.csv:1:", "expected the header"});
+                  {"header.csv: line 1:", "expected the header"});
   expect_rejected(
       {"train", "--resume", input("cp.json", R"({"format": "multinav-train-checkpoint/1"})")},
       {"cp.json", "options"});
@@ -283,7 +284,7 @@ TEST_F(Cli, BadReportsCsvsAndCheckpoints) {
   expect_rejected({"render", input("overflow.json", R"({"format": 1e999})"), "--plot", plot},
                   {"overflow.json", "invalid JSON", "number overflow"});
   expect_rejected({"train", "--resume", input("overflow.json", R"({"format": 1e999})")},
-                  {"overflow.json", "not valid JSON", "number overflow"});
+                  {"overflow.json", "invalid JSON", "number overflow"});
 }
 
 // A 2 GB file (sparse: no disk used) is refused by its size before anything is read.

@@ -408,10 +408,10 @@ TEST_F(Reliability, CheckpointValuesAreChecked) {
   resume_with("extra.json", ck, {"extra", "unknown key"});
   ck = good;
   ck["options"]["colour"] = "red";
-  resume_with("opt.json", ck, {"options.colour", "unknown key"});
+  resume_with("opt.json", ck, {"options: unknown key \"colour\""});
   ck = good;
   ck["ga"]["note"] = "x";
-  resume_with("ga.json", ck, {"ga.note", "unknown key"});
+  resume_with("ga.json", ck, {"ga: unknown key \"note\""});
   // The unmodified checkpoint still resumes.
   r = run(
       {"train", "--resume", input("ok.json", good.dump()), "--out", work("n2.json"), "--quiet"});

@@ -293,18 +293,6 @@ void plot(const PyResult& r, const std::string& png, const std::string& svg, con
   render::write_path_plot(view, options, render::PlotOutputs{png, svg, pdf});
 }
 
-void translate(std::exception_ptr p) {
-  try {
-    if (p) std::rethrow_exception(p);
-  } catch (const cli::UsageError& e) {
-    PyErr_SetString(PyExc_ValueError, e.what());
-  } catch (const SceneError& e) {
-    PyErr_SetString(PyExc_ValueError, e.what());
-  } catch (const FileError& e) {
-    PyErr_SetString(PyExc_ValueError, e.what());
-  }
-}
-
 }  // namespace
 }  // namespace multinav::python
 
@@ -313,7 +301,7 @@ using namespace multinav::python;
 
 PYBIND11_MODULE(_multinav, m) {
   m.doc() = "multinav: coordinated motion planning of many wheeled robots (native part)";
-  py::register_exception_translator(&translate);  // std::invalid_argument is ValueError already
+  // Bad input throws InputError, an std::invalid_argument, which pybind11 raises as ValueError.
   PYBIND11_NUMPY_DTYPE(ContactRecord, t, a, b, x, y);
   PYBIND11_NUMPY_DTYPE(DecisionRecord, interval, round, robot, critical, distance_m, angle_rad,
                        deviation_rad, accel, role);

@@ -5,3 +5,5 @@ target_link_libraries(training_bench PRIVATE multinav_studies multinav_options)
 multinav_add_test(training_test training_test.cpp LIBS multinav_studies)
 # multinav compare's experiment library (issue 5).
 multinav_add_test(experiment_test experiment_test.cpp LIBS multinav_studies)
+# The shared input reader across scene, network and checkpoint files (issue 16).
+multinav_add_test(input_files_test input_files_test.cpp LIBS multinav_studies)
