@@ -22,9 +22,8 @@ LoadedScene load_scene_arg(const std::string& arg) {
   throw UsageError(arg + ": no such file, and not a built-in scene (built-in: " + names + ")");
 }
 
-std::vector<std::pair<std::string, nlohmann::json>> parse_param_overrides(
-    const std::vector<std::string>& args) {
-  std::vector<std::pair<std::string, nlohmann::json>> out;
+ParamOverrides parse_param_overrides(const std::vector<std::string>& args) {
+  ParamOverrides out;
   for (const std::string& arg : args) {
     const auto eq = arg.find('=');
     if (eq == std::string::npos || eq == 0) {
@@ -44,22 +43,9 @@ Preset parse_preset_arg(const std::string& name) {
   return *preset;
 }
 
-Params resolve_run_params(const LoadedScene& loaded, Preset preset,
-                          const std::vector<std::pair<std::string, nlohmann::json>>& overrides,
+Params resolve_run_params(const LoadedScene& loaded, Preset preset, const ParamOverrides& overrides,
                           const Planner* planner) {
-  Params params = planner ? resolve_params(loaded.scene, planner_preset_params(preset, *planner),
-                                           "preset " + std::string(preset_name(preset)) +
-                                               ", planner " + std::string(planner->name()),
-                                           loaded.source)
-                          : resolve_params(loaded.scene, preset, loaded.source);
-  for (const auto& [name, value] : overrides) {
-    const std::string problem = apply_param(params, name, value);
-    if (!problem.empty()) throw UsageError("--param " + name + ": " + problem);
-  }
-  const std::string problem = check_params(params);
-  if (!problem.empty()) throw UsageError("parameters in force: " + problem);
-  validate_scene(loaded.scene, params, loaded.source);
-  return params;
+  return params_in_force(loaded.scene, loaded.source, preset, planner, overrides);
 }
 
 }  // namespace multinav::cli

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "coordination/studies/experiment.hpp"
 #include "planners/planner.hpp"
 #include "scenes/scene.hpp"
 
@@ -20,13 +21,10 @@ struct LoadedScene {
 LoadedScene load_scene_arg(const std::string& arg);
 
 /// Parses "--param name=value" overrides (value: JSON, or a bare word taken as a string).
-std::vector<std::pair<std::string, nlohmann::json>> parse_param_overrides(
-    const std::vector<std::string>& args);
+ParamOverrides parse_param_overrides(const std::vector<std::string>& args);
 
-/// Preset, then the planner's declared defaults (when given), then the scene's params, then the
-/// command line's; validates the scene against them.
-Params resolve_run_params(const LoadedScene& loaded, Preset preset,
-                          const std::vector<std::pair<std::string, nlohmann::json>>& overrides,
+/// params_in_force (coordination/studies/experiment.hpp) for a scene the command line named.
+Params resolve_run_params(const LoadedScene& loaded, Preset preset, const ParamOverrides& overrides,
                           const Planner* planner = nullptr);
 
 Preset parse_preset_arg(const std::string& name);

@@ -18,26 +18,6 @@
 namespace multinav {
 namespace {
 
-Params experiment_params(const ExperimentScene& s, Preset preset, const Planner& planner,
-                         const std::vector<std::pair<std::string, nlohmann::json>>& overrides) {
-  Params params = resolve_params(
-      s.scene, planner_preset_params(preset, planner),
-      "preset " + std::string(preset_name(preset)) + ", planner " + std::string(planner.name()),
-      s.source);
-  for (const auto& [name, value] : overrides) {
-    const std::string problem = apply_param(params, name, value);
-    if (!problem.empty()) throw std::invalid_argument("parameter " + name + ": " + problem);
-  }
-  const std::string problem = check_params(params);
-  if (!problem.empty()) {
-    throw std::invalid_argument("parameters in force for " + s.source + " with preset " +
-                                std::string(preset_name(preset)) + " and planner " +
-                                std::string(planner.name()) + ": " + problem);
-  }
-  validate_scene(s.scene, params, s.source);
-  return params;
-}
-
 template <class T>
 void check_list(const std::vector<T>& list, const char* what) {
   if (list.empty()) throw std::invalid_argument(std::string("no ") + what + " given");
@@ -64,6 +44,27 @@ double ratio_of(const JobResult& r) {
 }
 
 }  // namespace
+
+Params params_in_force(const Scene& scene, const std::string& source, Preset preset,
+                       const Planner* planner, const ParamOverrides& overrides) {
+  const std::string defaults_name =
+      "preset " + std::string(preset_name(preset)) +
+      (planner ? ", planner " + std::string(planner->name()) : std::string());
+  Params params = resolve_params(
+      scene, planner ? planner_preset_params(preset, *planner) : preset_params(preset),
+      defaults_name, source);
+  for (const auto& [name, value] : overrides) {
+    const std::string problem = apply_param(params, name, value);
+    if (!problem.empty()) throw InputError("--param " + name, "", problem);
+  }
+  const std::string problem = check_params(params);
+  if (!problem.empty()) {
+    const std::string given = defaults_name + (overrides.empty() ? "" : ", --param");
+    throw InputError(source, "parameters in force (" + given + ")", problem);
+  }
+  validate_scene(scene, params, source);
+  return params;
+}
 
 std::vector<ExperimentScene> random_experiment_scenes(int count, int robots, std::uint64_t seed) {
   if (count < 1 || count > 1000000) {
@@ -114,7 +115,8 @@ void check_experiment(const ExperimentSpec& spec) {
   for (const ExperimentScene& s : spec.scenes) {
     for (const std::unique_ptr<Planner>& planner : planners) {
       for (Preset preset : spec.presets) {
-        const Params params = experiment_params(s, preset, *planner, spec.overrides);
+        const Params params =
+            params_in_force(s.scene, s.source, preset, planner.get(), spec.overrides);
         RunCostOptions cost;
         cost.path_every_s = 0.0;  // as the jobs run
         cost.report = false;
@@ -155,8 +157,8 @@ ExperimentRun run_experiment(const ExperimentSpec& spec, int threads,
     try {
       const ExperimentJob& job = jobs[i];
       const ExperimentScene& s = spec.scenes[job.scene];
-      const Params params =
-          experiment_params(s, spec.presets[job.preset], *planners[job.planner], spec.overrides);
+      const Params params = params_in_force(s.scene, s.source, spec.presets[job.preset],
+                                            planners[job.planner].get(), spec.overrides);
       RunOptions options;
       options.strategy = spec.strategies[job.strategy];
       options.box2d = spec.box2d;

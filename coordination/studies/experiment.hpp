@@ -20,6 +20,9 @@
 
 namespace multinav {
 
+/// Parameter overrides by name, in the order given (`--param NAME=VALUE`).
+using ParamOverrides = std::vector<std::pair<std::string, nlohmann::json>>;
+
 /// One scene of an experiment, with the name used in messages and tables.
 struct ExperimentScene {
   Scene scene;
@@ -37,7 +40,7 @@ struct ExperimentSpec {
   /// At least one, no duplicates.
   std::vector<Preset> presets;
   /// Parameter overrides applied over each preset and each scene's own params (`--param`).
-  std::vector<std::pair<std::string, nlohmann::json>> overrides;
+  ParamOverrides overrides;
   PlannerConfig planner_config;
   /// Box2D verification (true) or the planner-level analytic model.
   bool box2d = true;
@@ -83,6 +86,12 @@ struct JobResult {
   double min_clearance_m = 0.0;
   JobTimings timings;
 };
+
+/// The parameters one run uses: the preset, then the planner's declared defaults (when given),
+/// then the scene's params, then `overrides` (`--param`); checks them and validates the scene
+/// against them. Throws InputError naming the override ("--param dt_s: ...") or `source`.
+Params params_in_force(const Scene& scene, const std::string& source, Preset preset,
+                       const Planner* planner, const ParamOverrides& overrides);
 
 /// Checks the spec before anything runs: non-empty, duplicate-free lists, known planners, every
 /// scene valid under every preset with the overrides and within the run budget (estimate_run_cost;

@@ -191,6 +191,27 @@ TEST(Experiment, BadInputIsRejectedBeforeAnythingRuns) {
   EXPECT_THROW(run_experiment(small_spec(false), 0), std::invalid_argument);
 }
 
+// run, compare and the Python bindings resolve parameters through params_in_force, so an
+// override or a bad combination reads the same whichever command ran.
+TEST(ParamsInForce, NamesTheOverrideOrTheScene) {
+  const Scene scene = builtin_scene("crossing");
+  EXPECT_NO_THROW(params_in_force(scene, "s.json", Preset::safe, nullptr, {}));
+  try {
+    params_in_force(scene, "s.json", Preset::safe, nullptr, {{"dt_s", 0}});
+    ADD_FAILURE() << "accepted dt_s 0";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--param dt_s: 0.0 is out of range [0.1, 120]");
+  }
+  try {
+    params_in_force(scene, "s.json", Preset::paper, nullptr, {{"d_min_m", 0.5}});
+    ADD_FAILURE() << "accepted d_min_m 0.5";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "s.json");
+    EXPECT_EQ(e.field(), "parameters in force (preset paper, --param)");
+    EXPECT_EQ(e.problem().rfind("d_min_m (0.5) must exceed 2 * radius_m", 0), 0u) << e.what();
+  }
+}
+
 TEST(Experiment, StopBeforeTheFirstJobRunsNothing) {
   int calls = 0;
   const ExperimentRun run = run_experiment(
