@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "coordination/partial_coordination.hpp"
+#include "coordination/report_format.hpp"
 #include "engine/critical.hpp"
 #include "engine/trajectory.hpp"
 #include "planners/planner.hpp"
@@ -22,12 +23,7 @@ class ThreadPool;
 /// to partial coordination (SPEC 7).
 enum class Strategy { one = 1, two = 2 };
 
-/// A robot's role in one decision.
-enum class Role {
-  free,     ///< planned with its planner, not in a mutual conflict
-  zero,     ///< in a conflict, kept its planner's output (zero coordination)
-  partial,  ///< yielded: heading from partial coordination, planner's acceleration kept
-};
+/// Role (a robot's role in one decision) lives in report_format.hpp, which reports share.
 std::string_view role_name(Role role);
 
 /// One recorded decision: who, against whom, with what inputs and outputs, in which round.

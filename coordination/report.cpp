@@ -97,7 +97,7 @@ nlohmann::json report_to_json(const Scene& scene, const Params& params, const Re
                          {"angle_deg", rad_to_deg(d.angle_rad)},
                          {"deviation_deg", rad_to_deg(d.deviation_rad)},
                          {"accel", d.accel},
-                         {"role", std::string(role_name(d.role))}});
+                         {"role", std::string(kRoleNames[static_cast<std::size_t>(d.role)])}});
   }
   report["decisions"] = std::move(decisions);
   return report;

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "coordination/report_format.hpp"
 #include "coordination/run.hpp"
 
 namespace multinav {
@@ -17,8 +18,6 @@ struct ReportHeader {
   /// Write planning_cpu_s and physics_cpu_s (true) or null (false: byte-identical reports).
   bool timings = true;
 };
-
-inline constexpr const char* kReportFormat = "multinav-report/1";
 
 nlohmann::json report_to_json(const Scene& scene, const Params& params, const ReportHeader& header,
                               const RunResult& result);

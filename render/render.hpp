@@ -13,10 +13,12 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "coordination/report_format.hpp"
 #include "scenes/foundation/geometry.hpp"
 #include "scenes/foundation/input_error.hpp"
 
@@ -32,7 +34,6 @@ class RenderError : public InputError {
 /// The input error of every file (input_error.hpp), under the name render code has always used.
 using ReportError = InputError;
 
-inline constexpr const char* kReportFormat = "multinav-report/1";
 /// Image side limits [px] and frame-rate limits [frames per simulated second].
 inline constexpr int kMinSize = 64;
 inline constexpr int kMaxSize = 8192;
@@ -74,8 +75,6 @@ struct ContactView {
   Vec2 point = Vec2::Zero();
 };
 
-enum class Role { free, zero, partial };
-
 struct DecisionView {
   int interval = 0;
   int round = 0;
@@ -107,6 +106,8 @@ struct ReportView {
 
   /// Index into `robots` of the robot with this id, or -1.
   int index_of(int id) const;
+  /// Robot id -> index into `robots`, filled by parse_report (drawing code asks per decision).
+  std::unordered_map<int, int> index_by_id;
 };
 
 /// Validates a parsed report. Throws ReportError naming `source` and the offending field (missing

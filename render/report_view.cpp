@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -62,19 +61,17 @@ class Checker : public JsonReader {
 };
 
 Role parse_role(const Checker& c, const std::string& s, const std::string& field) {
-  if (s == "free") return Role::free;
-  if (s == "zero") return Role::zero;
-  if (s == "partial") return Role::partial;
-  c.fail(field, not_one_of_problem(s, "free, zero, partial"));
+  if (const std::optional<Role> role = parse_role_name(s)) return *role;
+  std::string names;
+  for (std::string_view name : kRoleNames) names += (names.empty() ? "" : ", ") + std::string(name);
+  c.fail(field, not_one_of_problem(s, names));
 }
 
 }  // namespace
 
 int ReportView::index_of(int id) const {
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    if (robots[i].id == id) return static_cast<int>(i);
-  }
-  return -1;
+  const auto it = index_by_id.find(id);
+  return it == index_by_id.end() ? -1 : it->second;
 }
 
 ReportView parse_report(const json& r, const std::string& source) {
@@ -120,14 +117,13 @@ ReportView parse_report(const json& r, const std::string& source) {
   if (end_time && *end_time < 0) c.fail("end_time_s", "must not be negative");
 
   const json& robots = c.array(c.key(r, "", "robots"), "robots");
-  std::set<int> ids;
   double last_sample = 0.0;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const std::string w = Checker::idx("robots", i);
     const json& jr = c.object(robots[i], w);
     RobotView rb;
     rb.id = c.integer(c.key(jr, w, "id"), w + ".id");
-    if (!ids.insert(rb.id).second)
+    if (!v.index_by_id.emplace(rb.id, static_cast<int>(i)).second)
       c.fail(w + ".id", "robot id " + std::to_string(rb.id) + " repeats");
     rb.start = c.position(c.key(jr, w, "start"), w + ".start");
     rb.goal = c.position(c.key(jr, w, "goal"), w + ".goal");
@@ -164,7 +160,8 @@ ReportView parse_report(const json& r, const std::string& source) {
 
   auto robot_ref = [&](const json& j, const std::string& field) {
     const int id = c.integer(j, field);
-    if (!ids.count(id)) c.fail(field, "robot " + std::to_string(id) + " is not in the report");
+    if (!v.index_by_id.count(id))
+      c.fail(field, "robot " + std::to_string(id) + " is not in the report");
     return id;
   };
 
