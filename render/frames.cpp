@@ -84,7 +84,7 @@ DisplayList build_frame(const ReportView& report, int size, const Font& font, do
     if (!slot || d.round >= slot->round) slot = &d;
   }
 
-  std::vector<PathSample> now(report.robots.size());
+  std::vector<PathSampleView> now(report.robots.size());
   for (std::size_t i = 0; i < report.robots.size(); ++i) now[i] = sample_at(report.robots[i], t);
   const float min_r = 3.0f * u;
   const float r_px = std::max(min_r, static_cast<float>(report.radius_m) * vp.scale);
@@ -98,9 +98,9 @@ DisplayList build_frame(const ReportView& report, int size, const Font& font, do
   }
   // Trails (opaque tints, so crossings stay clean) and goals.
   for (std::size_t i = 0; i < report.robots.size(); ++i) {
-    const RobotView& r = report.robots[i];
+    const RobotReportView& r = report.robots[i];
     std::vector<Point> pts;
-    for (const PathSample& s : r.path) {
+    for (const PathSampleView& s : r.path) {
       if (s.t_s > t) break;
       pts.push_back(vp.to_px(s.pos));
     }

@@ -30,7 +30,7 @@ constexpr long kMaxFootprints = 8000;
 /// Colour-scale paths are split into runs of this many levels.
 constexpr int kScaleLevels = 48;
 
-std::string robot_time(const RobotView& r) {
+std::string robot_time(const RobotReportView& r) {
   if (!r.reached || !r.travel_time_s) return "not reached";
   return fixed_text(*r.travel_time_s, 1) + " s";
 }
@@ -102,7 +102,7 @@ std::string scale_title(ColourBy c) {
 }
 
 /// Segment speeds of a path [m/s] (one per pair of consecutive samples).
-double segment_speed(const PathSample& a, const PathSample& b) {
+double segment_speed(const PathSampleView& a, const PathSampleView& b) {
   const double dt = b.t_s - a.t_s;
   const double v = (b.pos - a.pos).norm() / dt;
   return std::isfinite(v) ? v : 0.0;
@@ -138,7 +138,7 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
   if (p.rings == Rings::automatic) p.rings = p.crowd ? Rings::key_moments : Rings::every_dt;
   if (p.colour_by == ColourBy::speed) {
     double vmax = 0;
-    for (const RobotView& r : report.robots) {
+    for (const RobotReportView& r : report.robots) {
       for (std::size_t k = 1; k < r.path.size(); ++k) {
         vmax = std::max(vmax, segment_speed(r.path[k - 1], r.path[k]));
       }
@@ -328,12 +328,12 @@ Rgba marker_colour(const Plan& p, std::size_t i) {
   return robot_colour(static_cast<std::size_t>(p.slot[i]));
 }
 
-void draw_path(DisplayList& dl, const Plan& p, const RobotView& r, std::size_t i) {
+void draw_path(DisplayList& dl, const Plan& p, const RobotReportView& r, std::size_t i) {
   std::vector<Point> pts;
   const Stroke base = path_stroke(p, i);
   if (p.slot[i] < 0 || p.colour_by == ColourBy::robot || r.path.size() < 2) {
     pts.reserve(r.path.size());
-    for (const PathSample& s : r.path) pts.push_back(p.vp.to_px(s.pos));
+    for (const PathSampleView& s : r.path) pts.push_back(p.vp.to_px(s.pos));
     if (pts.size() == 1) pts.push_back(pts.front());
     dl.polyline(std::move(pts), base);
     return;
@@ -359,7 +359,7 @@ void draw_path(DisplayList& dl, const Plan& p, const RobotView& r, std::size_t i
 
 void draw_rings(DisplayList& dl, const Plan& p, const ReportView& report, std::size_t i,
                 float robot_px) {
-  const RobotView& r = report.robots[i];
+  const RobotReportView& r = report.robots[i];
   Rgba c = p.slot[i] < 0 ? kFaint : marker_colour(p, i);
   c.a = 100;
   const Stroke ring{c, std::max(0.6f * p.u, (p.crowd ? 1.0f : 1.3f) * p.u)};
@@ -374,7 +374,7 @@ void draw_rings(DisplayList& dl, const Plan& p, const ReportView& report, std::s
     const long nk = static_cast<long>(nk_d);
     const long every = std::max(1L, nk / per_robot + 1);
     for (long k = 0; k < nk; k += every) {
-      const PathSample s = sample_at(r, static_cast<double>(k) * report.dt_s);
+      const PathSampleView s = sample_at(r, static_cast<double>(k) * report.dt_s);
       dl.circle(p.vp.to_px(s.pos), robot_px, std::nullopt, ring);
     }
   } else if (p.rings == Rings::key_moments) {
@@ -565,7 +565,7 @@ DisplayList build_path_plot(const ReportView& report, const PlotOptions& options
   }
   dl.begin_group("robots");
   for (std::size_t i : order) {
-    const RobotView& r = report.robots[i];
+    const RobotReportView& r = report.robots[i];
     dl.begin_group("robot-" + std::to_string(r.id));
     draw_rings(dl, p, report, i, robot_px);
     draw_path(dl, p, r, i);
@@ -575,7 +575,7 @@ DisplayList build_path_plot(const ReportView& report, const PlotOptions& options
   dl.begin_group("markers");
   const Marks faint(font, 0.6f * p.marker_r, 0.6f * u);
   for (std::size_t i : order) {
-    const RobotView& r = report.robots[i];
+    const RobotReportView& r = report.robots[i];
     const bool shown = p.slot[i] >= 0;
     const Marks& m = shown ? marks : faint;
     const std::string label = shown && p.numbers ? std::to_string(r.id) : std::string();

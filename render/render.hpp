@@ -48,13 +48,13 @@ inline constexpr std::size_t kMaxInputBytes = 512u << 20;
 // ---------------------------------------------------------------------------------------------
 // The report, validated.
 
-struct PathSample {
+struct PathSampleView {
   double t_s = 0.0;
   Vec2 pos = Vec2::Zero();
   double heading_deg = 0.0;
 };
 
-struct RobotView {
+struct RobotReportView {
   int id = 0;
   Vec2 start = Vec2::Zero();
   Vec2 goal = Vec2::Zero();
@@ -64,7 +64,7 @@ struct RobotView {
   std::optional<double> straight_line_time_s;
   std::optional<int> violations;
   /// Sorted by strictly increasing t; at least one sample.
-  std::vector<PathSample> path;
+  std::vector<PathSampleView> path;
 };
 
 struct ContactView {
@@ -97,7 +97,7 @@ struct ReportView {
   std::optional<double> total_travel_time_s, min_clearance_m;
   /// The report's end time, or the last path sample's time when the report gives null.
   double end_time_s = 0.0;
-  std::vector<RobotView> robots;
+  std::vector<RobotReportView> robots;
   std::vector<ContactView> contacts;
   std::vector<DecisionView> decisions;
   /// Where and when two robots came closest (`b` always set); absent in older reports or when no
@@ -120,7 +120,7 @@ ReportView load_report(const std::string& path);
 
 /// A robot's interpolated state at time t (before the first sample: the first sample; after the
 /// last: the last position, where it stays).
-PathSample sample_at(const RobotView& robot, double t_s);
+PathSampleView sample_at(const RobotReportView& robot, double t_s);
 
 // ---------------------------------------------------------------------------------------------
 // Outputs.

@@ -121,7 +121,7 @@ ReportView parse_report(const json& r, const std::string& source) {
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const std::string w = Checker::idx("robots", i);
     const json& jr = c.object(robots[i], w);
-    RobotView rb;
+    RobotReportView rb;
     rb.id = c.integer(c.key(jr, w, "id"), w + ".id");
     if (!v.index_by_id.emplace(rb.id, static_cast<int>(i)).second)
       c.fail(w + ".id", "robot id " + std::to_string(rb.id) + " repeats");
@@ -143,7 +143,7 @@ ReportView parse_report(const json& r, const std::string& source) {
       const std::string sw = Checker::idx(pw, k);
       const json& s = path[k];
       if (!s.is_array() || s.size() != 4) c.fail(sw, "expected [t_s, x_m, y_m, heading_deg]");
-      PathSample ps;
+      PathSampleView ps;
       ps.t_s = c.number(s[0], sw + "[0]");
       ps.pos = {c.coordinate(s[1], sw + "[1]"), c.coordinate(s[2], sw + "[2]")};
       ps.heading_deg = c.number(s[3], sw + "[3]");
@@ -226,16 +226,16 @@ ReportView load_report(const std::string& path) {
   return parse_report(JsonReader(path).parse(read_text_file(path, kMaxInputBytes)), path);
 }
 
-PathSample sample_at(const RobotView& robot, double t_s) {
+PathSampleView sample_at(const RobotReportView& robot, double t_s) {
   const auto& p = robot.path;
   if (t_s <= p.front().t_s) return p.front();
   if (t_s >= p.back().t_s) return p.back();
   const auto it = std::upper_bound(p.begin(), p.end(), t_s,
-                                   [](double t, const PathSample& s) { return t < s.t_s; });
-  const PathSample& b = *it;
-  const PathSample& a = *(it - 1);
+                                   [](double t, const PathSampleView& s) { return t < s.t_s; });
+  const PathSampleView& b = *it;
+  const PathSampleView& a = *(it - 1);
   const double f = (t_s - a.t_s) / (b.t_s - a.t_s);
-  PathSample s;
+  PathSampleView s;
   s.t_s = t_s;
   s.pos = a.pos + f * (b.pos - a.pos);
   // Interpolate the heading the short way round.

@@ -74,10 +74,10 @@ std::string base64(const unsigned char* bytes, std::size_t size) {
 
 /// Whether every sample strictly between `first` and `last` lies, within the tolerances, where
 /// interpolating those two puts it (the page interpolates exactly so, headings the short way).
-bool interpolates(const std::vector<render::PathSample>& path, std::size_t first,
+bool interpolates(const std::vector<render::PathSampleView>& path, std::size_t first,
                   std::size_t last) {
-  const render::PathSample& a = path[first];
-  const render::PathSample& b = path[last];
+  const render::PathSampleView& a = path[first];
+  const render::PathSampleView& b = path[last];
   const double dh = std::remainder(b.heading_deg - a.heading_deg, 360.0);
   for (std::size_t i = first + 1; i < last; ++i) {
     const double f = (path[i].t_s - a.t_s) / (b.t_s - a.t_s);
@@ -114,7 +114,7 @@ std::string compressed_base64(std::string_view text) {
   return base64(packed.data(), size);
 }
 
-std::vector<std::size_t> kept_samples(const std::vector<render::PathSample>& path) {
+std::vector<std::size_t> kept_samples(const std::vector<render::PathSampleView>& path) {
   // Greedy: from each kept sample, reach as far as interpolation stays exact. Stretches are capped
   // so a long wait costs O(cap) checks per sample, not O(length).
   constexpr std::size_t kMaxStretch = 256;
@@ -153,18 +153,18 @@ std::string viewer_data_json(const render::ReportView& report) {
   data["end_time_s"] = report.end_time_s;
 
   std::vector<std::vector<std::size_t>> kept;
-  for (const render::RobotView& r : report.robots) kept.push_back(kept_samples(r.path));
+  for (const render::RobotReportView& r : report.robots) kept.push_back(kept_samples(r.path));
   // Paths as whole numbers of these units (time, metres, degrees), each sample the difference
   // from the one before, flattened as t, x, y, heading: short numbers, few brackets.
   const int t_decimals = time_decimals(report, kept);
   data["path_decimals"] = {t_decimals, 4, 2};
   json robots = json::array();
   for (std::size_t ri = 0; ri < report.robots.size(); ++ri) {
-    const render::RobotView& r = report.robots[ri];
+    const render::RobotReportView& r = report.robots[ri];
     json samples = json::array();
     std::int64_t previous[4] = {0, 0, 0, 0};
     for (const std::size_t i : kept[ri]) {
-      const render::PathSample& s = r.path[i];
+      const render::PathSampleView& s = r.path[i];
       const std::int64_t now[4] = {std::llround(s.t_s * std::pow(10.0, t_decimals)),
                                    std::llround(s.pos.x() * 1e4), std::llround(s.pos.y() * 1e4),
                                    std::llround(s.heading_deg * 1e2)};

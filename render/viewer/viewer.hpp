@@ -34,6 +34,6 @@ std::string viewer_html(const render::ReportView& report);
 void write_viewer(const render::ReportView& report, const std::string& out_path);
 
 /// Indices of the samples of `path` that decimation keeps (always the first and the last).
-std::vector<std::size_t> kept_samples(const std::vector<render::PathSample>& path);
+std::vector<std::size_t> kept_samples(const std::vector<render::PathSampleView>& path);
 
 }  // namespace multinav::viewer

@@ -72,9 +72,9 @@ inline void report_one(const std::uint8_t* data, std::size_t size) {
   }
   try {
     const render::ReportView view = render::parse_report(j, "fuzz.json");
-    for (const render::RobotView& robot : view.robots) {
+    for (const render::RobotReportView& robot : view.robots) {
       for (double t : {-1.0, 0.0, 0.5 * view.end_time_s, view.end_time_s, 1e300}) {
-        const render::PathSample s = render::sample_at(robot, t);
+        const render::PathSampleView s = render::sample_at(robot, t);
         if (!std::isfinite(s.pos.x()) || !std::isfinite(s.pos.y())) {
           finding("sample_at gave a non-finite position");
         }

@@ -245,12 +245,12 @@ TEST(ReportTest, LoadReportErrors) {
 
 TEST(ReportTest, SampleAtInterpolatesAndHolds) {
   const ReportView v = parse_report(base_report(), "ok.json");
-  const PathSample s = sample_at(v.robots[0], 2.25);
+  const PathSampleView s = sample_at(v.robots[0], 2.25);
   EXPECT_NEAR(s.pos.x(), 2.0 + 6.0 * 0.225, 1e-9);
   EXPECT_NEAR(s.pos.y(), 2.0 + 6.0 * 0.225, 1e-9);
-  const PathSample after = sample_at(v.robots[0], 100.0);
+  const PathSampleView after = sample_at(v.robots[0], 100.0);
   EXPECT_DOUBLE_EQ(after.pos.x(), 8.0);
-  const PathSample before = sample_at(v.robots[0], -1.0);
+  const PathSampleView before = sample_at(v.robots[0], -1.0);
   EXPECT_DOUBLE_EQ(before.pos.x(), 2.0);
 }
 

@@ -17,17 +17,17 @@
 namespace multinav::test {
 namespace {
 
-using render::PathSample;
+using render::PathSampleView;
 
 /// Interpolates a decimated path at t as the page does (linear; headings the short way round).
-PathSample interpolate(const std::vector<PathSample>& path, const std::vector<std::size_t>& kept,
-                       double t) {
+PathSampleView interpolate(const std::vector<PathSampleView>& path,
+                           const std::vector<std::size_t>& kept, double t) {
   for (std::size_t k = 0; k + 1 < kept.size(); ++k) {
-    const PathSample& a = path[kept[k]];
-    const PathSample& b = path[kept[k + 1]];
+    const PathSampleView& a = path[kept[k]];
+    const PathSampleView& b = path[kept[k + 1]];
     if (t >= a.t_s && t <= b.t_s) {
       const double f = (t - a.t_s) / (b.t_s - a.t_s);
-      PathSample s;
+      PathSampleView s;
       s.t_s = t;
       s.pos = a.pos + f * (b.pos - a.pos);
       s.heading_deg = a.heading_deg + f * std::remainder(b.heading_deg - a.heading_deg, 360.0);
@@ -38,14 +38,14 @@ PathSample interpolate(const std::vector<PathSample>& path, const std::vector<st
 }
 
 TEST(ViewerDecimation, StraightSteadyStretchKeepsTwoSamples) {
-  std::vector<PathSample> path;
+  std::vector<PathSampleView> path;
   for (int i = 0; i <= 100; ++i) path.push_back({0.25 * i, Vec2(1.0 + 0.1 * i, 2.0), 0.0});
   EXPECT_EQ(viewer::kept_samples(path), (std::vector<std::size_t>{0, 100}));
 }
 
 TEST(ViewerDecimation, EveryDroppedSampleIsReproducedWithinTheReportsRounding) {
   // A straight run, a wait, a quarter circle, and a heading wrap at +-180 degrees.
-  std::vector<PathSample> path;
+  std::vector<PathSampleView> path;
   double t = 0.0;
   for (int i = 0; i < 40; ++i, t += 0.25) path.push_back({t, Vec2(0.2 * i, 0.0), 0.0});
   for (int i = 0; i < 20; ++i, t += 0.25) path.push_back({t, Vec2(8.0, 0.0), 0.0});
@@ -59,8 +59,8 @@ TEST(ViewerDecimation, EveryDroppedSampleIsReproducedWithinTheReportsRounding) {
   ASSERT_EQ(kept.back(), path.size() - 1);
   EXPECT_LT(kept.size(), path.size() / 2) << "straight and waiting stretches must shrink";
   EXPECT_GT(kept.size(), 10u) << "the curve must keep its samples";
-  for (const PathSample& s : path) {
-    const PathSample p = interpolate(path, kept, s.t_s);
+  for (const PathSampleView& s : path) {
+    const PathSampleView p = interpolate(path, kept, s.t_s);
     EXPECT_LE((p.pos - s.pos).cwiseAbs().maxCoeff(), viewer::kPositionTolerance_m) << s.t_s;
     EXPECT_LE(std::abs(std::remainder(p.heading_deg - s.heading_deg, 360.0)),
               viewer::kHeadingTolerance_deg)
