@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "scenes/foundation/json_input.hpp"
 #include "scenes/foundation/point_grid.hpp"
 #include "scenes/foundation/rng.hpp"
 #include "scenes/scene.hpp"
@@ -18,10 +19,6 @@ constexpr int kPaperRobots = 8;
 /// at the paper's density accepts a point in a few tries; 10000 failures in a row mean the arena
 /// is (nearly) full, and bound the time spent finding that out.
 constexpr int kMaxAttemptsPerPoint = 10000;
-
-std::string number_text(double v) {
-  return nlohmann::json(v).dump();
-}
 
 /// Files show coordinates to the centimetre and headings to a tenth of a degree; rounding here
 /// (and checking the constraints after it) makes the written file the scene that was checked.

@@ -3,15 +3,12 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include "scenes/foundation/json_input.hpp"
 #include "scenes/foundation/point_grid.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav {
 namespace {
-
-std::string number_text(double v) {
-  return nlohmann::json(v).dump();
-}
 
 std::string point_text(const Vec2& p) {
   // Appended piece by piece: gcc 12 reports a false -Wrestrict on "(" + std::string(...).
