@@ -14,7 +14,17 @@ double weight_max(WeightRange) {
   return 1.0;
 }
 const char* weight_range_name(WeightRange range) {
-  return range == WeightRange::unit ? "0..1" : "-1..1";
+  for (const auto& [r, name] : kWeightRangeNames) {
+    if (r == range) return name.data();  // the names are literals, so NUL-terminated
+  }
+  return "?";
+}
+
+std::optional<WeightRange> parse_weight_range(std::string_view name) {
+  for (const auto& [range, text] : kWeightRangeNames) {
+    if (text == name) return range;
+  }
+  return std::nullopt;
 }
 
 int Network::hidden_count() const {

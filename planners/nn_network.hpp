@@ -10,6 +10,9 @@
 #pragma once
 
 #include <array>
+#include <optional>
+#include <string_view>
+#include <utility>
 
 #include "planners/planner.hpp"
 #include "scenes/params.hpp"
@@ -24,10 +27,17 @@ inline constexpr double kActivationMax = 15.0;
 /// Range of the synaptic weights: the paper's [0, 1], or [-1, 1] (an option of ours, which lets a
 /// network turn towards the obstacle side or speed up when an obstacle is close).
 enum class WeightRange { unit, symmetric };
+/// Every range with its name, as in network files and on the command line.
+inline constexpr std::array<std::pair<WeightRange, std::string_view>, 2> kWeightRangeNames{{
+    {WeightRange::unit, "0..1"},
+    {WeightRange::symmetric, "-1..1"},
+}};
 double weight_min(WeightRange range);
 double weight_max(WeightRange range);
 /// "0..1" / "-1..1", as in network files and on the command line.
 const char* weight_range_name(WeightRange range);
+/// The range weight_range_name gives `name`, if any.
+std::optional<WeightRange> parse_weight_range(std::string_view name);
 
 /// One slot of the hidden layer; absent slots keep their weights (they are part of the genome) but
 /// do not take part in the forward pass.

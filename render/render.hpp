@@ -3,7 +3,7 @@
 // or draw a training curve. Everything here works from the saved report alone, so any report can
 // be drawn again later; the core libraries never include this header (only render/ uses OSMesa).
 //
-// Errors: bad input (report, CSV, options) throws RenderError (an std::invalid_argument, exit 2 in
+// Errors: bad input (report, CSV, options) throws RenderError (a multinav::InputError, exit 2 in
 // the CLI); file problems throw multinav::FileError. Nothing is written when an error is detected
 // before rendering starts: every output path is checked first and every file is written atomically.
 #pragma once
@@ -13,27 +13,27 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "coordination/report_format.hpp"
 #include "scenes/foundation/geometry.hpp"
+#include "scenes/foundation/input_error.hpp"
 
 namespace multinav::render {
 
 /// Bad input to the renderer (options, CSV, missing tool); the message says what and where.
-class RenderError : public std::invalid_argument {
+class RenderError : public InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using InputError::InputError;
 };
 
 /// A report that does not follow "multinav-report/1"; the message names the source and the field.
-class ReportError : public RenderError {
- public:
-  using RenderError::RenderError;
-};
+/// The input error of every file (input_error.hpp), under the name render code has always used.
+using ReportError = InputError;
 
-inline constexpr const char* kReportFormat = "multinav-report/1";
 /// Image side limits [px] and frame-rate limits [frames per simulated second].
 inline constexpr int kMinSize = 64;
 inline constexpr int kMaxSize = 8192;
@@ -48,13 +48,13 @@ inline constexpr std::size_t kMaxInputBytes = 512u << 20;
 // ---------------------------------------------------------------------------------------------
 // The report, validated.
 
-struct PathSample {
+struct PathSampleView {
   double t_s = 0.0;
   Vec2 pos = Vec2::Zero();
   double heading_deg = 0.0;
 };
 
-struct RobotView {
+struct RobotReportView {
   int id = 0;
   Vec2 start = Vec2::Zero();
   Vec2 goal = Vec2::Zero();
@@ -64,7 +64,7 @@ struct RobotView {
   std::optional<double> straight_line_time_s;
   std::optional<int> violations;
   /// Sorted by strictly increasing t; at least one sample.
-  std::vector<PathSample> path;
+  std::vector<PathSampleView> path;
 };
 
 struct ContactView {
@@ -74,8 +74,6 @@ struct ContactView {
   std::optional<int> b;
   Vec2 point = Vec2::Zero();
 };
-
-enum class Role { free, zero, partial };
 
 struct DecisionView {
   int interval = 0;
@@ -99,7 +97,7 @@ struct ReportView {
   std::optional<double> total_travel_time_s, min_clearance_m;
   /// The report's end time, or the last path sample's time when the report gives null.
   double end_time_s = 0.0;
-  std::vector<RobotView> robots;
+  std::vector<RobotReportView> robots;
   std::vector<ContactView> contacts;
   std::vector<DecisionView> decisions;
   /// Where and when two robots came closest (`b` always set); absent in older reports or when no
@@ -108,6 +106,8 @@ struct ReportView {
 
   /// Index into `robots` of the robot with this id, or -1.
   int index_of(int id) const;
+  /// Robot id -> index into `robots`, filled by parse_report (drawing code asks per decision).
+  std::unordered_map<int, int> index_by_id;
 };
 
 /// Validates a parsed report. Throws ReportError naming `source` and the offending field (missing
@@ -120,7 +120,7 @@ ReportView load_report(const std::string& path);
 
 /// A robot's interpolated state at time t (before the first sample: the first sample; after the
 /// last: the last position, where it stays).
-PathSample sample_at(const RobotView& robot, double t_s);
+PathSampleView sample_at(const RobotReportView& robot, double t_s);
 
 // ---------------------------------------------------------------------------------------------
 // Outputs.
@@ -249,7 +249,7 @@ struct TrainingCurve {
 };
 
 /// Parses "generation,best_fitness,mean_fitness" CSV text strictly (exact header, three fields per
-/// row, integer increasing generations, finite numbers). Throws RenderError "source:line: ...".
+/// row, integer increasing generations, finite numbers). Throws RenderError "source: line N: ...".
 TrainingCurve parse_training_csv(std::string_view text, const std::string& source);
 
 /// Reads and parses a training CSV file.

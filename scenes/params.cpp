@@ -238,13 +238,14 @@ Params preset_params(Preset preset) {
 }
 
 std::optional<Preset> parse_preset(std::string_view name) {
-  if (name == "safe") return Preset::safe;
-  if (name == "paper") return Preset::paper;
+  for (const auto& [preset, text] : kPresetNames) {
+    if (text == name) return preset;
+  }
   return std::nullopt;
 }
 
 std::string_view preset_name(Preset preset) {
-  return preset == Preset::paper ? "paper" : "safe";
+  return enum_name(kPresetNames, preset);
 }
 
 std::string_view partial_coordination_name(PartialCoordination p) {
@@ -283,7 +284,6 @@ std::string apply_param(Params& params, std::string_view name, const nlohmann::j
 std::string check_params(const Params& params) {
   const std::string problem = options::check<Params>(std::span<const ParamRow>(kRows), params);
   if (!problem.empty()) return problem;
-  using options::number_text;
   if (!(params.a_min <= params.a_max)) {
     return "a_min (" + number_text(params.a_min) + ") must not exceed a_max (" +
            number_text(params.a_max) + ")";

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -147,6 +149,12 @@ struct Params {
   /// Sub-steps per interval: dt_s * physics_hz rounded up, so that each step is <= 1/physics_hz.
   int substeps_per_interval() const;
 };
+
+/// Every preset with its name (in files and on the command line).
+inline constexpr std::array<std::pair<Preset, std::string_view>, 2> kPresetNames{{
+    {Preset::safe, "safe"},
+    {Preset::paper, "paper"},
+}};
 
 /// The defaults of a preset (SPEC section 0).
 Params preset_params(Preset preset);

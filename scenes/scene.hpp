@@ -10,6 +10,7 @@
 
 #include "scenes/arena.hpp"
 #include "scenes/foundation/geometry.hpp"
+#include "scenes/foundation/input_error.hpp"
 #include "scenes/params.hpp"
 
 namespace multinav {
@@ -39,11 +40,9 @@ struct Scene {
   Arena arena() const { return {arena_w, arena_h}; }
 };
 
-/// Bad input: the message names the file (or source), the robot or field, and the problem.
-class SceneError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// A bad scene: the message names the file (or source), the robot or field, and the problem.
+/// The input error of every file (input_error.hpp), under the name scene code has always used.
+using SceneError = InputError;
 
 /// Largest scene accepted (robots) and largest scene file [bytes]; documented in the README.
 inline constexpr std::size_t kMaxRobots = 200000;

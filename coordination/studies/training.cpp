@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <initializer_list>
 #include <mutex>
 #include <stdexcept>
 
@@ -14,6 +13,7 @@
 #include "engine/trajectory.hpp"
 #include "planners/nn_planner.hpp"
 #include "planners/oracle_planner.hpp"
+#include "scenes/foundation/json_input.hpp"
 #include "scenes/foundation/rng.hpp"
 
 namespace multinav {
@@ -24,15 +24,6 @@ constexpr std::array<std::pair<FitnessMode, std::string_view>, 2> kFitnessNames{
     {FitnessMode::imitation, "imitation"},
     {FitnessMode::travel_time, "travel-time"},
 }};
-constexpr std::array<std::pair<Preset, std::string_view>, 2> kPresetNames{{
-    {Preset::safe, "safe"},
-    {Preset::paper, "paper"},
-}};
-constexpr std::array<std::pair<WeightRange, std::string_view>, 2> kWeightNames{{
-    {WeightRange::unit, "0..1"},
-    {WeightRange::symmetric, "-1..1"},
-}};
-
 using options::Choice;
 using options::Integer;
 using options::Unsigned;
@@ -51,7 +42,7 @@ constexpr std::array<TrainingOption, 6> kTrainingOptions{{
     {{"seed", "", "Seed of the training scenes and of the GA."},
      Unsigned<TrainingOptions>{&TrainingOptions::seed}},
     {{"weights", "", "Range of the network's weights: the paper's 0..1, or -1..1."},
-     Choice<TrainingOptions, WeightRange>{&TrainingOptions::weights, kWeightNames}},
+     Choice<TrainingOptions, WeightRange>{&TrainingOptions::weights, kWeightRangeNames}},
 }};
 
 }  // namespace
@@ -360,8 +351,8 @@ NetworkFile trained_network_file(const TrainingOptions& o, const GaState& state)
 std::string format_curve_csv(const GaState& state) {
   std::string csv = "generation,best_fitness,mean_fitness\n";
   for (const GaCurvePoint& c : state.curve) {
-    csv += std::to_string(c.generation) + "," + options::number_text(c.best) + "," +
-           options::number_text(c.mean) + "\n";
+    csv +=
+        std::to_string(c.generation) + "," + number_text(c.best) + "," + number_text(c.mean) + "\n";
   }
   return csv;
 }
@@ -370,139 +361,55 @@ std::string format_checkpoint(const Checkpoint& c) {
   const TrainingOptions& o = c.options;
   nlohmann::json j;
   j["format"] = kCheckpointFormat;
-  j["options"] = {{"fitness", fitness_mode_name(o.fitness)},
-                  {"preset", preset_name(o.preset)},
-                  {"scenes", o.scenes},
-                  {"robots", o.robots},
-                  {"seed", o.seed},
-                  {"weights", weight_range_name(o.weights)},
-                  {"population", o.ga.population},
-                  {"generations", o.ga.generations},
-                  {"crossover", o.ga.crossover},
-                  {"mutation", o.ga.mutation},
-                  {"tournament", o.ga.tournament},
-                  {"elitism", o.ga.elitism},
-                  {"out", c.out_path},
-                  {"curve", c.curve_path}};
+  // Keys are sorted (nlohmann::json), so the bytes do not depend on the tables' order.
+  j["options"] = options::to_json(training_option_table(), o);
+  j["options"].update(options::to_json(ga_option_table(), o.ga));
+  j["options"]["out"] = c.out_path;
+  j["options"]["curve"] = c.curve_path;
   j["ga"] = ga_state_to_json(c.state);
   return j.dump() + "\n";
 }
 
 namespace {
 
-[[noreturn]] void bad(const std::string& source, const std::string& field,
-                      const std::string& problem) {
-  throw std::invalid_argument(source + ": " + field + ": " + problem);
-}
-
-/// Rejects keys `j` (an object) has beyond `known`, as the network reader does.
-void only_keys(const nlohmann::json& j, std::initializer_list<const char*> known,
-               const std::string& source, const std::string& prefix) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    bool ok = false;
-    for (const char* k : known) ok = ok || it.key() == k;
-    if (!ok) bad(source, prefix + it.key(), "unknown key");
-  }
-}
-
-const nlohmann::json& need(const nlohmann::json& j, const char* key, const std::string& source,
-                           const std::string& prefix) {
-  auto it = j.find(key);
-  if (it == j.end()) bad(source, prefix + key, "missing");
-  return *it;
-}
-
-long long int_in(const nlohmann::json& v, long long lo, long long hi, const std::string& source,
-                 const std::string& name) {
-  if (!v.is_number_integer()) bad(source, name, "expected an integer");
-  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) {
-    bad(source, name, "out of range");
-  }
-  const long long x = v.get<long long>();
-  if (x < lo || x > hi) {
-    bad(source, name, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return x;
-}
-
-std::string text_of(const nlohmann::json& v, const std::string& source, const std::string& name) {
-  if (!v.is_string()) bad(source, name, "expected a string");
-  return v.get<std::string>();
-}
-
-double prob(const nlohmann::json& v, const std::string& source, const std::string& name) {
-  if (!v.is_number()) bad(source, name, "expected a number");
-  const double x = v.get<double>();
-  if (!(x >= 0.0 && x <= 1.0)) bad(source, name, "must be in [0, 1]");
-  return x;
+std::string string_option(const JsonReader& in, const nlohmann::json& options, const char* key) {
+  const std::string field = std::string("options.") + key;
+  return in.string(in.required(options, key, field), field);
 }
 
 }  // namespace
 
 Checkpoint parse_checkpoint(const std::string& text, const std::string& source) {
-  nlohmann::json j;
-  // A NUL byte would end nlohmann's parse early and silently accept what follows it.
-  if (text.find('\0') != std::string::npos) {
-    throw std::invalid_argument(source + ": not valid JSON: NUL byte at offset " +
-                                std::to_string(text.find('\0')));
-  }
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e999
-    throw std::invalid_argument(source + ": not valid JSON: " + e.what());
-  }
-  if (!j.is_object()) bad(source, "(top level)", "expected a JSON object");
-  only_keys(j, {"format", "options", "ga"}, source, "");
-  const std::string format = text_of(need(j, "format", source, ""), source, "format");
-  if (format != kCheckpointFormat) {
-    bad(source, "format", "\"" + format + "\" is not \"" + std::string(kCheckpointFormat) + "\"");
-  }
-  const nlohmann::json& o = need(j, "options", source, "");
-  if (!o.is_object()) bad(source, "options", "expected an object");
-  const std::string p = "options.";
-  only_keys(o,
-            {"fitness", "preset", "scenes", "robots", "seed", "weights", "population",
-             "generations", "crossover", "mutation", "tournament", "elitism", "out", "curve"},
-            source, p);
+  const JsonReader in(source);
+  const nlohmann::json j = in.parse(text);
+  in.object(j, "top level");
+  in.only_keys(j, {"format", "options", "ga"}, "top level");
+  in.format(j, kCheckpointFormat);
+  const nlohmann::json& o = in.object(in.required(j, "options", "options"), "options");
+  // The options are read through the rows of the two tables, so a checkpoint has the command
+  // line's names and limits.
+  std::vector<std::string_view> known{"out", "curve"};
+  for (const auto& row : training_option_table()) known.push_back(row.info.name);
+  for (const auto& row : ga_option_table()) known.push_back(row.info.name);
+  in.only_keys(o, known, "options");
   Checkpoint c;
-  TrainingOptions& t = c.options;
-  const std::string fitness = text_of(need(o, "fitness", source, p), source, p + "fitness");
-  const auto mode = parse_fitness_mode(fitness);
-  if (!mode) bad(source, p + "fitness", "\"" + fitness + "\" is not imitation or travel-time");
-  t.fitness = *mode;
-  const std::string preset = text_of(need(o, "preset", source, p), source, p + "preset");
-  const auto pr = parse_preset(preset);
-  if (!pr) bad(source, p + "preset", "\"" + preset + "\" is not safe or paper");
-  t.preset = *pr;
-  t.scenes =
-      static_cast<int>(int_in(need(o, "scenes", source, p), 1, 100000, source, p + "scenes"));
-  t.robots = static_cast<int>(int_in(need(o, "robots", source, p), 1, 1000, source, p + "robots"));
-  const nlohmann::json& seed = need(o, "seed", source, p);
-  if (!seed.is_number_unsigned()) bad(source, p + "seed", "expected an unsigned integer");
-  t.seed = seed.get<std::uint64_t>();
-  const std::string weights = text_of(need(o, "weights", source, p), source, p + "weights");
-  if (weights == weight_range_name(WeightRange::unit)) {
-    t.weights = WeightRange::unit;
-  } else if (weights == weight_range_name(WeightRange::symmetric)) {
-    t.weights = WeightRange::symmetric;
-  } else {
-    bad(source, p + "weights", "\"" + weights + "\" is not 0..1 or -1..1");
-  }
-  t.ga.population = static_cast<int>(
-      int_in(need(o, "population", source, p), 2, 100000, source, p + "population"));
-  t.ga.generations = static_cast<int>(
-      int_in(need(o, "generations", source, p), 0, 1000000, source, p + "generations"));
-  t.ga.crossover = prob(need(o, "crossover", source, p), source, p + "crossover");
-  t.ga.mutation = prob(need(o, "mutation", source, p), source, p + "mutation");
-  t.ga.tournament = static_cast<int>(
-      int_in(need(o, "tournament", source, p), 1, t.ga.population, source, p + "tournament"));
-  t.ga.elitism = static_cast<int>(
-      int_in(need(o, "elitism", source, p), 0, t.ga.population - 1, source, p + "elitism"));
-  c.out_path = text_of(need(o, "out", source, p), source, p + "out");
-  c.curve_path = text_of(need(o, "curve", source, p), source, p + "curve");
-  c.state = ga_state_from_json(need(j, "ga", source, ""), kGenomeBits, t.ga.population, source);
+  auto read_rows = [&](auto rows, auto& target) {
+    for (const auto& row : rows) {
+      const std::string field = "options." + std::string(row.info.name);
+      const std::string problem = options::apply(row, target, in.required(o, row.info.name, field));
+      if (!problem.empty()) in.fail(field, problem);
+    }
+  };
+  read_rows(training_option_table(), c.options);
+  read_rows(ga_option_table(), c.options.ga);
+  const std::string relation = check_ga_params(c.options.ga);
+  if (!relation.empty()) in.fail("options", relation);
+  const TrainingOptions& t = c.options;
+  c.out_path = string_option(in, o, "out");
+  c.curve_path = string_option(in, o, "curve");
+  c.state = ga_state_from_json(in.required(j, "ga", "ga"), kGenomeBits, t.ga.population, source);
   if (c.state.generation > t.ga.generations) {
-    bad(source, "ga.generation", "is beyond options.generations");
+    in.fail("ga.generation", "is beyond options.generations");
   }
   return c;
 }

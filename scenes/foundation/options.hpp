@@ -18,6 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenes/foundation/json_input.hpp"
+
 namespace multinav::options {
 
 /// What a table row says about its option besides the field itself.
@@ -92,23 +94,6 @@ inline std::string limit_text(double v) {
   return s;
 }
 
-/// Shortest text that reads back as the same double ("0.5", "0.003").
-inline std::string number_text(double v) {
-  return nlohmann::json(v).dump();
-}
-
-/// "an integer", "a string", ...: what a JSON value is, for messages.
-inline std::string json_type_name(const nlohmann::json& value) {
-  if (value.is_number_float()) return "a non-integer number";
-  if (value.is_number()) return "an integer";
-  if (value.is_string()) return "a string";
-  if (value.is_boolean()) return "a boolean";
-  if (value.is_null()) return "null";
-  if (value.is_array()) return "an array";
-  if (value.is_object()) return "an object";
-  return value.type_name();
-}
-
 template <typename S>
 std::string allowed_text(const Real<S>& f) {
   const std::string hi = f.hi_name.empty() ? limit_text(f.hi) : std::string(f.hi_name);
@@ -161,14 +146,14 @@ bool in_range(const Real<S>& f, double v) {
 }
 
 inline std::string out_of_range(const std::string& value, const std::string& allowed) {
-  return value + " is out of range: allowed " + allowed;
+  return out_of_range_problem(value, allowed);
 }
 
 template <typename S>
 std::string set_field(S& s, const Real<S>& f, const nlohmann::json& value) {
   if (!value.is_number()) return "expected a number, got " + json_type_name(value);
   const double v = value.get<double>();
-  if (!std::isfinite(v)) return "value is not a finite number";
+  if (!std::isfinite(v)) return "expected a finite number";
   if (!in_range(f, v)) return out_of_range(number_text(v), allowed_text(f));
   s.*f.member = v;
   return {};
@@ -181,7 +166,8 @@ std::string set_field(S& s, const Integer<S>& f, const nlohmann::json& value) {
   }
   if (value.is_number_unsigned()) {
     const auto v = value.get<std::uint64_t>();
-    if (v > static_cast<std::uint64_t>(f.hi)) {
+    // nlohmann stores every non-negative integer as unsigned, so the lower limit applies here too.
+    if (v < static_cast<std::uint64_t>(f.lo) || v > static_cast<std::uint64_t>(f.hi)) {
       return out_of_range(std::to_string(v), allowed_text(f));
     }
     s.*f.member = static_cast<int>(v);
@@ -213,8 +199,7 @@ std::string set_field(S& s, const Flag<S>& f, const nlohmann::json& value) {
 template <typename E>
 std::string choices_text(std::span<const std::pair<E, std::string_view>> names) {
   std::string out;
-  for (const auto& [e, name] : names)
-    out += (out.empty() ? "\"" : ", \"") + std::string(name) + '"';
+  for (const auto& [e, name] : names) out += (out.empty() ? "" : ", ") + std::string(name);
   return out;
 }
 
@@ -230,7 +215,7 @@ std::string set_field(S& s, const Choice<S, E>& f, const nlohmann::json& value) 
       return {};
     }
   }
-  return "\"" + text + "\" is not allowed: expected one of " + choices_text(f.names);
+  return not_one_of_problem(text, choices_text(f.names));
 }
 
 template <typename S>

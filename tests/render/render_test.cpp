@@ -186,7 +186,7 @@ TEST(ReportTest, NullEndTimeFallsBackToLastSample) {
 TEST(ReportTest, RejectsBadReportsNamingTheField) {
   json j = base_report();
   j.erase("arena");
-  EXPECT_NE(expect_report_error(j).find("missing key \"arena\""), std::string::npos);
+  EXPECT_NE(expect_report_error(j).find("bad.json: arena: missing"), std::string::npos);
 
   j = base_report();
   j["format"] = "something-else/2";
@@ -225,7 +225,8 @@ TEST(ReportTest, RejectsBadReportsNamingTheField) {
   j["robots"][1]["id"] = 1;
   EXPECT_NE(expect_report_error(j).find("robots[1].id"), std::string::npos);
 
-  EXPECT_NE(expect_report_error(json::array()).find("JSON object"), std::string::npos);
+  EXPECT_NE(expect_report_error(json::array()).find("top level: expected an object, got an array"),
+            std::string::npos);
 }
 
 TEST(ReportTest, LoadReportErrors) {
@@ -244,12 +245,12 @@ TEST(ReportTest, LoadReportErrors) {
 
 TEST(ReportTest, SampleAtInterpolatesAndHolds) {
   const ReportView v = parse_report(base_report(), "ok.json");
-  const PathSample s = sample_at(v.robots[0], 2.25);
+  const PathSampleView s = sample_at(v.robots[0], 2.25);
   EXPECT_NEAR(s.pos.x(), 2.0 + 6.0 * 0.225, 1e-9);
   EXPECT_NEAR(s.pos.y(), 2.0 + 6.0 * 0.225, 1e-9);
-  const PathSample after = sample_at(v.robots[0], 100.0);
+  const PathSampleView after = sample_at(v.robots[0], 100.0);
   EXPECT_DOUBLE_EQ(after.pos.x(), 8.0);
-  const PathSample before = sample_at(v.robots[0], -1.0);
+  const PathSampleView before = sample_at(v.robots[0], -1.0);
   EXPECT_DOUBLE_EQ(before.pos.x(), 2.0);
 }
 
@@ -496,21 +497,21 @@ TEST(TrainingCsvTest, ParsesStrictly) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(error("gen,best,mean\n0,1,2\n").find("c.csv:1:"), std::string::npos);
-  EXPECT_NE(error("").find("c.csv:1:"), std::string::npos);
+  EXPECT_NE(error("gen,best,mean\n0,1,2\n").find("c.csv: line 1:"), std::string::npos);
+  EXPECT_NE(error("").find("c.csv: line 1:"), std::string::npos);
   EXPECT_NE(error("generation,best_fitness,mean_fitness\n").find("no generations"),
             std::string::npos);
-  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2\n1,x,2\n").find("c.csv:3:"),
+  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2\n1,x,2\n").find("c.csv: line 3:"),
             std::string::npos);
   EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2\n0,1,2\n").find("must increase"),
             std::string::npos);
-  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1\n").find("c.csv:2:"),
+  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1\n").find("c.csv: line 2:"),
             std::string::npos);
-  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2,3\n").find("c.csv:2:"),
+  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2,3\n").find("c.csv: line 2:"),
             std::string::npos);
   EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,inf\n").find("finite"),
             std::string::npos);
-  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2\n\n1,1,2\n").find("c.csv:3:"),
+  EXPECT_NE(error("generation,best_fitness,mean_fitness\n0,1,2\n\n1,1,2\n").find("c.csv: line 3:"),
             std::string::npos);
   EXPECT_NE(error("generation,best_fitness,mean_fitness\n1.5,1,2\n").find("generation"),
             std::string::npos);
