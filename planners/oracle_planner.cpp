@@ -37,9 +37,9 @@ constexpr double kOracleWallGapM = 0.0;
 
 OracleResult oracle_decision(const RobotView& self, const RobotView& other, const Params& params,
                              const OracleOptions& options) {
-  const double step = deg_to_rad(options.deviation_step_deg);
+  const double step = deg_to_rad(params.oracle_deviation_step_deg);
   const int kmax = static_cast<int>(std::floor(params.theta_max_rad() / step + 1e-9));
-  const int msteps = std::max(1, options.accel_steps);
+  const int msteps = std::max(1, params.oracle_accel_steps);
   const double dt = params.dt_s, horizon = params.horizon_s;
   const double length = std::max(horizon, dt);
   const double goal_line = self.goal_heading();

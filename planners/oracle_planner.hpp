@@ -15,11 +15,8 @@ struct OracleOptions {
   /// with no gap). Unknown: walls are ignored (the registered `oracle` planner ignores them;
   /// training, which knows each scene's arena, sets it).
   Arena arena;
-  /// Deviation grid step [deg], in (0, 90]; 1 (SPEC 5).
-  double deviation_step_deg = 1.0;
-  /// Accelerations on the grid, evenly spaced from a_min to a_max inclusive, in [1, 1000]; 10.
-  /// With 1 only a_max is tried.
-  int accel_steps = 10;
+  // The grid (oracle_deviation_step_deg, oracle_accel_steps) is in Params, declared with the other
+  // parameters so that a scene or --param can set it.
 };
 
 /// The oracle's choice and why.

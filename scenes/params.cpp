@@ -141,6 +141,14 @@ constexpr std::array kRows{
     ParamRow{{"pfm_dead_ahead_deg", "deg",
               "Half-width of the dead-ahead cone in which the robot keeps to the right."},
              Real<Params>{&Params::pfm_dead_ahead_deg, 0, 45}},
+    ParamRow{
+        {"oracle_deviation_step_deg", "deg", "Oracle: deviation grid step (SPEC 5: 1).", "oracle"},
+        Real<Params>{&Params::oracle_deviation_step_deg, 0, 90, true}},
+    ParamRow{
+        {"oracle_accel_steps", "",
+         "Oracle: accelerations on the grid, evenly spaced from a_min to a_max (1: a_max only).",
+         "oracle"},
+        Integer<Params>{&Params::oracle_accel_steps, 1, 1000}},
     ParamRow{{"orca_time_horizon_s", "s",
               "ORCA: time horizon tau of the robot-robot velocity obstacles.", "orca"},
              Real<Params>{&Params::orca_time_horizon_s, 0.1, 100}},

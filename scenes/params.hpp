@@ -1,4 +1,5 @@
-// Every mechanic's parameter, with its default, unit and limits (SPEC sections 0-7).
+// Every mechanic's parameter, with its default and unit (SPEC sections 0-7); the limits of each are
+// written once, in the table of params.cpp (printed in docs/scene-format.md).
 // A preset only sets defaults; a scene's "params" override the preset; the command line overrides
 // both. Values are validated once, where they enter (apply_param), against the table below.
 #pragma once
@@ -26,40 +27,39 @@ enum class RestTurn { in_place, arc };
 
 struct Params {
   // --- time (SPEC 2) ---
-  /// Planning interval dT [s], in [0.1, 120]. safe: 2, paper: 16.
+  /// Planning interval dT [s]. safe: 2, paper: 16.
   double dt_s = 2.0;
-  /// Look-ahead of the critical test and of path checks [s], in [0.1, 240]. safe: 8, paper: = dT.
+  /// Look-ahead of the critical test and of path checks [s]. safe: 8, paper: = dT.
   double horizon_s = 8.0;
-  /// Simulated time after which robots not yet arrived have failed [s], in [1, 1e6].
+  /// Simulated time after which robots not yet arrived have failed [s].
   double time_limit_s = 640.0;
-  /// Box2D sub-step rate [Hz], in [10, 1000].
+  /// Box2D sub-step rate [Hz].
   double physics_hz = 60.0;
-  /// Box2D velocity iterations per sub-step, in [1, 100].
+  /// Box2D velocity iterations per sub-step.
   int velocity_iterations = 8;
-  /// Box2D position iterations per sub-step, in [1, 100].
+  /// Box2D position iterations per sub-step.
   int position_iterations = 3;
 
   // --- robots (SPEC 1) ---
-  /// Robot disk radius [m], in [0.01, 10].
+  /// Robot disk radius [m].
   double radius_m = 0.5;
-  /// Critical distance, centre to centre [m], in [0.02, 100]; must exceed 2 * radius_m.
+  /// Critical distance, centre to centre [m]; must exceed 2 * radius_m.
   double d_min_m = 3.2;
-  /// Smallest planner acceleration [m/s^2], in [0, a_max].
+  /// Smallest planner acceleration [m/s^2].
   double a_min = 0.005;
-  /// Largest planner acceleration [m/s^2], in (0, 10].
+  /// Largest planner acceleration [m/s^2].
   double a_max = 0.05;
-  /// Top speed [m/s], in (0, 50]; speed saturates there (not a violation).
+  /// Top speed [m/s]; speed saturates there (not a violation).
   double v_max = 0.3;
-  /// Largest deviation from the goal line [deg], in (0, 180].
+  /// Largest deviation from the goal line [deg].
   double theta_max_deg = 90.0;
-  /// Turn rate [deg/s], in (0, 3600].
+  /// Turn rate [deg/s].
   double omega_max_deg_s = 45.0;
-  /// Largest braking deceleration (final stop, slowing down in sampled coordination) [m/s^2],
-  /// in (0, 100].
+  /// Largest braking deceleration (final stop, slowing down in sampled coordination) [m/s^2].
   double b_max = 0.2;
   /// Below this speed a robot in final approach first accelerates at a_max before braking, instead
-  /// of the paper's pure uniform braking, which would take 2 d / v: unbounded as v -> 0 [m/s],
-  /// in [0, v_max]. [ours]
+  /// of the paper's pure uniform braking, which would take 2 d / v: unbounded as v -> 0 [m/s].
+  /// [ours]
   double approach_min_speed = 0.1;
   /// Final approach: `uniform` braking from max(d_min, v^2 / 2 b_max), T_rem = 2 d / v (paper), or
   /// `fastest`: cruise at up to v_max and brake at b_max to stop on the goal, starting at the
@@ -74,22 +74,22 @@ struct Params {
   /// first safe heading nearest the goal line), or scored (safe: the candidate motion with the
   /// earliest predicted arrival among the safe ones). [ours: sampled, scored]
   PartialCoordination partial_coordination = PartialCoordination::scored;
-  /// Decision rounds per interval, in [1, 10]. safe: 10 (rounds stop as soon as nothing changes;
+  /// Decision rounds per interval. safe: 10 (rounds stop as soon as nothing changes;
   /// circles of 16 and 32 robots need that many to settle), paper: 1.
   int rounds = 10;
   /// Reaction to a violating plan: stop for the interval (paper) or saturate/clip/turn (safe).
   OnViolation on_violation = OnViolation::turn_in_place;
-  /// Clearance kept from parked robots, centre to centre [m], in [0, 100]; safe and paper: 2.
+  /// Clearance kept from parked robots, centre to centre [m]; safe and paper: 2.
   double parked_clearance_m = 2.0;
   /// Centre distance that partial coordination and decision rounds keep between the look-ahead
-  /// paths of two robots at equal times [m], in [0, 100]. paper: d_min (3.2); safe: 1.3, derived
+  /// paths of two robots at equal times [m]. paper: d_min (3.2); safe: 1.3, derived
   /// from a measurement (docs/coordination.md): 2 radius_m + the largest Box2D tracking error
   /// measured (below 1e-5 m) + a margin of 0.3 m for others changing their plans after the
   /// interval. In `scored` it holds for parked robots too. [ours: separate from d_min]
   double path_clearance_m = 1.3;
   /// Last-resort centre distance from parked robots in sampled partial coordination, tried before
   /// stopping: a robot boxed in by parked robots (goals may be parked_clearance_m apart) would
-  /// otherwise wait forever [m], in [0, 100]. [ours]
+  /// otherwise wait forever [m]. [ours]
   double squeeze_clearance_m = 1.2;
   /// Whether robots in final approach keep watching for critical robots (safe) or drive in
   /// blindly (paper).
@@ -97,43 +97,50 @@ struct Params {
   /// Whether a robot whose most critical robot is parked or in final approach always yields to it.
   bool yield_to_parked = true;
   /// Scored coordination: a robot keeps its previous coordinated heading (relative to the goal
-  /// line) unless another candidate arrives this much earlier [s], in [0, 60]. [ours]
+  /// line) unless another candidate arrives this much earlier [s]. [ours]
   double hysteresis_s = 1.0;
   /// Scored coordination: what passing on the left (a counter-clockwise deviation) costs over
-  /// passing on the right [s], in [0, 60], so that symmetric meetings resolve on one side. [ours]
+  /// passing on the right [s], so that symmetric meetings resolve on one side. [ours]
   double keep_right_s = 0.5;
-  /// Heading grid step of sampled partial coordination [deg], in [0.5, 45].
+  /// Heading grid step of sampled partial coordination [deg].
   double sample_step_deg = 5.0;
-  /// Time step of path-clearance checks over the look-ahead [s], in [0.01, 10].
+  /// Time step of path-clearance checks over the look-ahead [s].
   double check_step_s = 0.25;
 
   // --- potential field (SPEC 6) ---
-  /// Attraction gain xi [1/s^2-ish, force units], in (0, 1e3].
+  /// Attraction gain xi [1/s^2-ish, force units].
   double pfm_xi = 1.0;
-  /// Repulsion range rho0 [m], in (0, 1e3].
+  /// Repulsion range rho0 [m].
   double pfm_rho0_m = 6.4;
-  /// Repulsion gain eta, in [0, 1e6].
+  /// Repulsion gain eta.
   double pfm_eta = 5.2;
-  /// Acceleration per unit force k, in [0, 10].
+  /// Acceleration per unit force k.
   double pfm_k = 0.005;
-  /// Half-width of the "dead ahead" cone in which the robot keeps to the right [deg], in [0, 45].
+  /// Half-width of the "dead ahead" cone in which the robot keeps to the right [deg].
   double pfm_dead_ahead_deg = 5.0;
 
+  // --- oracle (SPEC 5), the network's teacher ---
+  /// Deviation grid step [deg]; 1 (SPEC 5).
+  double oracle_deviation_step_deg = 1.0;
+  /// Accelerations on the grid, evenly spaced from a_min to a_max inclusive; 10. With 1 only a_max
+  /// is tried.
+  int oracle_accel_steps = 10;
+
   // --- ORCA baseline (issue 10; van den Berg et al. 2011) [ours: not in the paper or SPEC] ---
-  /// Time horizon tau of the robot-robot velocity obstacles [s], in [0.1, 100].
+  /// Time horizon tau of the robot-robot velocity obstacles [s].
   double orca_time_horizon_s = 5.0;
-  /// Time horizon of the walls' velocity obstacles [s], in [0.1, 100].
+  /// Time horizon of the walls' velocity obstacles [s].
   double orca_obstacle_time_horizon_s = 2.0;
-  /// Robots whose centres are farther than this are ignored [m], in [0, 100].
+  /// Robots whose centres are farther than this are ignored [m].
   double orca_neighbor_dist_m = 6.0;
-  /// Nearest neighbours that get a half-plane, in [0, 1000].
+  /// Nearest neighbours that get a half-plane.
   int orca_max_neighbors = 10;
   /// Added to the sum of the radii in every velocity obstacle, covering the tracking error of a
-  /// robot that cannot take ORCA's velocity at once [m], in [0, 10]. [ours]
+  /// robot that cannot take ORCA's velocity at once [m]. [ours]
   double orca_radius_margin_m = 0.1;
   /// Largest random change of the preferred velocity, seeded per robot and interval: breaks the
   /// exact symmetry in which ORCA's robots stop facing each other (the reference library's
-  /// examples do the same) [m/s], in [0, 1].
+  /// examples do the same) [m/s].
   double orca_perturbation_speed = 0.01;
 
   double theta_max_rad() const;

@@ -124,6 +124,8 @@ TEST(ParamTable, ListsEveryFieldInOrder) {
                                           "pfm_eta",
                                           "pfm_k",
                                           "pfm_dead_ahead_deg",
+                                          "oracle_deviation_step_deg",
+                                          "oracle_accel_steps",
                                           "orca_time_horizon_s",
                                           "orca_obstacle_time_horizon_s",
                                           "orca_neighbor_dist_m",
