@@ -179,7 +179,10 @@ class Tessellator {
       ring(c.centre, r_in, col, r_out, clear(col), 0.0f, full, n);
     }
     if (c.stroke && c.stroke->width > 0.0f) {
-      const auto [col, hin, hout] = band(c.stroke->width, c.stroke->colour);
+      // Copies, not a structured binding: clang before 16 cannot capture bindings in a lambda.
+      const Band stroke_band = band(c.stroke->width, c.stroke->colour);
+      const Rgba col = stroke_band.colour;
+      const float hin = stroke_band.hin, hout = stroke_band.hout;
       auto stroke_arc = [&](float a0, float a1, int m) {
         const float r0 = std::max(0.0f, c.radius - hout), r1 = std::max(0.0f, c.radius - hin);
         ring(c.centre, r0, clear(col), r1, col, a0, a1, m);

@@ -15,14 +15,12 @@ if(MULTINAV_BUILD_FUZZ)
                           multinav_options)
     target_link_options(${_target} PRIVATE -fsanitize=fuzzer)
   endforeach()
-  # The report reader is a library of its own (multinav_report, no OSMesa); the rest of
-  # multinav_render (the rasterizer) does not compile with clang 14 yet, which is why fuzz_curve
-  # (render's CSV reader sits in training_plot.cpp, with the drawing code) is built on request
-  # only and not run by CI.
+  # The report reader is a library of its own (multinav_report, no OSMesa); fuzz_curve links the
+  # renderer, whose training_plot.cpp holds the CSV reader next to the drawing code.
   add_executable(fuzz_report fuzz_report.cpp)
   target_link_libraries(fuzz_report PRIVATE multinav_report multinav_options)
   target_link_options(fuzz_report PRIVATE -fsanitize=fuzzer)
-  add_executable(fuzz_curve EXCLUDE_FROM_ALL fuzz_curve.cpp)
+  add_executable(fuzz_curve fuzz_curve.cpp)
   target_link_libraries(fuzz_curve PRIVATE multinav_render multinav_options)
   target_link_options(fuzz_curve PRIVATE -fsanitize=fuzzer)
 endif()

@@ -14,8 +14,7 @@ build=$1
 seconds=$2
 src=$(cd "$(dirname "$0")/../.." && pwd)
 status=0
-# fuzz_curve joins the list once multinav_render builds with clang (tests/fuzz/CMakeLists.txt).
-for target in scene network report checkpoint; do
+for target in scene network report checkpoint curve; do
   exe="$build/tests/fuzz/fuzz_$target"
   if [ ! -x "$exe" ]; then
     echo "run_fuzz: $exe not found (configure with -DCMAKE_CXX_COMPILER=clang++ -DMULTINAV_BUILD_FUZZ=ON and build fuzz_$target)" >&2
