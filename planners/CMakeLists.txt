@@ -15,6 +15,7 @@ target_sources(multinav_planners PRIVATE
   ga.cpp
   nn_network.cpp
   nn_file.cpp
+  training_options.cpp
   nn_planner.cpp
   oracle_planner.cpp)
 target_link_libraries(multinav_planners PUBLIC Threads::Threads)

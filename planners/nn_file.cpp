@@ -1,8 +1,11 @@
 #include "planners/nn_file.hpp"
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <set>
+#include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -27,11 +30,10 @@ void check_matches(double listed, double decoded, const JsonReader& in, const st
   }
 }
 
-int int_field(const JsonReader& in, const json& object, const char* key, std::int64_t lo,
-              std::int64_t hi) {
-  const std::string field = std::string("training.") + key;
-  return static_cast<int>(in.integer_in(in.required(object, key, field), field, lo, hi));
-}
+// The training record's keys in file order; each is an option of the training or GA table.
+constexpr std::array<std::string_view, 11> kRecordOptions{
+    "fitness", "preset",    "seed",     "generations", "population", "scenes",
+    "robots",  "crossover", "mutation", "tournament",  "elitism"};
 
 }  // namespace
 
@@ -41,6 +43,7 @@ NetworkFile make_network_file(const BitString& genome, WeightRange range,
   file.net = decode_genome(genome, range);
   file.genome = genome;
   file.training = training;
+  file.training.options.weights = range;
   return file;
 }
 
@@ -64,19 +67,14 @@ std::string format_network_file(const NetworkFile& file) {
   j["hidden"] = hidden;
   j["genome"] = bits_to_string(file.genome);
   const TrainingRecord& t = file.training;
-  j["training"] = {{"fitness", t.fitness},
-                   {"preset", t.preset},
-                   {"seed", t.seed},
-                   {"generations", t.generations},
-                   {"population", t.population},
-                   {"scenes", t.scenes},
-                   {"robots", t.robots},
-                   {"crossover", t.crossover},
-                   {"mutation", t.mutation},
-                   {"tournament", t.tournament},
-                   {"elitism", t.elitism},
-                   {"best_fitness", t.best_fitness},
-                   {"command", t.command}};
+  json values = options::to_json(training_option_table(), t.options);
+  values.update(options::to_json(ga_option_table(), t.options.ga));
+  ordered_json record;
+  for (const std::string_view name : kRecordOptions)
+    record[std::string(name)] = values.at(std::string(name));
+  record["best_fitness"] = t.best_fitness;
+  record["command"] = t.command;
+  j["training"] = record;
   return j.dump(2) + "\n";
 }
 
@@ -143,30 +141,26 @@ NetworkFile parse_network_file(const std::string& text, const std::string& sourc
   }
 
   const json& t = in.object(in.required(j, "training", "training"), "training");
-  in.only_keys(t,
-               {"fitness", "preset", "seed", "generations", "population", "scenes", "robots",
-                "crossover", "mutation", "tournament", "elitism", "best_fitness", "command"},
-               "training");
+  std::vector<std::string_view> known(kRecordOptions.begin(), kRecordOptions.end());
+  known.insert(known.end(), {"best_fitness", "command"});
+  in.only_keys(t, known, "training");
   TrainingRecord& r = file.training;
-  r.fitness = in.string(in.required(t, "fitness", "training.fitness"), "training.fitness");
-  if (r.fitness != "imitation" && r.fitness != "travel-time") {
-    in.fail("training.fitness", not_one_of_problem(r.fitness, "imitation, travel-time"));
+  // Through the rows of the option tables: the command line's limits and wording.
+  for (const std::string_view name : kRecordOptions) {
+    const std::string field = "training." + std::string(name);
+    const json& value = in.required(t, name, field);
+    std::string problem;
+    if (const auto* row = options::find(training_option_table(), name)) {
+      problem = options::apply(*row, r.options, value);
+    } else if (const auto* ga_row = options::find(ga_option_table(), name)) {
+      problem = options::apply(*ga_row, r.options.ga, value);
+    }
+    if (!problem.empty()) in.fail(field, problem);
   }
-  r.preset = in.string(in.required(t, "preset", "training.preset"), "training.preset");
-  if (!parse_preset(r.preset)) {
-    in.fail("training.preset", not_one_of_problem(r.preset, "safe, paper"));
+  if (const std::string relation = check_ga_params(r.options.ga); !relation.empty()) {
+    in.fail("training", relation);
   }
-  r.seed = in.unsigned_integer(in.required(t, "seed", "training.seed"), "training.seed");
-  r.generations = int_field(in, t, "generations", 0, 1000000);
-  r.population = int_field(in, t, "population", 2, 100000);
-  r.scenes = int_field(in, t, "scenes", 1, 1000000);
-  r.robots = int_field(in, t, "robots", 1, 100000);
-  r.crossover =
-      in.number_in(in.required(t, "crossover", "training.crossover"), "training.crossover", 0, 1);
-  r.mutation =
-      in.number_in(in.required(t, "mutation", "training.mutation"), "training.mutation", 0, 1);
-  r.tournament = int_field(in, t, "tournament", 1, 100000);
-  r.elitism = int_field(in, t, "elitism", 0, 100000);
+  r.options.weights = file.net.weight_range;
   r.best_fitness = in.number_in(in.required(t, "best_fitness", "training.best_fitness"),
                                 "training.best_fitness", -1e300, 1e300);
   r.command = in.string(in.required(t, "command", "training.command"), "training.command");

@@ -9,6 +9,7 @@
 
 #include "planners/genome.hpp"
 #include "planners/nn_network.hpp"
+#include "planners/training_options.hpp"
 
 namespace multinav {
 
@@ -18,23 +19,8 @@ inline constexpr std::size_t kMaxNetworkFileBytes = 1u << 20;
 
 /// How a network was made: enough to rerun the training and get the same file byte for byte.
 struct TrainingRecord {
-  /// "imitation" or "travel-time".
-  std::string fitness = "imitation";
-  /// "safe" or "paper".
-  std::string preset = "safe";
-  std::uint64_t seed = 1;
-  /// GA generations after the initial population, >= 0.
-  int generations = 0;
-  /// Population size, >= 2.
-  int population = 2;
-  /// Training scenes, >= 1.
-  int scenes = 1;
-  /// Robots per training scene, >= 1.
-  int robots = 8;
-  double crossover = 0.5;
-  double mutation = 0.003;
-  int tournament = 2;
-  int elitism = 1;
+  /// The options the network was trained with; `weights` is the file's weight_range.
+  TrainingOptions options;
   /// Fitness of this network on the training set (minimised).
   double best_fitness = 0.0;
   /// The `multinav train` options that reproduce this file (add `--out FILE`).

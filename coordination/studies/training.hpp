@@ -23,16 +23,12 @@
 #include "planners/ga.hpp"
 #include "planners/nn_file.hpp"
 #include "planners/nn_network.hpp"
+#include "planners/training_options.hpp"
 #include "scenes/foundation/options.hpp"
 #include "scenes/params.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav {
-
-enum class FitnessMode { imitation, travel_time };
-/// "imitation" / "travel-time".
-std::string_view fitness_mode_name(FitnessMode mode);
-std::optional<FitnessMode> parse_fitness_mode(std::string_view name);
 
 /// The paper's fixed penalties (SPEC 5), added to the fitness once per occurrence.
 struct FitnessPenalties {
@@ -45,30 +41,6 @@ struct FitnessPenalties {
   double few_neurons = 2000.0;
   int min_neurons = 3;
 };
-
-/// Everything that determines a training's result (and nothing that does not, such as threads).
-/// Units, limits and meaning of each option: training_option_table() and ga_option_table(), the
-/// one place they are written; the defaults are the paper's.
-struct TrainingOptions {
-  FitnessMode fitness = FitnessMode::imitation;
-  Preset preset = Preset::safe;
-  int scenes = 200;
-  int robots = 8;
-  std::uint64_t seed = 1;
-  WeightRange weights = WeightRange::unit;
-  /// GA settings; ga.seed is ignored (the GA's stream is derived from `seed`).
-  GaParams ga;
-};
-
-using TrainingOption = options::Option<TrainingOptions, FitnessMode, Preset, WeightRange>;
-/// fitness, preset, scenes, robots, seed, weights (the GA's own: ga_option_table()).
-std::span<const TrainingOption> training_option_table();
-
-/// Empty when valid, else the first problem.
-std::string check_training_options(const TrainingOptions& options);
-
-/// The `multinav train` options that reproduce a training (without --out and other outputs).
-std::string training_command(const TrainingOptions& options);
 
 /// Seed of training scene k: derived from the training seed, with the top bit set so that it never
 /// equals a small seed such as 1..5, which the test scenes paper-1..paper-5 use.

@@ -3,7 +3,7 @@
 // JSON, the command lines built from options and the docs tables all walk the rows, so an option
 // and its limits are written in exactly one place (issue 16). The scene parameters
 // (scenes/params.cpp), the GA's (planners/ga.cpp) and training's
-// (coordination/studies/training.cpp) are such tables.
+// (planners/training_options.cpp) are such tables.
 #pragma once
 
 #include <cmath>

@@ -199,9 +199,9 @@ TEST(Network, OutputMaps) {
 
 NetworkFile sample_file() {
   TrainingRecord t;
-  t.generations = 3;
-  t.population = 10;
-  t.scenes = 2;
+  t.options.ga.generations = 3;
+  t.options.ga.population = 10;
+  t.options.scenes = 2;
   t.best_fitness = 1.25;
   t.command = "multinav train --generations 3";
   BitString g = random_genome(11);
@@ -298,7 +298,7 @@ TEST(NnPlanner, ShippedNetworkIsEmbeddedAndValid) {
   EXPECT_EQ(std::string(default_network_text()), ss.str());
   const NetworkFile f = parse_network_file(ss.str(), "default.json");
   EXPECT_GE(f.net.hidden_count(), 3);
-  EXPECT_EQ(f.training.preset, "safe");
+  EXPECT_EQ(f.training.options.preset, Preset::safe);
   EXPECT_NO_THROW(make_nn_planner(PlannerConfig{}));
   EXPECT_EQ(make_planner("nn")->name(), "nn");
   EXPECT_EQ(default_planner_name(), "nn");

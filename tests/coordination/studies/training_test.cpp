@@ -189,7 +189,7 @@ TEST(Training, ShortRunImprovesOnTheInitialPopulation) {
   // (Not the mean: one mutant that drops below 3 hidden neurons adds 2000 / population to it.)
   EXPECT_EQ(t.evaluate(s.best).fitness, s.best_fitness);
   const NetworkFile f = trained_network_file(o, s);
-  EXPECT_EQ(f.training.generations, 12);
+  EXPECT_EQ(f.training.options.ga.generations, 12);
   EXPECT_EQ(f.training.command, training_command(o));
   EXPECT_NE(f.training.command.find("--seed 9"), std::string::npos);
 }
