@@ -84,7 +84,7 @@ bool gives_way(const RobotView& self, const RobotView& other, const Params& para
 
 // One robot's record through the phases of an interval: its course, what it sees, what its
 // planner said and what coordination made of it (its plan, the phases' output, is built in place
-// in the vector plan_interval returns). A phase run over all robots in parallel writes only robot
+// in the workspace's plans). A phase run over all robots in parallel writes only robot
 // i's record and plan and reads of the others only what earlier phases (or, in the rounds and
 // braking passes, the previous pass) left, so the thread count never shows.
 struct RobotWork {
@@ -103,11 +103,54 @@ struct RobotWork {
   bool stale = true;
 };
 
-// plan_interval's phases, in the order run() calls them, over one RobotWork per robot.
+// The decision rounds' own per-robot flags, scanned in full every round: compact arrays, not
+// records.
+struct RoundFlags {
+  // Whose inputs to the conflict search (its plan or whether it is stuck) changed in the
+  // previous round.
+  std::vector<char> touched;
+  // Per robot, in the round being run: whether it re-picked, with this decision, and whether
+  // it is stuck now.
+  std::vector<char> repicked, next_stuck;
+  std::vector<Decision> repick;
+};
+
+// The braking passes' own per-robot flags, likewise: braked (each robot at most once); the robot
+// whose plan it threatens in this pass (-1: none); braked in the previous pass.
+struct BrakeFlags {
+  std::vector<char> braked, just_braked;
+  std::vector<int> threat;
+};
+
+}  // namespace
+
+// Every phase starts by resetting what it uses, so nothing left from the previous interval shows.
+struct IntervalWorkspace::Buffers {
+  SpatialGrid grid;
+  NeighborLists neighbors;
+  PathBook book;
+  std::vector<RobotWork> work;
+  std::vector<RobotPlan> plans;
+  // Tangent coordination's copy of the phase-4 paths.
+  std::vector<Trajectory> frozen;
+  RoundFlags rounds;
+  BrakeFlags brakes;
+};
+
+IntervalWorkspace::IntervalWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+IntervalWorkspace::~IntervalWorkspace() = default;
+IntervalWorkspace::IntervalWorkspace(IntervalWorkspace&&) noexcept = default;
+IntervalWorkspace& IntervalWorkspace::operator=(IntervalWorkspace&&) noexcept = default;
+
+namespace {
+
+// plan_interval's phases, in the order run() calls them, over one RobotWork per robot; the plans
+// are built in place in the workspace.
 class IntervalPhases {
  public:
   IntervalPhases(const IntervalContext& context, const Snapshot& robots,
-                 std::span<const RobotMemory> memory, std::vector<Decision>* decisions)
+                 std::span<const RobotMemory> memory, std::vector<Decision>* decisions,
+                 IntervalWorkspace::Buffers& buffers)
       : context_(context),
         params_(context.params),
         robots_(robots),
@@ -116,12 +159,17 @@ class IntervalPhases {
         n_(static_cast<int>(robots.size())),
         scored_(params_.partial_coordination == PartialCoordination::scored),
         traits_(context.planner.traits()),
-        work_(n_),
-        plans_(n_) {
-    find_neighbors(robots_, params_, grid_, neighbors_);
+        buffers_(buffers),
+        neighbors_(buffers.neighbors),
+        book_(buffers.book),
+        work_(buffers.work),
+        plans_(buffers.plans) {
+    find_neighbors(robots_, params_, buffers.grid, neighbors_);
+    work_.assign(n_, RobotWork{});
+    plans_.assign(n_, RobotPlan{});
   }
 
-  std::vector<RobotPlan> run() {
+  void run() {
     find_courses();
     plan_uncoordinated();
     observe_commands();
@@ -131,7 +179,6 @@ class IntervalPhases {
     record_strategy_decisions();
     run_decision_rounds();
     if (scored_ && context_.strategy == Strategy::two) brake_where_unsafe();
-    return std::move(plans_);
   }
 
  private:
@@ -268,9 +315,9 @@ class IntervalPhases {
     // robot's plan is replaced in place; tangent coordination reads the other's plan itself, from
     // this frozen copy.
     const bool tangent = !sampled && !scored_;
-    std::vector<Trajectory> frozen;
+    std::vector<Trajectory>& frozen = buffers_.frozen;
+    frozen.clear();
     if (tangent) {
-      frozen.reserve(plans_.size());
       for (const RobotPlan& plan : plans_) frozen.push_back(plan.path);
     }
     for_each_robot(context_.pool, n_, [&](int i) {
@@ -336,22 +383,14 @@ class IntervalPhases {
   // A robot's plan changes only when it re-picks: the book re-samples only those (stale). A robot
   // none of whose neighbours, nor itself, was touched in the previous round finds what it found
   // then, which was no conflict (else it re-picked and changed), so it is not searched again.
-  // The rounds' own per-robot flags, scanned in full every round: compact arrays, not records.
-  struct RoundFlags {
-    // Whose inputs to the conflict search (its plan or whether it is stuck) changed in the
-    // previous round.
-    std::vector<char> touched;
-    // Per robot, in the round being run: whether it re-picked, with this decision, and whether
-    // it is stuck now.
-    std::vector<char> repicked, next_stuck;
-    std::vector<Decision> repick;
-  };
-
   void run_decision_rounds() {
     const int rounds = context_.strategy == Strategy::two ? params_.rounds : 1;
     if (rounds <= 1) return;
-    RoundFlags flags{std::vector<char>(n_, 1), std::vector<char>(n_, 0), std::vector<char>(n_, 0),
-                     std::vector<Decision>(n_)};
+    RoundFlags& flags = buffers_.rounds;
+    flags.touched.assign(n_, 1);
+    flags.repicked.assign(n_, 0);
+    flags.next_stuck.assign(n_, 0);
+    flags.repick.assign(n_, Decision{});
     for (int round = 1; round < rounds; ++round) {
       for_each_robot(context_.pool, n_, [&](int i) {
         if (work_[i].stale) book_.set(i, plans_[i].path);
@@ -429,11 +468,12 @@ class IntervalPhases {
     for_each_robot(context_.pool, n_, [&](int i) {
       if (work_[i].stale) book_.set(i, plans_[i].path);
     });
-    // The passes' own per-robot flags, scanned in full every pass: compact arrays, not records.
-    // Braked (each robot at most once); the robot whose plan it threatens in this pass (-1:
-    // none); braked in the previous pass.
-    std::vector<char> braked(n_, 0), just_braked(n_, 0);
-    std::vector<int> threat(n_, -1);
+    std::vector<char>& braked = buffers_.brakes.braked;
+    std::vector<char>& just_braked = buffers_.brakes.just_braked;
+    std::vector<int>& threat = buffers_.brakes.threat;
+    braked.assign(n_, 0);
+    just_braked.assign(n_, 0);
+    threat.assign(n_, -1);
     // After the first pass a robot's threat can only have changed if a neighbour has just
     // braked: its own path and every other input are as in that pass.
     for (int pass = 0; pass < n_; ++pass) {
@@ -486,19 +526,29 @@ class IntervalPhases {
   const int n_;
   const bool scored_;
   const PlannerTraits traits_;
-  SpatialGrid grid_;
-  NeighborLists neighbors_;
-  PathBook book_;
-  std::vector<RobotWork> work_;
-  std::vector<RobotPlan> plans_;
+  IntervalWorkspace::Buffers& buffers_;
+  NeighborLists& neighbors_;
+  PathBook& book_;
+  std::vector<RobotWork>& work_;
+  std::vector<RobotPlan>& plans_;
 };
 
 }  // namespace
 
+std::span<const RobotPlan> plan_interval(const IntervalContext& context, const Snapshot& robots,
+                                         std::span<const RobotMemory> memory,
+                                         std::vector<Decision>* decisions,
+                                         IntervalWorkspace& workspace) {
+  IntervalPhases(context, robots, memory, decisions, *workspace.buffers_).run();
+  return workspace.buffers_->plans;
+}
+
 std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snapshot& robots,
                                      std::span<const RobotMemory> memory,
                                      std::vector<Decision>* decisions) {
-  return IntervalPhases(context, robots, memory, decisions).run();
+  IntervalWorkspace workspace;
+  plan_interval(context, robots, memory, decisions, workspace);
+  return std::move(workspace.buffers_->plans);
 }
 
 }  // namespace multinav

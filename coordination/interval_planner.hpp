@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -84,8 +85,37 @@ struct IntervalContext {
   ThreadPool* pool = nullptr;
 };
 
+/// plan_interval's per-robot buffers, kept by whoever plans interval after interval (the run) so
+/// that each interval reuses their capacity: at 10,000 robots they are megabytes, and fresh ones
+/// were faulted in and handed back to the OS on every call (twice the planning time). Serves one
+/// plan_interval call at a time; what it holds never changes a result.
+class IntervalWorkspace {
+ public:
+  IntervalWorkspace();
+  ~IntervalWorkspace();
+  IntervalWorkspace(IntervalWorkspace&&) noexcept;
+  IntervalWorkspace& operator=(IntervalWorkspace&&) noexcept;
+
+  struct Buffers;  ///< defined with the phases that fill them
+
+ private:
+  friend std::span<const RobotPlan> plan_interval(const IntervalContext&, const Snapshot&,
+                                                  std::span<const RobotMemory>,
+                                                  std::vector<Decision>*, IntervalWorkspace&);
+  friend std::vector<RobotPlan> plan_interval(const IntervalContext&, const Snapshot&,
+                                              std::span<const RobotMemory>, std::vector<Decision>*);
+  std::unique_ptr<Buffers> buffers_;
+};
+
 /// Plans one interval. `memory[i]` holds robot i's committed approach when its phase is approach.
 /// Appends decisions to `decisions` (when non-null). Deterministic; independent of robot order.
+/// The plans live in `workspace` until its next use.
+std::span<const RobotPlan> plan_interval(const IntervalContext& context, const Snapshot& robots,
+                                         std::span<const RobotMemory> memory,
+                                         std::vector<Decision>* decisions,
+                                         IntervalWorkspace& workspace);
+
+/// The same with a workspace of its own, for a single interval.
 std::vector<RobotPlan> plan_interval(const IntervalContext& context, const Snapshot& robots,
                                      std::span<const RobotMemory> memory,
                                      std::vector<Decision>* decisions);

@@ -68,8 +68,8 @@ struct Simulation::Impl {
     context.interval = k;
     const double cpu0 = thread_cpu_seconds();
     const double workers0 = pool ? pool->worker_cpu_seconds() : 0.0;
-    std::vector<RobotPlan> plans = plan_interval(
-        context, robots, memory, options.record_decisions ? &result.decisions : nullptr);
+    const std::span<const RobotPlan> plans = plan_interval(
+        context, robots, memory, options.record_decisions ? &result.decisions : nullptr, workspace);
     result.planning_cpu_s += thread_cpu_seconds() - cpu0;
     if (pool) result.planning_cpu_s += pool->worker_cpu_seconds() - workers0;
     for (int i = 0; i < n; ++i) {
@@ -139,6 +139,8 @@ struct Simulation::Impl {
   std::vector<Trajectory> paths;
   std::vector<char> recording;
   IntervalContext context;
+  // Kept between intervals so planning reuses its buffers' capacity.
+  IntervalWorkspace workspace;
   double t = 0.0;
   int parked = 0;
   bool finished = false;

@@ -134,9 +134,10 @@ void BM_PlanIntervalOrca(benchmark::State& state) {
   const Params params = planner_preset_params(Preset::safe, *planner);
   const IntervalContext context{params, *planner, Strategy::one, 0, c.scene.arena(), {}};
   std::vector<Decision> decisions;
+  IntervalWorkspace workspace;  // kept across intervals, as the run keeps it
   for (auto _ : state) {
     decisions.clear();
-    benchmark::DoNotOptimize(plan_interval(context, c.robots, c.memory, &decisions));
+    benchmark::DoNotOptimize(plan_interval(context, c.robots, c.memory, &decisions, workspace));
   }
   state.SetItemsProcessed(state.iterations() * n);
   state.counters["per_robot"] = benchmark::Counter(
@@ -150,9 +151,10 @@ void BM_PlanInterval(benchmark::State& state) {
   const std::unique_ptr<Planner> planner = make_planner("nn");
   const IntervalContext context{c.params, *planner, Strategy::two, 0, c.scene.arena(), {}};
   std::vector<Decision> decisions;
+  IntervalWorkspace workspace;  // kept across intervals, as the run keeps it
   for (auto _ : state) {
     decisions.clear();
-    benchmark::DoNotOptimize(plan_interval(context, c.robots, c.memory, &decisions));
+    benchmark::DoNotOptimize(plan_interval(context, c.robots, c.memory, &decisions, workspace));
   }
   state.SetItemsProcessed(state.iterations() * n);  // items/s = robot decisions per second
   // Seconds per robot (shown with a unit prefix, e.g. "8.2us").
