@@ -372,6 +372,75 @@ TEST(Run, RobotOrderDoesNotChangeTheOutcome) {
   }
 }
 
+// The scene's robots heading for their goals at half speed, mid-run.
+Snapshot moving_snapshot(const Scene& scene, const Params& params) {
+  Snapshot snapshot(scene.robots.size());
+  for (std::size_t i = 0; i < snapshot.size(); ++i) {
+    const RobotSpec& spec = scene.robots[i];
+    snapshot[i].id = spec.id;
+    snapshot[i].goal = spec.goal;
+    snapshot[i].state = {spec.start, heading_of(spec.goal - spec.start), 0.5 * params.v_max};
+  }
+  return snapshot;
+}
+
+Scene sparse_crowd(int robots, const Params& params) {
+  RandomSceneDef def;
+  def.robots = robots;
+  def.seed = 7 + robots;
+  def.arena_w = def.arena_h = 0.0;
+  return random_scene(def, params);
+}
+
+// The run keeps one workspace for all its intervals: whatever an earlier interval left in it (a
+// larger crowd, a jammed circle, another preset or strategy) must not show in the next one's
+// plans or decisions.
+TEST(IntervalWorkspace, AReusedWorkspacePlansAsAFreshOne) {
+  const auto planner = make_planner("pfm");
+  IntervalWorkspace workspace;
+  int partial = 0;
+  for (const Preset preset : {Preset::safe, Preset::paper}) {
+    const Params params = preset_params(preset);
+    for (const Scene& scene : {circle_scene(24, 0.0, params), sparse_crowd(60, params),
+                               circle_scene(8, 0.0, params), sparse_crowd(15, params)}) {
+      for (const Strategy strategy : {Strategy::two, Strategy::one}) {
+        const Snapshot snapshot = moving_snapshot(scene, params);
+        const std::vector<RobotMemory> memory(snapshot.size());
+        const IntervalContext ctx{params, *planner, strategy, 3, scene.arena(), {}};
+        std::vector<Decision> fresh_decisions, reused_decisions;
+        const std::vector<RobotPlan> fresh = plan_interval(ctx, snapshot, memory, &fresh_decisions);
+        const std::span<const RobotPlan> reused =
+            plan_interval(ctx, snapshot, memory, &reused_decisions, workspace);
+        ASSERT_EQ(reused.size(), fresh.size());
+        for (std::size_t i = 0; i < fresh.size(); ++i) {
+          EXPECT_EQ(reused[i].approach, fresh[i].approach);
+          EXPECT_EQ(reused[i].violations, fresh[i].violations);
+          EXPECT_EQ(reused[i].choice.heading, fresh[i].choice.heading);
+          EXPECT_EQ(reused[i].path.duration(), fresh[i].path.duration());
+          for (const double t : {0.0, 0.5 * params.dt_s, params.dt_s, fresh[i].path.duration()}) {
+            const RobotState a = reused[i].path.state_at(t), b = fresh[i].path.state_at(t);
+            EXPECT_EQ(a.p, b.p);
+            EXPECT_EQ(a.heading, b.heading);
+            EXPECT_EQ(a.v, b.v);
+          }
+        }
+        ASSERT_EQ(reused_decisions.size(), fresh_decisions.size());
+        for (std::size_t k = 0; k < fresh_decisions.size(); ++k) {
+          const Decision &a = reused_decisions[k], &b = fresh_decisions[k];
+          EXPECT_EQ(a.round, b.round);
+          EXPECT_EQ(a.robot, b.robot);
+          EXPECT_EQ(a.critical, b.critical);
+          EXPECT_EQ(a.deviation_rad, b.deviation_rad);
+          EXPECT_EQ(a.accel, b.accel);
+          EXPECT_EQ(a.role, b.role);
+          partial += a.role == Role::partial;
+        }
+      }
+    }
+  }
+  EXPECT_GT(partial, 0);  // the circles call for coordination
+}
+
 TEST(Report, HasTheDocumentedFields) {
   const Scene scene = builtin_scene("head-on");
   const Params params = resolved(scene, Preset::safe);
