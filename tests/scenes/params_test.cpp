@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "scenes/foundation/file_io.hpp"
+#include "tests/generated_docs.hpp"
 
 namespace multinav {
 namespace {
@@ -372,20 +373,7 @@ std::string markdown_param_table() {
 
 // Set MULTINAV_UPDATE_GENERATED_FILES=1 to rewrite the table after changing the parameter table.
 TEST(ParamTable, SceneFormatDocumentListsIt) {
-  const std::string path = std::string(MULTINAV_SOURCE_DIR) + "/docs/scene-format.md";
-  std::string doc = read_text_file(path, 1 << 20);
-  const std::string begin = "<!-- params-table-begin -->\n";
-  const std::string end = "<!-- params-table-end -->";
-  const std::size_t from = doc.find(begin);
-  const std::size_t to = doc.find(end);
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
-  const std::size_t body = from + begin.size();
-  if (std::getenv("MULTINAV_UPDATE_GENERATED_FILES") != nullptr) {
-    doc.replace(body, to - body, markdown_param_table());
-    write_file_atomic(path, doc);
-  }
-  EXPECT_EQ(doc.substr(body, to - body), markdown_param_table());
+  test::expect_generated_section("docs/scene-format.md", "params-table", markdown_param_table());
 }
 
 TEST(Params, DerivedValues) {

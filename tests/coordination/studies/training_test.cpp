@@ -12,6 +12,7 @@
 #include "planners/genome.hpp"
 #include "scenes/foundation/file_io.hpp"
 #include "scenes/foundation/rng.hpp"
+#include "tests/generated_docs.hpp"
 
 namespace multinav {
 namespace {
@@ -313,20 +314,8 @@ std::string markdown_training_options() {
 
 // Set MULTINAV_UPDATE_GENERATED_FILES=1 to rewrite the table after changing an option table.
 TEST(TrainingOptionTables, TrainingDocumentListsThem) {
-  const std::string path = std::string(MULTINAV_SOURCE_DIR) + "/docs/training.md";
-  std::string doc = read_text_file(path, 1 << 20);
-  const std::string begin = "<!-- training-options-begin -->\n";
-  const std::string end = "<!-- training-options-end -->";
-  const std::size_t from = doc.find(begin);
-  const std::size_t to = doc.find(end);
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
-  const std::size_t body = from + begin.size();
-  if (std::getenv("MULTINAV_UPDATE_GENERATED_FILES") != nullptr) {
-    doc.replace(body, to - body, markdown_training_options());
-    write_file_atomic(path, doc);
-  }
-  EXPECT_EQ(doc.substr(body, to - body), markdown_training_options());
+  test::expect_generated_section("docs/training.md", "training-options",
+                                 markdown_training_options());
 }
 
 TEST(Training, TravelTimeFitnessRunsTheScenes) {
