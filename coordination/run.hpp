@@ -18,6 +18,9 @@ struct RunOptions {
   bool box2d = true;
   /// Spacing of recorded path samples [s], in (0, 0.5]; 0 records no paths.
   double path_every_s = 0.25;
+  /// The largest path_every_s the tools accept [s]: the plots and the viewer need at least two
+  /// samples a second to draw smooth paths.
+  static constexpr double kMaxPathEveryS = 0.5;
   /// Record every decision (reports, frames); training turns it off.
   bool record_decisions = true;
   /// Optional observer of every planner call.

@@ -95,8 +95,8 @@ Scene random_scene(const RandomSceneDef& def, const Params& params) {
   }
   for (const double side : {scene.arena_w, scene.arena_h}) {
     if (!(side <= kMaxArenaSideM)) {
-      throw SceneError(scene.name + ": arena: side " + number_text(side) +
-                       " m is out of range (0, 1e6]");
+      throw SceneError(scene.name + ": arena: side " + number_text(side) + " m is out of range " +
+                       arena_side_allowed());
     }
   }
   const double lo = 2.0 * params.radius_m;

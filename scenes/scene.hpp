@@ -49,6 +49,8 @@ inline constexpr std::size_t kMaxRobots = 200000;
 inline constexpr std::size_t kMaxSceneFileBytes = 64u << 20;
 /// Largest arena side [m] accepted.
 inline constexpr double kMaxArenaSideM = 1e6;
+/// The allowed arena sides as messages and help name them: "(0, 1e6]".
+std::string arena_side_allowed();
 
 /// Parses a scene from JSON text. `source` names the file in messages. Checks syntax, keys, types
 /// and finiteness; throws SceneError. Geometry is checked by validate_scene.

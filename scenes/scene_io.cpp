@@ -211,7 +211,7 @@ Scene parse_scene_named(const std::string& text, const std::string& source,
       in.fail(std::string("arena[") + std::to_string(axis) + "]",
               out_of_range_problem(
                   std::string(axis == 0 ? "width " : "height ") + number_text(size[axis]) + " m",
-                  "(0, 1e6]"));
+                  arena_side_allowed()));
     }
   }
   scene.arena_w = size.x();

@@ -4,6 +4,7 @@
 #include <unordered_map>
 
 #include "scenes/foundation/json_input.hpp"
+#include "scenes/foundation/options.hpp"
 #include "scenes/foundation/point_grid.hpp"
 #include "scenes/scene.hpp"
 
@@ -47,13 +48,18 @@ void check_position(const Vec2& p, const char* what, const Scene& scene, const P
 
 }  // namespace
 
+std::string arena_side_allowed() {
+  return "(0, " + options::limit_text(kMaxArenaSideM) + "]";
+}
+
 void validate_scene(const Scene& scene, const Params& params, const std::string& source) {
   if (const std::string problem = check_params(params); !problem.empty()) {
     fail(source, "params", problem);
   }
   for (const double side : {scene.arena_w, scene.arena_h}) {
     if (!(side > 0.0 && side <= kMaxArenaSideM)) {
-      fail(source, "arena", "side " + number_text(side) + " m is out of range (0, 1e6]");
+      fail(source, "arena",
+           "side " + number_text(side) + " m is out of range " + arena_side_allowed());
     }
   }
   if (scene.robots.empty()) fail(source, "robots", "empty: a scene needs at least one robot");

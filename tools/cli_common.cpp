@@ -9,6 +9,7 @@
 
 #include "render/render.hpp"
 #include "scenes/foundation/file_io.hpp"
+#include "scenes/foundation/options.hpp"
 #include "scenes/foundation/parallel.hpp"
 
 namespace multinav::cli {
@@ -50,6 +51,11 @@ void add_threads_option(CLI::App* cmd, int& threads, const std::string& who) {
   cmd->add_option("--threads", threads,
                   who + ", in [0, " + std::to_string(kMaxThreads) +
                       "] (0, the default: all cores; results do not depend on it)");
+}
+
+std::string range_text(double lo, double hi, bool lo_open) {
+  return std::string(lo_open ? "(" : "[") + options::limit_text(lo) + ", " +
+         options::limit_text(hi) + "]";
 }
 
 void check_threads(int threads) {

@@ -41,6 +41,9 @@ void add_threads_option(CLI::App* cmd, int& threads, const std::string& who);
 /// Throws UsageError when --threads is outside [0, kMaxThreads].
 void check_threads(int threads);
 
+/// "[lo, hi]" (or "(lo, hi]" when `lo_open`), as the option tables write limits.
+std::string range_text(double lo, double hi, bool lo_open = false);
+
 /// Fixed-point formatting with `digits` decimals (locale-independent).
 std::string fixed(double value, int digits);
 

@@ -151,9 +151,12 @@ void register_render(CLI::App& app, int& exit_code) {
   cmd->add_option("--figure", args->figure,
                   "Figure preset: page (6.4 in, 250 dpi), column (3.5 in, 300 dpi), slide (10 in, "
                   "160 dpi); text sizes in points follow it (default page)");
-  cmd->add_option("--width-in", args->width_in, "Figure width [in], in [1, 40]");
-  cmd->add_option("--dpi", args->dpi, "Resolution [px per inch], in [30, 1200]");
-  cmd->add_option("--width-px", args->width_px, "Figure width [px], in [64, 8192]");
+  const std::string sizes = range_text(render::kMinSize, render::kMaxSize);
+  cmd->add_option("--width-in", args->width_in,
+                  "Figure width [in], in " + range_text(render::kMinWidthIn, render::kMaxWidthIn));
+  cmd->add_option("--dpi", args->dpi,
+                  "Resolution [px per inch], in " + range_text(render::kMinDpi, render::kMaxDpi));
+  cmd->add_option("--width-px", args->width_px, "Figure width [px], in " + sizes);
   cmd->add_option("--rings", args->rings,
                   "Footprint rings: every-dt, key-moments, none, auto (every dT up to 12 robots)");
   cmd->add_option("--robots", args->robots,
@@ -163,14 +166,15 @@ void register_render(CLI::App& app, int& exit_code) {
   cmd->add_option("--frames", args->frames,
                   "Folder for frame_NNNNN.png, one per 1/fps s (created if missing)")
       ->check(file_name());
-  CLI::Option* fps =
-      cmd->add_option("--fps", args->fps, "Frames per simulated second, in (0, 240] (default 10)");
+  CLI::Option* fps = cmd->add_option(
+      "--fps", args->fps,
+      "Frames per simulated second, in " + range_text(0, render::kMaxFps, true) + " (default 10)");
   cmd->add_option("--video", args->video,
                   "Video file made by ffmpeg from the frames (e.g. out.mp4)")
       ->check(file_name());
   CLI::Option* size = cmd->add_option(
       "--size", args->size,
-      "Plot width / frame side in px, in [64, 8192] (default 1600 plot, 1024 frames)");
+      "Plot width / frame side in px, in " + sizes + " (default 1600 plot, 1024 frames)");
   cmd->callback([args, fps, size, &exit_code] {
     run_render(*args, size->count() > 0, fps->count() > 0);
     exit_code = 0;
@@ -182,7 +186,9 @@ void register_render(CLI::App& app, int& exit_code) {
   tcmd->add_option("curve", targs->csv, "Training curve CSV")->required();
   tcmd->add_option("--plot", targs->plot, "Convergence plot PNG")->check(file_name());
   tcmd->add_option("--svg", targs->svg, "The same plot as SVG")->check(file_name());
-  tcmd->add_option("--size", targs->size, "Image side in px, in [64, 8192] (default 1600)");
+  tcmd->add_option(
+      "--size", targs->size,
+      "Image side in px, in " + range_text(render::kMinSize, render::kMaxSize) + " (default 1600)");
   tcmd->callback([targs, &exit_code] {
     run_training(*targs);
     exit_code = 0;

@@ -72,13 +72,8 @@ void print_table(const Scene& scene, const Params& params, const RunResult& resu
 }
 
 int run_command(const RunArgs& args) {
-  if (args.strategy != 1 && args.strategy != 2) {
-    throw UsageError("--strategy " + std::to_string(args.strategy) + ": allowed values are 1, 2");
-  }
+  check_strategy_and_path_every(args.strategy, args.path_every_s);
   check_threads(args.threads);
-  if (!(args.path_every_s >= 0.0 && args.path_every_s <= 0.5)) {
-    throw UsageError("--path-every: must be in [0, 0.5] s");
-  }
   const Preset preset = parse_preset_arg(args.preset);
   const LoadedScene loaded = load_scene_arg(args.scene);
   const std::string planner_name = args.planner.empty() ? default_planner_name() : args.planner;
@@ -202,7 +197,8 @@ void register_run(CLI::App& app, int& exit_code) {
   run->add_option("--param", args->params,
                   "Override a parameter, NAME=VALUE (repeatable; overrides preset and scene)");
   run->add_option("--path-every", args->path_every_s,
-                  "Spacing of report path samples [s], in [0, 0.5] (0: no paths)");
+                  "Spacing of report path samples [s], in " +
+                      range_text(0, RunOptions::kMaxPathEveryS) + " (0: no paths)");
   run->add_flag("--analytic", args->analytic,
                 "Planner-level model instead of Box2D (no physics verification)");
   run->add_flag("--no-timings", args->no_timings,

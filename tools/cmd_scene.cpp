@@ -51,9 +51,9 @@ void register_scene(CLI::App& app, int& exit_code) {
     if (ra->arena.empty()) {
       def.arena_w = def.arena_h = 0.0;  // the paper's density: 19.95 m square for 8 robots
     } else {
-      if (!(ra->arena[0] > 0.0 && ra->arena[1] > 0.0 && ra->arena[0] <= 1e6 &&
-            ra->arena[1] <= 1e6)) {
-        throw UsageError("--arena: width and height must be in (0, 1e6] m");
+      if (!(ra->arena[0] > 0.0 && ra->arena[1] > 0.0 && ra->arena[0] <= kMaxArenaSideM &&
+            ra->arena[1] <= kMaxArenaSideM)) {
+        throw UsageError("--arena: width and height must be in " + arena_side_allowed() + " m");
       }
       def.arena_w = ra->arena[0];
       def.arena_h = ra->arena[1];

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include "coordination/run.hpp"
 #include "scenes/foundation/file_io.hpp"
 #include "tools/cli_common.hpp"
 
@@ -46,6 +47,16 @@ Preset parse_preset_arg(const std::string& name) {
 Params resolve_run_params(const LoadedScene& loaded, Preset preset, const ParamOverrides& overrides,
                           const Planner* planner) {
   return params_in_force(loaded.scene, loaded.source, preset, planner, overrides);
+}
+
+void check_strategy_and_path_every(int strategy, double path_every_s) {
+  if (strategy != 1 && strategy != 2) {
+    throw UsageError("--strategy " + std::to_string(strategy) + ": allowed values are 1, 2");
+  }
+  if (!(path_every_s >= 0.0 && path_every_s <= RunOptions::kMaxPathEveryS)) {
+    throw UsageError("--path-every: must be in " + range_text(0, RunOptions::kMaxPathEveryS) +
+                     " s");
+  }
 }
 
 }  // namespace multinav::cli

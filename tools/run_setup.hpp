@@ -29,4 +29,8 @@ Params resolve_run_params(const LoadedScene& loaded, Preset preset, const ParamO
 
 Preset parse_preset_arg(const std::string& name);
 
+/// Throws UsageError unless the strategy is 1 or 2 and the path spacing is in
+/// [0, RunOptions::kMaxPathEveryS] (run and the Python module take both).
+void check_strategy_and_path_every(int strategy, double path_every_s);
+
 }  // namespace multinav::cli

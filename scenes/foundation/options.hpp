@@ -81,6 +81,9 @@ struct Option {
 
 /// A limit as the docs write it: "0.005", "100000", "1e6" (powers of ten from 1e6 on).
 inline std::string limit_text(double v) {
+  if (v >= 1e6 && v == std::pow(10.0, std::round(std::log10(v)))) {
+    return "1e" + std::to_string(static_cast<int>(std::round(std::log10(v))));
+  }
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.15g", v);
   std::string s = buf;

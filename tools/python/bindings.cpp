@@ -172,12 +172,7 @@ struct Prepared {
 Prepared prepare(const py::object& scene_arg, const py::object& planner_arg, int strategy,
                  const std::string& preset_name, const py::object& params, bool box2d,
                  double path_every_s, const std::string& net_path) {
-  if (strategy != 1 && strategy != 2) {
-    throw cli::UsageError("--strategy " + std::to_string(strategy) + ": allowed values are 1, 2");
-  }
-  if (!(path_every_s >= 0.0 && path_every_s <= 0.5)) {
-    throw cli::UsageError("--path-every: must be in [0, 0.5] s");
-  }
+  cli::check_strategy_and_path_every(strategy, path_every_s);
   Prepared out;
   out.preset = cli::parse_preset_arg(preset_name);
   out.scene = to_scene(scene_arg);
