@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <functional>
-#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -99,7 +98,9 @@ TEST(InputFiles, SameFaultSameProblemInEachFile) {
     const char* what;
     std::function<void(json&)> scene, network, checkpoint;
     const char* fields[3];
-    std::regex problem;
+    /// The problem's text, or its start when `problem_end` is set (for limits that differ).
+    std::string problem;
+    std::string problem_end = {};
   };
   const Fault faults[] = {
       {"a missing value",
@@ -107,13 +108,13 @@ TEST(InputFiles, SameFaultSameProblemInEachFile) {
        [](json& j) { j.erase("genome"); },
        [](json& j) { j["options"].erase("seed"); },
        {"arena", "genome", "options.seed"},
-       std::regex("missing")},
+       "missing"},
       {"a string for a number",
        [](json& j) { j["robots"][0]["speed"] = "fast"; },
        [](json& j) { j["constants"]["c1"] = "fast"; },
        [](json& j) { j["options"]["crossover"] = "fast"; },
        {"robot 1: speed", "constants.c1", "options.crossover"},
-       std::regex("expected a number, got a string")},
+       "expected a number, got a string"},
       {"an integer below its range",
        [](json& j) {
          j["params"] = {{"rounds", 0}};
@@ -121,13 +122,14 @@ TEST(InputFiles, SameFaultSameProblemInEachFile) {
        [](json& j) { j["training"]["robots"] = 0; },
        [](json& j) { j["options"]["robots"] = 0; },
        {"params.rounds", "training.robots", "options.robots"},
-       std::regex(R"(0 is out of range \[1, \d+\])")},
+       "0 is out of range [1, ",
+       "]"},
       {"an array for an object",
        [](json& j) { j["params"] = json::array(); },
        [](json& j) { j["training"] = json::array(); },
        [](json& j) { j["options"] = json::array(); },
        {"params", "training", "options"},
-       std::regex("expected an object, got an array")},
+       "expected an object, got an array"},
   };
   for (const Fault& fault : faults) {
     SCOPED_TRACE(fault.what);
@@ -137,7 +139,14 @@ TEST(InputFiles, SameFaultSameProblemInEachFile) {
       (*edits[k])(j);
       const InputError e = error_of(kKinds[k], j.dump());
       EXPECT_EQ(e.field(), fault.fields[k]) << e.what();
-      EXPECT_TRUE(std::regex_match(e.problem(), fault.problem)) << e.what();
+      if (fault.problem_end.empty()) {
+        EXPECT_EQ(e.problem(), fault.problem) << e.what();
+      } else {
+        EXPECT_TRUE(e.problem().starts_with(fault.problem) &&
+                    e.problem().ends_with(fault.problem_end) &&
+                    e.problem().size() > fault.problem.size() + fault.problem_end.size())
+            << e.what();
+      }
     }
   }
 }
