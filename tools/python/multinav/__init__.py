@@ -142,6 +142,11 @@ def run(
     return Result(native)
 
 
+def _native_property(name):
+    """A read-only property that forwards to the same attribute of self._native."""
+    return property(lambda self: getattr(self._native, name))
+
+
 class Simulation:
     """The step API: a run advanced one planning interval at a time (the arguments are run()'s).
 
@@ -176,32 +181,16 @@ class Simulation:
             str(net),
         )
 
-    @property
-    def done(self):
-        return self._native.done
-
     def step(self):
         self._native.step()
 
-    @property
-    def time_s(self):
-        return self._native.time_s
-
-    @property
-    def intervals_run(self):
-        return self._native.intervals_run
-
-    @property
-    def states(self):
-        return self._native.states
-
-    @property
-    def decisions(self):
-        return self._native.decisions
-
-    @property
-    def contacts(self):
-        return self._native.contacts
+    # Read-only views of the native simulation's state.
+    done = _native_property("done")
+    time_s = _native_property("time_s")
+    intervals_run = _native_property("intervals_run")
+    states = _native_property("states")
+    decisions = _native_property("decisions")
+    contacts = _native_property("contacts")
 
     def finish(self):
         return Result(self._native.finish())
