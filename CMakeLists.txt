@@ -45,9 +45,10 @@ endif()
 if(MULTINAV_SANITIZE)
   # -O1: at -O0 (Debug) Eigen's expression templates make the Box2D scene tests run some 200x
   # slower than Release (coordination_test 450 s, orca_lp_test past 30 minutes); -O1 keeps the
-  # asserts of a Debug build and the sanitizers' exact reports at a fraction of that.
+  # asserts of a Debug build and the sanitizers' exact reports at a fraction of that. -g1: line
+  # tables are all a sanitizer's stack trace needs, and full debug info slows the build.
   target_compile_options(multinav_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                    -fno-sanitize-recover=undefined -O1)
+                                                    -fno-sanitize-recover=undefined -O1 -g1)
   target_link_options(multinav_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(MULTINAV_BUILD_FUZZ)
