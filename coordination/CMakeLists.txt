@@ -1,8 +1,9 @@
-# coordination: conflicts, Strategies 1 and 2, partial coordination, decision rounds, the robot life cycle, the run loop and its report.
+# coordination: conflicts, Strategies 1 and 2, partial coordination, decision rounds, routes around parked robots, the robot life cycle, the run loop and its report.
 add_library(multinav_coordination
   interval_planner.cpp
   robot_lifecycle.cpp
   partial_coordination.cpp
+  route.cpp
   run.cpp
   simulation.cpp
   report.cpp

@@ -115,11 +115,13 @@ struct RoundFlags {
   std::vector<Decision> repick;
 };
 
-// The braking passes' own per-robot flags, likewise: braked (each robot at most once); the robot
-// whose plan it threatens in this pass (-1: none); braked in the previous pass.
+// The braking passes' own per-robot flags, likewise: braked and re-picked (each robot at most
+// once each); braked or re-picked in the previous pass; re-picked in this pass, with the
+// decision; the robot whose plan it threatens in this pass (-1: none).
 struct BrakeFlags {
-  std::vector<char> braked, just_braked;
+  std::vector<char> braked, repicked, just_changed, changed;
   std::vector<int> threat;
+  std::vector<Decision> repick;
 };
 
 }  // namespace
@@ -461,61 +463,128 @@ class IntervalPhases {
   // braked) is not executed; its robot brakes at b_max instead (a braking robot stays on its old
   // line, behind where it planned to be). Robots are stopped in synchronous passes until no such
   // conflict is left, each at most once, so the result does not depend on the order of robots.
-  // Recorded as a decision of the round after the last, with the most threatening robot as the
-  // critical one.
+  // A robot threatened by one that has braked first re-picks its motion once against the plans
+  // as they are now: the one that braked may have been what it could not get away from. Recorded
+  // as decisions of the round after the last, with the most threatening robot as the critical
+  // one.
   void brake_where_unsafe() {
     const int committed = std::min(book_.count(), params_.check_steps(params_.dt_s, 1e-9) + 1);
     for_each_robot(context_.pool, n_, [&](int i) {
       if (work_[i].stale) book_.set(i, plans_[i].path);
     });
-    std::vector<char>& braked = buffers_.brakes.braked;
-    std::vector<char>& just_braked = buffers_.brakes.just_braked;
-    std::vector<int>& threat = buffers_.brakes.threat;
-    braked.assign(n_, 0);
-    just_braked.assign(n_, 0);
-    threat.assign(n_, -1);
-    // After the first pass a robot's threat can only have changed if a neighbour has just
-    // braked: its own path and every other input are as in that pass.
-    for (int pass = 0; pass < n_; ++pass) {
-      for_each_robot(context_.pool, n_, [&](int i) {
-        threat[i] = -1;
-        if (braked[i] || robots_[i].phase == RobotPhase::parked) return;
-        const std::span<const int> near = neighbors_.of(i);
-        if (pass > 0 &&
-            std::none_of(near.begin(), near.end(), [&](int j) { return just_braked[j]; }))
-          return;
-        double worst_ratio = 1.0;
-        for (int j : near) {
-          if (!braked[j] && !gives_way(robots_[i], robots_[j], params_)) continue;
-          const double ratio =
-              clearance_ratio(book_.samples(i).first(committed), book_.samples(j).first(committed),
-                              required_clearance(robots_[i], robots_[j], params_));
-          if (ratio < worst_ratio) {
-            worst_ratio = ratio;
-            threat[i] = j;
-          }
-        }
-      });
-      if (std::all_of(threat.begin(), threat.end(), [](int j) { return j < 0; })) return;
+    BrakeFlags& flags = buffers_.brakes;
+    flags.braked.assign(n_, 0);
+    flags.repicked.assign(n_, 0);
+    flags.just_changed.assign(n_, 0);
+    flags.changed.assign(n_, 0);
+    flags.threat.assign(n_, -1);
+    flags.repick.assign(n_, Decision{});
+    // After the first pass a robot's threat can only have changed if it or a neighbour has just
+    // braked or re-picked: every other input is as in that pass.
+    for (int pass = 0; pass < 2 * n_; ++pass) {
+      for_each_robot(context_.pool, n_, [&](int i) { find_threat(i, pass, committed, flags); });
+      if (std::all_of(flags.threat.begin(), flags.threat.end(), [](int j) { return j < 0; }) &&
+          std::none_of(flags.changed.begin(), flags.changed.end(), [](char c) { return c; }))
+        return;
       for (int i = 0; i < n_; ++i) {
-        just_braked[i] = threat[i] >= 0;
-        if (threat[i] < 0) continue;
+        flags.just_changed[i] = flags.threat[i] >= 0 || flags.changed[i];
+        if (flags.changed[i]) {
+          flags.repicked[i] = 1;
+          book_.set(i, plans_[i].path);
+          if (decisions_) decisions_->push_back(flags.repick[i]);
+          continue;
+        }
+        if (flags.threat[i] < 0) continue;
         const RobotView& robot = robots_[i];
-        braked[i] = 1;
+        flags.braked[i] = 1;
         plans_[i].path =
             make_stop(robot.state, robot.goal_heading(), plan_length_s(params_), params_);
         plans_[i].approach = false;
         plans_[i].choice = {};
         book_.set(i, plans_[i].path);
         if (decisions_) {
-          const Vec2 r = robots_[threat[i]].state.p - robot.state.p;
-          decisions_->push_back({context_.interval, params_.rounds, i, threat[i], r.norm(),
+          const Vec2 r = robots_[flags.threat[i]].state.p - robot.state.p;
+          decisions_->push_back({context_.interval, params_.rounds, i, flags.threat[i], r.norm(),
                                  wrap_angle(heading_of(r) - robot.goal_heading()),
                                  wrap_angle(robot.state.heading - robot.goal_heading()),
                                  -params_.b_max, Role::partial});
         }
       }
     }
+  }
+
+  // One robot's part of a braking pass: the robot whose plan its plan threatens most (-1: none),
+  // or, threatened by one that braked, a re-picked plan (changed) when one keeps clear. Writes
+  // only robot i's plan and flags; reads the others through the book and the flags.
+  void find_threat(int i, int pass, int committed, BrakeFlags& flags) {
+    flags.threat[i] = -1;
+    flags.changed[i] = 0;
+    if (flags.braked[i] || robots_[i].phase == RobotPhase::parked) return;
+    const std::span<const int> near = neighbors_.of(i);
+    if (pass > 0 && !flags.just_changed[i] &&
+        std::none_of(near.begin(), near.end(), [&](int j) { return flags.just_changed[j]; }))
+      return;
+    double worst_ratio = 1.0;
+    for (int j : near) {
+      const double ratio =
+          clearance_ratio(book_.samples(i).first(committed), book_.samples(j).first(committed),
+                          required_clearance(robots_[i], robots_[j], params_));
+      if (ratio >= worst_ratio) continue;
+      // Braking is for the robot whose braking ends the conflict: the one that gives way, unless
+      // the other drives into it even where it stops (then the other brakes); when both did, a
+      // robot parked next to another's goal and that robot's approach stopped each other, every
+      // interval, forever [ours].
+      if (!flags.braked[j]) {
+        const bool brake_mine = gives_way(robots_[i], robots_[j], params_)
+                                    ? stop_resolves(i, j, committed)
+                                    : !stop_resolves(j, i, committed);
+        if (!brake_mine) continue;
+      }
+      worst_ratio = ratio;
+      flags.threat[i] = j;
+    }
+    const int j = flags.threat[i];
+    if (j < 0 || !flags.braked[j] || flags.repicked[i] || plans_[i].approach ||
+        robots_[i].phase != RobotPhase::moving)
+      return;
+    const double accel = planned_accel(i);
+    const SampledChoice choice =
+        scored_motion(robots_, i, accel, CheckedPath{plans_[i].path, 0.0, accel, 0}, near, book_,
+                      memory_[i].previous, params_, context_.arena);
+    if (!choice.clear) return;
+    RobotPlan& plan = plans_[i];
+    plan.path = choice.path.path;
+    plan.approach = choice.approach;
+    plan.choice = {true, choice.path.heading,
+                   wrap_angle(choice.path.heading - robots_[i].goal_heading())};
+    flags.threat[i] = -1;
+    flags.changed[i] = 1;
+    const Vec2 r = robots_[j].state.p - robots_[i].state.p;
+    flags.repick[i] = {context_.interval,
+                       params_.rounds,
+                       i,
+                       j,
+                       r.norm(),
+                       wrap_angle(heading_of(r) - robots_[i].goal_heading()),
+                       wrap_angle(choice.path.heading - robots_[i].goal_heading()),
+                       choice.path.accel,
+                       Role::partial};
+  }
+
+  // Robot i's positions over the first `count` book times if it braked to rest now.
+  std::vector<Vec2> stop_samples(int i, int count) const {
+    const RobotView& robot = robots_[i];
+    const Trajectory stop =
+        make_stop(robot.state, robot.goal_heading(), plan_length_s(params_), params_);
+    std::vector<Vec2> out(static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) out[k] = stop.state_at(k * book_.step()).p;
+    return out;
+  }
+
+  // Whether robot `a` braking to rest would keep the separation from robot `b`'s plan.
+  bool stop_resolves(int a, int b, int count) const {
+    return clearance_ratio(stop_samples(a, count), book_.samples(b).first(count),
+                           required_clearance(robots_[a], robots_[b], params_)) >= 1.0;
   }
 
   const IntervalContext& context_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 
 #include "engine/critical.hpp"
@@ -296,17 +297,18 @@ struct Candidate {
 
 }  // namespace
 
-double predicted_arrival_s(const Trajectory& path, const Vec2& goal, const Params& params) {
+double predicted_arrival_s(const Trajectory& path, const RobotView& robot, const Params& params) {
   const double horizon = path.duration();
   const double omega = params.omega_max_rad_s();
   double best = std::numeric_limits<double>::infinity();
   for (int k = 1; k <= 4; ++k) {
     const double t = horizon * k / 4.0;
     const RobotState s = path.state_at(t);
-    const Vec2 to_goal = goal - s.p;
-    const double d = to_goal.norm();
-    const double turn = d > 1e-9 ? std::abs(wrap_angle(heading_of(to_goal) - s.heading)) : 0.0;
-    best = std::min(best, t + straight_line_time(d, s.v, params) + turn / omega);
+    const Vec2 to_aim = robot.aim() - s.p;
+    const double turn =
+        to_aim.norm() > 1e-9 ? std::abs(wrap_angle(heading_of(to_aim) - s.heading)) : 0.0;
+    best = std::min(
+        best, t + straight_line_time(robot.distance_to_go_m(s.p), s.v, params) + turn / omega);
   }
   return best;
 }
@@ -360,7 +362,7 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
   };
   std::priority_queue<int, std::vector<int>, decltype(worse)> queue(worse);
   auto add = [&](Trajectory path, double heading, double path_accel, bool approach = false) {
-    const double score = predicted_arrival_s(path, robot.goal, params) + penalty(heading);
+    const double score = predicted_arrival_s(path, robot, params) + penalty(heading);
     candidates.push_back({std::move(path), wrap_angle(heading), path_accel, score, approach});
     queue.push(static_cast<int>(candidates.size()) - 1);
   };
@@ -382,9 +384,21 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
   // they are made only once that one has proved unsafe.
   const int fast_count = static_cast<int>(headings.size());
   const bool moving = s.v > 1e-3;
+  // At rest, the arc of rest_turn `arc` sets off along the current heading, which can be the one
+  // way the robot must not go (towards a neighbour it stands next to); its second try at a
+  // heading turns in place all the way first, as rest_turn `in_place` does [ours].
+  std::optional<Params> turn_in_place;
+  if (!moving && params.rest_turn == RestTurn::arc) {
+    turn_in_place = params;
+    turn_in_place->rest_turn = RestTurn::in_place;
+  }
   auto add_slower = [&](int k) {
-    if (!moving) return;
     const double heading = headings[k];
+    if (!moving) {
+      if (turn_in_place)
+        add(make_segment(s, heading, accel, horizon, *turn_in_place), heading, accel);
+      return;
+    }
     add(make_segment(s, heading, 0.0, horizon, params), heading, 0.0);
     add(make_segment_to_speed(s, heading, 0.5 * s.v, params.b_max, horizon, params), heading, 0.0);
   };
@@ -394,7 +408,7 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
   if (in_approach_range(robot.goal_distance(), s.v, params)) {
     add(make_approach(s, robot.goal, params), goal_heading, 0.0, true);
   }
-  std::vector<char> slower_made(fast_count, moving ? 0 : 1);
+  std::vector<char> slower_made(fast_count, moving || turn_in_place ? 0 : 1);
   auto take_first_safe = [&] {
     while (!queue.empty()) {
       const int k = queue.top();

@@ -89,10 +89,11 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
                               std::span<const int> neighbors, const PathBook& book,
                               const Params& params, const Arena& arena);
 
-/// Predicted arrival time [s from the interval's start] of a robot that follows `path`: the
-/// earliest, over four times t spread over the look-ahead, of t plus the straight-line time to the
-/// goal from the state at t plus the turn it still needs towards the goal at omega_max [ours].
-double predicted_arrival_s(const Trajectory& path, const Vec2& goal, const Params& params);
+/// Predicted arrival time [s from the interval's start] of `robot` following `path`: the
+/// earliest, over four times t spread over the look-ahead, of t plus the straight-line time of the
+/// distance still to go from the state at t (to its aim and on along its route) plus the turn it
+/// still needs towards the aim at omega_max [ours].
+double predicted_arrival_s(const Trajectory& path, const RobotView& robot, const Params& params);
 
 /// What a robot chose in the previous interval, for hysteresis in scored coordination.
 struct PreviousChoice {
@@ -107,7 +108,8 @@ struct PreviousChoice {
 /// command, always first: it is kept whenever it is safe), the previous heading, every heading on a
 /// sample_step grid within +-theta_max of the goal line that the interval's turn allows, each at
 /// the planner's acceleration, holding speed, slowing to half speed at b_max, and a step (one
-/// interval along it, then braking to rest); stopping, and the final approach when in range; then,
+/// interval along it, then braking to rest), and, for a robot at rest, turning in place all the way
+/// before driving off; stopping, and the final approach when in range; then,
 /// if none of these is safe, headings beyond theta_max (backing out of a jam). Slower motions of a
 /// heading are made only once its faster one proved unsafe. Safe: keeps required_clearance from
 /// every neighbour's path

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "coordination/robot_lifecycle.hpp"
+#include "coordination/route.hpp"
 #include "scenes/foundation/cpu_time.hpp"
 #include "scenes/foundation/parallel.hpp"
 
@@ -68,6 +69,7 @@ struct Simulation::Impl {
     context.interval = k;
     const double cpu0 = thread_cpu_seconds();
     const double workers0 = pool ? pool->worker_cpu_seconds() : 0.0;
+    routes.update(robots, params, context.arena);
     const std::span<const RobotPlan> plans = plan_interval(
         context, robots, memory, options.record_decisions ? &result.decisions : nullptr, workspace);
     result.planning_cpu_s += thread_cpu_seconds() - cpu0;
@@ -141,6 +143,7 @@ struct Simulation::Impl {
   IntervalContext context;
   // Kept between intervals so planning reuses its buffers' capacity.
   IntervalWorkspace workspace;
+  RoutePlanner routes;
   double t = 0.0;
   int parked = 0;
   bool finished = false;

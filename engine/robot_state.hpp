@@ -1,6 +1,7 @@
 // The state of robots as planners and coordination see it: a frozen snapshot per interval.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "scenes/foundation/geometry.hpp"
@@ -31,15 +32,25 @@ struct RobotView {
   RobotState state;
   Vec2 goal = Vec2::Zero();
   RobotPhase phase = RobotPhase::moving;
+  /// When parked robots block the straight line to the goal: the next waypoint of the route around
+  /// them (coordination/route.hpp), which the goal line then points at [ours].
+  std::optional<Vec2> waypoint;
+  /// Length of that route from the waypoint on to the goal [m]; 0 without a waypoint.
+  double route_rest_m = 0.0;
 
   /// The velocity others assume this robot keeps (zero when parked).
   Vec2 velocity() const { return phase == RobotPhase::parked ? Vec2::Zero() : state.velocity(); }
-  /// Direction of the goal line [rad]; the current heading when on the goal.
+  /// Where the robot heads: its waypoint when it has one, else its goal.
+  Vec2 aim() const { return waypoint ? *waypoint : goal; }
+  /// Direction of the goal line, towards aim() [rad]; the current heading when on it.
   double goal_heading() const {
-    const Vec2 d = goal - state.p;
+    const Vec2 d = aim() - state.p;
     return d.squaredNorm() > 1e-18 ? heading_of(d) : state.heading;
   }
+  /// Straight-line distance to the goal itself [m] (the final approach and arrival use it).
   double goal_distance() const { return (goal - state.p).norm(); }
+  /// Distance still to go from p [m]: to aim() and on along the route.
+  double distance_to_go_m(const Vec2& p) const { return (aim() - p).norm() + route_rest_m; }
 };
 
 using Snapshot = std::vector<RobotView>;

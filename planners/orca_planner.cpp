@@ -65,11 +65,12 @@ HalfPlane wall_half_plane(const Vec2& position, const Vec2& normal, double offse
 }
 
 Vec2 orca_preferred_velocity(const RobotView& robot, const Params& params) {
-  const Vec2 to_goal = robot.goal - robot.state.p;
-  const double d = to_goal.norm();
+  const Vec2 to_aim = robot.aim() - robot.state.p;
+  const double d = to_aim.norm();
   if (d < 1e-9) return Vec2::Zero();
-  const double speed = std::min(params.v_max, std::sqrt(2.0 * params.b_max * d));
-  return to_goal / d * speed;
+  const double to_go = robot.distance_to_go_m(robot.state.p);
+  const double speed = std::min(params.v_max, std::sqrt(2.0 * params.b_max * to_go));
+  return to_aim / d * speed;
 }
 
 PlanCommand orca_command(const RobotView& robot, const Vec2& target, const Params& params) {

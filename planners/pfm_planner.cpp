@@ -51,7 +51,7 @@ PlanCommand PfmPlanner::plan(const PlanRequest& request) const {
   const double dead_ahead = deg_to_rad(p.pfm_dead_ahead_deg);
 
   PfmForces forces;
-  forces.attraction = p.pfm_xi * (self.goal - q);
+  forces.attraction = p.pfm_xi * (self.aim() - q);
   for (int j : request.neighbors) {
     const RobotView& other = request.robots[j];
     // The obstacle where it will be at the look-ahead's closest approach (SPEC 6).
@@ -65,7 +65,7 @@ PlanCommand PfmPlanner::plan(const PlanRequest& request) const {
     if (std::abs(bearing) < dead_ahead) {
       q_obs = q + rel.norm() * unit_vector(goal_heading + dead_ahead);
     }
-    add_repulsion(q, self.goal, q_obs, p, forces);
+    add_repulsion(q, self.aim(), q_obs, p, forces);
   }
   const Vec2 total = forces.total();
   const double theta_max = p.theta_max_rad();

@@ -110,6 +110,11 @@ constexpr std::array kRows{
               "Last-resort centre distance from parked robots in sampled coordination, "
               "tried before stopping, so a robot boxed in by parked robots can get out."},
              Real<Params>{&Params::squeeze_clearance_m, 0, 100}},
+    ParamRow{{"route_clearance_m", "m",
+              "A robot whose straight line to its goal passes a parked robot closer than this "
+              "heads for the next waypoint of the shortest route around them; 0: none. "
+              "safe: 1.4, paper: 0."},
+             Real<Params>{&Params::route_clearance_m, 0, 100}},
     ParamRow{{"approach_sees_others", "",
               "Whether robots in final approach keep watching for critical robots (safe) "
               "or drive in blindly (paper)."},
@@ -241,6 +246,7 @@ Params preset_params(Preset preset) {
     params.approach_profile = ApproachProfile::uniform;
     params.rest_turn = RestTurn::in_place;
     params.path_clearance_m = 3.2;
+    params.route_clearance_m = 0.0;
   }
   return params;
 }

@@ -91,6 +91,11 @@ struct Params {
   /// stopping: a robot boxed in by parked robots (goals may be parked_clearance_m apart) would
   /// otherwise wait forever [m]. [ours]
   double squeeze_clearance_m = 1.2;
+  /// Routing around parked robots: a robot whose straight line to its goal passes a parked robot
+  /// closer than this heads for the next waypoint of the shortest route that keeps this distance
+  /// (coordination/route.hpp); 0: none. safe: 1.4 (squeeze_clearance_m, kept from parked robots,
+  /// plus 0.2 for the route grid), paper: 0 [m]. [ours]
+  double route_clearance_m = 1.4;
   /// Whether robots in final approach keep watching for critical robots (safe) or drive in
   /// blindly (paper).
   bool approach_sees_others = true;

@@ -9,4 +9,6 @@ multinav_add_test(robustness_test robustness_test.cpp LIBS multinav_coordination
 multinav_add_test(simulation_test simulation_test.cpp LIBS multinav_coordination)
 # The robot life cycle (issue 16): courses from phases, phases after an interval.
 multinav_add_test(robot_lifecycle_test robot_lifecycle_test.cpp LIBS multinav_coordination)
+# Routes around parked robots (issue 9).
+multinav_add_test(route_test route_test.cpp LIBS multinav_coordination)
 add_subdirectory(studies)

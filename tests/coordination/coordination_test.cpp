@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "coordination/interval_planner.hpp"
 #include "coordination/partial_coordination.hpp"
@@ -178,13 +179,13 @@ TEST(ScoredCoordination, TakesTheEarliestArrivalAmongSafeMotionsAndKeepsRight) {
               f.params.path_clearance_m - 1e-9);
   }
   // No safe heading on the grid (at the planner's acceleration) arrives earlier.
-  const double chosen = predicted_arrival_s(choice.path.path, f.robots[0].goal, f.params);
+  const double chosen = predicted_arrival_s(choice.path.path, f.robots[0], f.params);
   int safe = 0;
   for (int deg = -90; deg <= 90; deg += 5) {
     const CheckedPath c = f.command(deg_to_rad(deg));
     if (!keeps_clear(f.robots, 0, c.path, f.neighbors, f.book, f.params, f.arena)) continue;
     ++safe;
-    EXPECT_LE(chosen, predicted_arrival_s(c.path, f.robots[0].goal, f.params) + 1e-9) << deg;
+    EXPECT_LE(chosen, predicted_arrival_s(c.path, f.robots[0], f.params) + 1e-9) << deg;
   }
   EXPECT_GT(safe, 0);
   // With the two sides equally good, the bias passes on the right (clockwise).
@@ -395,6 +396,39 @@ Scene sparse_crowd(int robots, const Params& params) {
 // The run keeps one workspace for all its intervals: whatever an earlier interval left in it (a
 // larger crowd, a jammed circle, another preset or strategy) must not show in the next one's
 // plans or decisions.
+// Seen in a random 16-robot scene: robot 4, on its way elsewhere, stopped 0.92 m from robot 10's
+// goal, and robot 10, next to its goal, wants to drive onto it. Robot 4 gives way, but its
+// braking cannot end the conflict (robot 10 would drive into it where it stands); when both were
+// braked, neither moved again until the time limit. Now the one whose braking ends the conflict
+// brakes, and the other moves out of the way.
+TEST(Braking, TheRobotWhoseBrakingEndsTheConflictBrakesAndTheOtherMoves) {
+  Params params = preset_params(Preset::safe);
+  Snapshot robots(2);
+  robots[0].id = 4;
+  robots[0].state = {Vec2(18.0096, 14.0881), deg_to_rad(-70.35), 0.0};
+  robots[0].goal = Vec2(22.4, 1.79);
+  robots[1].id = 10;
+  robots[1].state = {Vec2(19.3029, 13.9708), deg_to_rad(136.65), 0.0};
+  robots[1].goal = Vec2(18.88, 14.37);
+  ASSERT_LT((robots[1].goal - robots[0].state.p).norm(), 2.0 * params.radius_m);
+  const std::vector<RobotMemory> memory(robots.size());
+  const auto planner = make_planner("straight");
+  const IntervalContext ctx{params, *planner, Strategy::two, 0, Arena{28.3, 28.3}, {}};
+  const std::vector<RobotPlan> plans = plan_interval(ctx, robots, memory, nullptr);
+  double moved = 0.0, closest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= 40; ++k) {
+    const double t = params.dt_s * k / 40.0;
+    const Vec2 a = plans[0].path.state_at(t).p, b = plans[1].path.state_at(t).p;
+    closest = std::min(closest, (a - b).norm());
+  }
+  for (int i = 0; i < 2; ++i) {
+    moved = std::max(moved, (plans[i].path.state_at(params.dt_s).p - robots[i].state.p).norm());
+  }
+  EXPECT_GT(moved, 0.05);
+  // What moves keeps its distance: no closer than the two are now.
+  EXPECT_GE(closest, (robots[0].state.p - robots[1].state.p).norm() - 1e-6);
+}
+
 TEST(IntervalWorkspace, AReusedWorkspacePlansAsAFreshOne) {
   const auto planner = make_planner("pfm");
   IntervalWorkspace workspace;

@@ -52,6 +52,7 @@ TEST(Presets, PaperChangesExactlyTheDocumentedFields) {
   EXPECT_EQ(paper.approach_profile, ApproachProfile::uniform);
   EXPECT_EQ(paper.rest_turn, RestTurn::in_place);
   EXPECT_EQ(paper.path_clearance_m, paper.d_min_m);
+  EXPECT_EQ(paper.route_clearance_m, 0.0);
 
   const json safe_json = params_to_json(preset_params(Preset::safe));
   const json paper_json = params_to_json(paper);
@@ -64,7 +65,8 @@ TEST(Presets, PaperChangesExactlyTheDocumentedFields) {
                                                "yield_to_parked",
                                                "approach_profile",
                                                "rest_turn",
-                                               "path_clearance_m"};
+                                               "path_clearance_m",
+                                               "route_clearance_m"};
   std::set<std::string> changes;
   for (const auto& [key, value] : safe_json.items()) {
     if (paper_json.at(key) != value) changes.insert(key);
@@ -114,6 +116,7 @@ TEST(ParamTable, ListsEveryFieldInOrder) {
                                           "parked_clearance_m",
                                           "path_clearance_m",
                                           "squeeze_clearance_m",
+                                          "route_clearance_m",
                                           "approach_sees_others",
                                           "yield_to_parked",
                                           "hysteresis_s",
