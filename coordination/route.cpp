@@ -150,7 +150,7 @@ std::optional<Route> find_route(const Vec2& from, const Vec2& goal,
 
 void RoutePlanner::update(Snapshot& robots, const Params& params, const Arena& arena) {
   for (RobotView& r : robots) {
-    r.waypoint.reset();
+    r.has_waypoint = false;
     r.route_rest_m = 0.0;
   }
   const double clearance = params.route_clearance_m;
@@ -179,6 +179,7 @@ void RoutePlanner::update(Snapshot& robots, const Params& params, const Arena& a
     });
     if (const std::optional<Route> route =
             find_route(p, goal, obstacles_, params, arena, buffers_)) {
+      robot.has_waypoint = true;
       robot.waypoint = route->waypoint;
       robot.route_rest_m = route->rest_m;
     }

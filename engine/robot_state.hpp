@@ -1,7 +1,6 @@
 // The state of robots as planners and coordination see it: a frozen snapshot per interval.
 #pragma once
 
-#include <optional>
 #include <vector>
 
 #include "scenes/foundation/geometry.hpp"
@@ -32,16 +31,17 @@ struct RobotView {
   RobotState state;
   Vec2 goal = Vec2::Zero();
   RobotPhase phase = RobotPhase::moving;
-  /// When parked robots block the straight line to the goal: the next waypoint of the route around
-  /// them (coordination/route.hpp), which the goal line then points at [ours].
-  std::optional<Vec2> waypoint;
+  /// Whether parked robots block the straight line to the goal, so that the robot heads for
+  /// `waypoint`, the next point of the route around them (coordination/route.hpp) [ours].
+  bool has_waypoint = false;
+  Vec2 waypoint = Vec2::Zero();
   /// Length of that route from the waypoint on to the goal [m]; 0 without a waypoint.
   double route_rest_m = 0.0;
 
   /// The velocity others assume this robot keeps (zero when parked).
   Vec2 velocity() const { return phase == RobotPhase::parked ? Vec2::Zero() : state.velocity(); }
   /// Where the robot heads: its waypoint when it has one, else its goal.
-  Vec2 aim() const { return waypoint ? *waypoint : goal; }
+  Vec2 aim() const { return has_waypoint ? waypoint : goal; }
   /// Direction of the goal line, towards aim() [rad]; the current heading when on it.
   double goal_heading() const {
     const Vec2 d = aim() - state.p;

@@ -98,9 +98,9 @@ TEST(RoutePlanner, SetsTheWaypointOfABlockedRobotOnly) {
   Snapshot robots = gate_snapshot();
   const Params safe = preset_params(Preset::safe);
   routes.update(robots, safe, kArena);
-  EXPECT_FALSE(robots[0].waypoint);
-  EXPECT_FALSE(robots[1].waypoint);
-  ASSERT_TRUE(robots[2].waypoint);
+  EXPECT_FALSE(robots[0].has_waypoint);
+  EXPECT_FALSE(robots[1].has_waypoint);
+  ASSERT_TRUE(robots[2].has_waypoint);
   EXPECT_GT(robots[2].route_rest_m, 0.0);
   // The goal line now points past the gate, not through it.
   const double through = kPi / 2;
@@ -110,10 +110,10 @@ TEST(RoutePlanner, SetsTheWaypointOfABlockedRobotOnly) {
   // paper: no routes; and a robot that moved past the gate has none any more.
   Snapshot paper_robots = gate_snapshot();
   routes.update(paper_robots, preset_params(Preset::paper), kArena);
-  EXPECT_FALSE(paper_robots[2].waypoint);
+  EXPECT_FALSE(paper_robots[2].has_waypoint);
   robots[2].state.p = Vec2(10.05, 13.0);
   routes.update(robots, safe, kArena);
-  EXPECT_FALSE(robots[2].waypoint);
+  EXPECT_FALSE(robots[2].has_waypoint);
   EXPECT_EQ(robots[2].route_rest_m, 0.0);
 }
 
@@ -124,8 +124,8 @@ TEST(RoutePlanner, AGoalNextToAParkedRobotStaysReachable) {
   Snapshot robots = gate_snapshot();
   robots[2].goal = Vec2(10.05, 11.2);  // 1.56 m from either parked robot, beyond the gate
   routes.update(robots, preset_params(Preset::safe), kArena);
-  ASSERT_TRUE(robots[2].waypoint);
-  EXPECT_LT(robots[2].route_rest_m + (*robots[2].waypoint - robots[2].state.p).norm(), 20.0);
+  ASSERT_TRUE(robots[2].has_waypoint);
+  EXPECT_LT(robots[2].route_rest_m + (robots[2].waypoint - robots[2].state.p).norm(), 20.0);
 }
 
 // End to end: a robot whose straight line runs through a gate of two parked robots 2.1 m apart.

@@ -3,7 +3,10 @@
 # -DMULTINAV_BUILD_FUZZ=ON (clang), the libFuzzer targets fuzz_scene, fuzz_network, fuzz_report,
 # fuzz_checkpoint and fuzz_curve are built;
 # run them with run_fuzz.sh BUILD_DIR SECONDS.
-if(COMMAND multinav_add_test)
+# It replays the report and curve readers too, which live with the renderer: not in a core-only
+# build (-DMULTINAV_RENDER=OFF), where the fuzz targets' bodies for scenes, networks and
+# checkpoints are still exercised by their own tests.
+if(COMMAND multinav_add_test AND MULTINAV_RENDER)
   multinav_add_test(fuzz_regressions_test fuzz_regressions_test.cpp LIBS multinav_planners
                     multinav_studies multinav_render)
 endif()
