@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -108,6 +110,37 @@ std::size_t vertex_estimate(const Command& c, float k) {
   return 0;
 }
 
+/// The vertex buffer of one batch. Triangles are appended until it holds `batch` vertices (a
+/// multiple of 3, so batches keep whole triangles), then `flush` draws them and the buffer is
+/// emptied, keeping its capacity: memory is one batch however large the drawing (150,000 robots
+/// with rings tessellate into ~10^8 vertices, gigabytes, which under a 4 GB address-space limit
+/// left llvmpipe too little to draw and it crashed). The batches split the display list exactly
+/// where slicing one whole array would, so the image is the same.
+class VertexStream {
+ public:
+  VertexStream(std::vector<Vertex>& buffer, std::size_t batch,
+               std::function<void(const std::vector<Vertex>&)> flush)
+      : buf_(buffer), batch_(batch), flush_(std::move(flush)) {}
+
+  void triangle(const Vertex& a, const Vertex& b, const Vertex& c) {
+    buf_.push_back(a);
+    buf_.push_back(b);
+    buf_.push_back(c);
+    if (buf_.size() >= batch_) finish();
+  }
+  /// Draws what is left (the last, partial batch).
+  void finish() {
+    if (buf_.empty()) return;
+    flush_(buf_);
+    buf_.clear();
+  }
+
+ private:
+  std::vector<Vertex>& buf_;
+  std::size_t batch_;
+  std::function<void(const std::vector<Vertex>&)> flush_;
+};
+
 /// Collects triangles; every shape is in (already scaled) pixel coordinates, y down.
 ///
 /// Antialiasing is analytic: every edge gets a `feather`-wide band (one output pixel) whose alpha
@@ -116,7 +149,7 @@ std::size_t vertex_estimate(const Command& c, float k) {
 /// multisampling, while llvmpipe's multisampled framebuffers cost several times the whole frame.
 class Tessellator {
  public:
-  Tessellator(std::vector<Vertex>& out, float white_u, float white_v, float feather)
+  Tessellator(VertexStream& out, float white_u, float white_v, float feather)
       : out_(out), wu_(white_u), wv_(white_v), f_(feather) {}
 
   void polyline(const std::vector<Point>& pts_in, const Stroke& s, bool closed) {
@@ -253,11 +286,9 @@ class Tessellator {
     return {col, w / 2 - f_ / 2, w / 2 + f_ / 2};
   }
 
-  void push(Point p, Rgba c) { out_.push_back({p.x, p.y, wu_, wv_, c.r, c.g, c.b, c.a}); }
+  Vertex vertex(Point p, Rgba c) const { return {p.x, p.y, wu_, wv_, c.r, c.g, c.b, c.a}; }
   void tri(Point a, Rgba ca, Point b, Rgba cb, Point c, Rgba cc) {
-    push(a, ca);
-    push(b, cb);
-    push(c, cc);
+    out_.triangle(vertex(a, ca), vertex(b, cb), vertex(c, cc));
   }
   void quad(Point a, Rgba ca, Point b, Rgba cb, Point c, Rgba cc, Point d, Rgba cd) {
     tri(a, ca, b, cb, c, cc);
@@ -341,10 +372,31 @@ class Tessellator {
     }
   }
 
-  std::vector<Vertex>& out_;
+  VertexStream& out_;
   float wu_, wv_;
   float f_;  // feather band width [px]
 };
+
+/// Throws std::runtime_error naming `doing` when GL has flagged an error since the last check.
+/// GL keeps one flag per kind of error: all are read, so none is left to be blamed on a later call.
+void check_gl(const std::string& doing) {
+  GLenum first = GL_NO_ERROR;
+  bool out_of_memory = false;
+  for (int i = 0; i < 8; ++i) {
+    const GLenum err = gl().glGetError();
+    if (err == GL_NO_ERROR) break;
+    if (first == GL_NO_ERROR) first = err;
+    out_of_memory = out_of_memory || err == GL_OUT_OF_MEMORY;
+  }
+  if (first == GL_NO_ERROR) return;
+  if (out_of_memory) {
+    throw std::runtime_error("OpenGL (Mesa llvmpipe): out of memory " + doing +
+                             "; the drawing needs more memory than the process may use");
+  }
+  char code[16];
+  std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(first));
+  throw std::runtime_error("OpenGL error " + std::string(code) + " " + doing);
+}
 
 /// Glyph sizes are keyed by quarter pixels so that equal sizes share one packed range.
 int size_key(float size_px) {
@@ -369,7 +421,8 @@ struct Rasterizer::Impl {
   float white_u = 0.0f, white_v = 0.0f;
   std::size_t batch_vertices = kMaxBatchVertices;
 
-  std::vector<Vertex> vertices;
+  std::vector<Vertex> vertices;   // one batch (VertexStream)
+  std::size_t peak_vertices = 0;  // largest capacity of `vertices` so far
   std::vector<std::uint8_t> readback;
 
   void make_current() {
@@ -465,7 +518,7 @@ struct Rasterizer::Impl {
     }
   }
 
-  void text(const TextCmd& t, float k, const Font& font) {
+  void text(const TextCmd& t, float k, const Font& font, VertexStream& out) {
     const float size = t.size_px * k;
     const auto it = glyphs.find(size_key(size));
     if (it == glyphs.end()) return;
@@ -497,14 +550,12 @@ struct Rasterizer::Impl {
                           &x, &y, &q, 1);
       auto put = [&](float lx, float ly, float u, float v) {
         const Point p = t.vertical ? Point{ox + ly, oy - lx} : Point{ox + lx, oy + ly};
-        vertices.push_back({p.x, p.y, u, v, c.r, c.g, c.b, c.a});
+        return Vertex{p.x, p.y, u, v, c.r, c.g, c.b, c.a};
       };
-      put(q.x0, q.y0, q.s0, q.t0);
-      put(q.x1, q.y0, q.s1, q.t0);
-      put(q.x1, q.y1, q.s1, q.t1);
-      put(q.x0, q.y0, q.s0, q.t0);
-      put(q.x1, q.y1, q.s1, q.t1);
-      put(q.x0, q.y1, q.s0, q.t1);
+      out.triangle(put(q.x0, q.y0, q.s0, q.t0), put(q.x1, q.y0, q.s1, q.t0),
+                   put(q.x1, q.y1, q.s1, q.t1));
+      out.triangle(put(q.x0, q.y0, q.s0, q.t0), put(q.x1, q.y1, q.s1, q.t1),
+                   put(q.x0, q.y1, q.s0, q.t1));
     }
   }
 };
@@ -552,6 +603,10 @@ void Rasterizer::set_batch_vertices(std::size_t max_batch) {
   impl_->batch_vertices = std::clamp<std::size_t>(max_batch, 3, kMaxBatchVertices);
 }
 
+std::size_t Rasterizer::peak_vertex_buffer() const {
+  return impl_->peak_vertices;
+}
+
 Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersample) {
   Impl& m = *impl_;
   if (list.width <= 0 || list.height <= 0) throw std::invalid_argument("empty image size");
@@ -571,14 +626,74 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   m.ensure_atlas(font, keys);
 
-  // Tessellate in display-list order (painter's algorithm) into one triangle array.
-  m.vertices.clear();
+  gl().glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+  gl().glViewport(0, 0, w, h);
+  gl().glMatrixMode(GL_PROJECTION);
+  gl().glLoadIdentity();
+  // Display-list y runs down. Mapping y = 0 to GL's first (bottom) row makes glReadPixels return
+  // the rows top first, so the image needs no flip.
+  gl().glOrtho(0.0, w, 0.0, h, -1.0, 1.0);
+  gl().glMatrixMode(GL_MODELVIEW);
+  gl().glLoadIdentity();
+  gl().glDisable(GL_DEPTH_TEST);
+  gl().glDisable(GL_CULL_FACE);
+  gl().glEnable(GL_BLEND);
+  gl().glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl().glEnable(GL_TEXTURE_2D);
+  gl().glBindTexture(GL_TEXTURE_2D, m.atlas_tex);
+  gl().glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  const Rgba bg = list.background;
+  gl().glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+  gl().glClear(GL_COLOR_BUFFER_BIT);
+  // The framebuffer's storage is allocated by now: a failure there is reported as itself, not
+  // blamed on the first draw.
+  check_gl("setting up a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
+
+  // Whole triangles per batch, at least one (as vertex_batches splits).
+  const std::size_t batch = std::max<std::size_t>(3, m.batch_vertices / 3 * 3);
   std::size_t estimate = 0;
   for (const Command& c : list.commands) {
     if (on_canvas(c, list)) estimate += vertex_estimate(c, static_cast<float>(k));
   }
-  m.vertices.reserve(estimate);
-  Tessellator tess(m.vertices, m.white_u, m.white_v, static_cast<float>(k));
+  // A buffer left larger by an earlier, larger batch size is given back first.
+  if (m.vertices.capacity() > batch) std::vector<Vertex>().swap(m.vertices);
+  m.vertices.clear();
+  m.vertices.reserve(std::min(estimate, batch));
+
+  struct ClientArrays {
+    ClientArrays() {
+      gl().glEnableClientState(GL_VERTEX_ARRAY);
+      gl().glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+      gl().glEnableClientState(GL_COLOR_ARRAY);
+    }
+    ~ClientArrays() {
+      gl().glDisableClientState(GL_VERTEX_ARRAY);
+      gl().glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+      gl().glDisableClientState(GL_COLOR_ARRAY);
+    }
+    ClientArrays(const ClientArrays&) = delete;
+    ClientArrays& operator=(const ClientArrays&) = delete;
+  } arrays;
+  std::size_t batches = 0;
+  // One draw call per batch: llvmpipe's vertex fetch indexes with 32-bit byte offsets, so one
+  // call over ~10^8 vertices (150,000 robots) crashes inside its JIT; and llvmpipe is slow with
+  // many small calls, so batches are large.
+  VertexStream stream(m.vertices, batch, [&](const std::vector<Vertex>& v) {
+    m.peak_vertices = std::max(m.peak_vertices, v.capacity());
+    const auto* base = reinterpret_cast<const std::uint8_t*>(v.data());
+    gl().glVertexPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, x));
+    gl().glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, u));
+    gl().glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), base + offsetof(Vertex, r));
+    gl().glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
+    ++batches;
+    // Mesa flags GL_OUT_OF_MEMORY for buffers it cannot get; drawing on would draw an image
+    // with shapes missing, so the error ends the render (no output file is written).
+    check_gl("drawing batch " + std::to_string(batches) + " (" + std::to_string(v.size()) +
+             " vertices)");
+  });
+
+  // Tessellate in display-list order (painter's algorithm), drawing every full batch.
+  Tessellator tess(stream, m.white_u, m.white_v, static_cast<float>(k));
   const float kf = static_cast<float>(k);
   auto sc = [kf](Point p) { return Point{p.x * kf, p.y * kf}; };
   auto scs = [kf](Stroke s) {
@@ -604,64 +719,24 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
       if (s.stroke) s.stroke = scs(*s.stroke);
       tess.polygon(s);
     } else if (const auto* tx = std::get_if<TextCmd>(&c)) {
-      m.text(*tx, kf, font);
+      m.text(*tx, kf, font, stream);
     }
   }
-
-  gl().glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
-  gl().glViewport(0, 0, w, h);
-  gl().glMatrixMode(GL_PROJECTION);
-  gl().glLoadIdentity();
-  // Display-list y runs down. Mapping y = 0 to GL's first (bottom) row makes glReadPixels return
-  // the rows top first, so the image needs no flip.
-  gl().glOrtho(0.0, w, 0.0, h, -1.0, 1.0);
-  gl().glMatrixMode(GL_MODELVIEW);
-  gl().glLoadIdentity();
-  gl().glDisable(GL_DEPTH_TEST);
-  gl().glDisable(GL_CULL_FACE);
-  gl().glEnable(GL_BLEND);
-  gl().glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  gl().glEnable(GL_TEXTURE_2D);
-  gl().glBindTexture(GL_TEXTURE_2D, m.atlas_tex);
-  gl().glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  const Rgba bg = list.background;
-  gl().glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
-  gl().glClear(GL_COLOR_BUFFER_BIT);
-  if (!m.vertices.empty()) {
-    gl().glEnableClientState(GL_VERTEX_ARRAY);
-    gl().glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    gl().glEnableClientState(GL_COLOR_ARRAY);
-    // One draw call per batch: llvmpipe's vertex fetch indexes with 32-bit byte offsets, so one
-    // call over ~10^8 vertices (150,000 robots) crashes inside its JIT.
-    for (const VertexRange& r : vertex_batches(m.vertices.size(), m.batch_vertices)) {
-      const auto* base = reinterpret_cast<const std::uint8_t*>(m.vertices.data() + r.first);
-      gl().glVertexPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, x));
-      gl().glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), base + offsetof(Vertex, u));
-      gl().glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), base + offsetof(Vertex, r));
-      gl().glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r.count));
-    }
-    gl().glDisableClientState(GL_VERTEX_ARRAY);
-    gl().glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-    gl().glDisableClientState(GL_COLOR_ARRAY);
-  }
+  stream.finish();
+  m.peak_vertices = std::max(m.peak_vertices, m.vertices.capacity());
   gl().glPixelStorei(GL_PACK_ALIGNMENT, 1);
   Image img;
   img.width = list.width;
   img.height = list.height;
   img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
-  auto check = [] {
-    if (const GLenum err = gl().glGetError(); err != GL_NO_ERROR) {
-      throw std::runtime_error("OpenGL error " + std::to_string(err) + " while rendering");
-    }
-  };
   if (k == 1) {
     gl().glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, img.rgb.data());
-    check();
+    check_gl("reading the image back");
     return img;
   }
   m.readback.resize(static_cast<std::size_t>(w) * h * 4);
   gl().glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
-  check();
+  check_gl("reading the image back");
   // Box-filter k x k blocks.
   const int kk = k * k;
   for (int y = 0; y < img.height; ++y) {

@@ -1,7 +1,8 @@
 // Off-screen rasterization of a DisplayList with OSMesa (Mesa's llvmpipe), and PNG encoding.
-// The whole list is tessellated into one triangle array (untextured shapes sample a white texel
-// of the glyph atlas) and drawn with a single glDrawArrays, because llvmpipe is slow with many
-// small draw calls. Antialiasing is analytic (one-pixel alpha ramps along every edge, see the
+// The list is tessellated into triangles (untextured shapes sample a white texel of the glyph
+// atlas) that are drawn as they are made, in batches of up to kMaxBatchVertices per glDrawArrays:
+// llvmpipe is slow with many small draw calls, and the batches bound memory to one batch however
+// large the drawing. Antialiasing is analytic (one-pixel alpha ramps along every edge, see the
 // Tessellator), optionally on top of supersampling (render k times larger, then box-filter down).
 #pragma once
 
@@ -37,7 +38,8 @@ struct VertexRange {
   std::size_t first = 0, count = 0;
 };
 /// `vertices` split into consecutive ranges of at most `max_batch` (rounded down to whole
-/// triangles, at least one triangle) vertices.
+/// triangles, at least one triangle) vertices: the draw calls Rasterizer::draw makes for a
+/// drawing of that many vertices.
 std::vector<VertexRange> vertex_batches(std::size_t vertices, std::size_t max_batch);
 
 /// Owns one OSMesa context, its framebuffers and the glyph atlas; reuse it across frames (context
@@ -52,9 +54,14 @@ class Rasterizer {
 
   /// Draws `list` at its size. `supersample` in [1, 4]: render that many times larger and
   /// box-filter down (lowered automatically for very large images to bound memory).
+  /// Throws std::runtime_error when GL reports an error (GL_OUT_OF_MEMORY: Mesa could not
+  /// allocate a draw's buffers); no image is returned then.
   Image draw(const DisplayList& list, const Font& font, int supersample = 1);
   /// Lowers the batch size (tests: a drawing split into many batches looks the same).
   void set_batch_vertices(std::size_t max_batch);
+  /// The largest the vertex buffer has been over this rasterizer's draws, in vertices (of 20
+  /// bytes): at most one batch. For tests and memory accounting.
+  std::size_t peak_vertex_buffer() const;
 
  private:
   struct Impl;
