@@ -596,6 +596,63 @@ TEST_F(RenderTest, BatchedDrawLooksTheSame) {
   EXPECT_EQ(one.rgb, many.rgb);
 }
 
+// Issue 14.1 leftover: the whole drawing was tessellated into one vertex array before the first
+// draw (gigabytes at 150,000 robots with rings), which under `ulimit -v` left Mesa too little to
+// draw. The vertices are now drawn as they are made, one batch at a time.
+TEST_F(RenderTest, StreamedBatchesBoundTheVertexBufferAndLookTheSame) {
+  // Overlapping translucent shapes of every kind, so that a batch drawn out of order or a
+  // triangle lost at a batch boundary changes pixels.
+  DisplayList dl;
+  dl.width = dl.height = 320;
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<float> pos(0.0f, 320.0f), rad(2.0f, 30.0f);
+  auto colour = [&](std::uint8_t a) {
+    return Rgba{static_cast<std::uint8_t>(rng() % 256), static_cast<std::uint8_t>(rng() % 256),
+                static_cast<std::uint8_t>(rng() % 256), a};
+  };
+  for (int i = 0; i < 1500; ++i) {
+    const Point c{pos(rng), pos(rng)};
+    switch (i % 5) {
+      case 0:
+        dl.circle(c, rad(rng), colour(90), Stroke{colour(160), 1.5f});
+        break;
+      case 1:
+        dl.circle(c, rad(rng), std::nullopt, Stroke{colour(200), 2.0f, Dash::dashed});
+        break;
+      case 2:
+        dl.polyline({c, {pos(rng), pos(rng)}, {pos(rng), pos(rng)}}, Stroke{colour(120), 3.0f});
+        break;
+      case 3:
+        dl.rect(c.x, c.y, c.x + rad(rng), c.y + rad(rng), colour(70), Stroke{colour(255), 1.0f});
+        break;
+      default:
+        dl.text("batch " + std::to_string(i), c, 11.0f, colour(230));
+    }
+  }
+  Rasterizer whole;  // the default batch holds the whole drawing: one draw call
+  const Image one = whole.draw(dl, *font_);
+  constexpr std::size_t kBatch = 3 * 1000;
+  Rasterizer small;
+  small.set_batch_vertices(kBatch);
+  const Image many = small.draw(dl, *font_);
+  // The drawing needs many batches (the default buffer held all of it at once) ...
+  ASSERT_GT(whole.peak_vertex_buffer(), 50 * kBatch);
+  ASSERT_LE(whole.peak_vertex_buffer(), kMaxBatchVertices);
+  // ... but the batched rasterizer never held more than one, and the pixels are the same.
+  EXPECT_LE(small.peak_vertex_buffer(), kBatch);
+  EXPECT_GT(small.peak_vertex_buffer(), 0u);
+  EXPECT_EQ(one.rgb, many.rgb);
+  EXPECT_EQ(encode_png(one), encode_png(many));
+  int ink = 0;
+  for (int y = 0; y < one.height; ++y) {
+    for (int x = 0; x < one.width; ++x) ink += !is_background(one.at(x, y));
+  }
+  EXPECT_GT(ink, one.width * one.height / 2);  // the comparison is not of two blank images
+  // A rasterizer reused with a smaller batch draws the same.
+  whole.set_batch_vertices(kBatch);
+  EXPECT_EQ(whole.draw(dl, *font_).rgb, one.rgb);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Figures: physical sizes, presets, crowds, SVG groups, PDF
 
