@@ -94,8 +94,9 @@ int segments(float radius) {
                     16, 720);
 }
 
-/// An upper bound of the vertices a command tessellates into at scale k: reserving it up front
-/// avoids growing a multi-megabyte array step by step (first-touch page faults dominate otherwise).
+/// An upper bound of the vertices a command tessellates into at scale k: reserving the sum (up to
+/// one batch) up front avoids growing a multi-megabyte buffer step by step (first-touch page
+/// faults dominate otherwise), and a small drawing does not reserve a whole batch.
 std::size_t vertex_estimate(const Command& c, float k) {
   constexpr std::size_t kPerSegment = 18;  // core + two feather quads
   if (const auto* p = std::get_if<PolylineCmd>(&c)) return (p->points.size() + 2) * kPerSegment;
