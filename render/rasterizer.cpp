@@ -115,7 +115,8 @@ std::size_t vertex_estimate(const Command& c, float k) {
 /// multiple of 3, so batches keep whole triangles), then `flush` draws them and the buffer is
 /// emptied, keeping its capacity: memory is one batch however large the drawing (150,000 robots
 /// with rings tessellate into ~10^8 vertices, gigabytes, which under a 4 GB address-space limit
-/// left llvmpipe too little to draw and it crashed). The batches split the display list exactly
+/// did not fit: std::bad_alloc here, a crash inside llvmpipe in the report). The batches
+/// split the display list exactly
 /// where slicing one whole array would, so the image is the same.
 class VertexStream {
  public:
