@@ -43,8 +43,12 @@ bool segment_clear(const Vec2& a, const Vec2& b, std::span<const RouteObstacle> 
 std::optional<Route> find_route(const Vec2& from, const Vec2& goal,
                                 std::span<const RouteObstacle> obstacles, const Params& params,
                                 const Arena& arena, RouteBuffers& buf) {
-  if ((goal - from).norm() > kRouteRangeM) return std::nullopt;
-  if (segment_clear(from, goal, obstacles)) return std::nullopt;
+  const double distance = (goal - from).norm();
+  if (distance > kRouteRangeM) return std::nullopt;
+  const Vec2 near_end = distance > kRouteBlockedWithinM
+                            ? from + (goal - from) * (kRouteBlockedWithinM / distance)
+                            : goal;
+  if (segment_clear(from, near_end, obstacles)) return std::nullopt;
 
   double largest = 0.0;
   for (const RouteObstacle& o : obstacles) largest = std::max(largest, o.clearance_m);
@@ -85,14 +89,19 @@ std::optional<Route> find_route(const Vec2& from, const Vec2& goal,
   buf.blocked[start] = 0;
   buf.blocked[target] = 0;
 
-  // A* with 8 neighbours (no corner cutting) and the straight-line distance as heuristic; the
-  // heap orders by (estimate, cell), so ties break the same way on every machine.
+  // A* with 8 neighbours (no corner cutting); the heap orders by (estimate, cell), so ties break
+  // the same way on every machine.
   const double inf = std::numeric_limits<double>::infinity();
   buf.cost.assign(static_cast<std::size_t>(cells), inf);
   buf.parent.assign(static_cast<std::size_t>(cells), -1);
   buf.heap.clear();
-  const Vec2 target_centre = win.centre(target);
-  auto estimate = [&](int c) { return (win.centre(c) - target_centre).norm(); };
+  // The octile distance: the exact cost to the target on an empty grid, so the search expands
+  // little more than the cells along the route; it never overestimates (admissible).
+  const int ti = target % win.nx, tj = target / win.nx;
+  auto estimate = [&](int c) {
+    const int di = std::abs(c % win.nx - ti), dj = std::abs(c / win.nx - tj);
+    return (std::max(di, dj) + (std::sqrt(2.0) - 1.0) * std::min(di, dj)) * kRouteCellM;
+  };
   const auto later = std::greater<std::pair<double, int>>();
   buf.cost[start] = 0.0;
   buf.heap.push_back({estimate(start), start});

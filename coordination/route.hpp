@@ -20,6 +20,10 @@ namespace multinav {
 /// Side of a route search cell [m]: a gap between two obstacles passes the search when it leaves
 /// about one cell on top of the clearance on each side.
 inline constexpr double kRouteCellM = 0.2;
+/// Routes are searched only when the straight line is blocked within this distance of the robot
+/// [m] (three look-ahead plans at v_max): an obstacle farther along is left until the robot comes
+/// closer, when the others may have moved on or parked elsewhere.
+inline constexpr double kRouteBlockedWithinM = 8.0;
 /// Routes are searched for goals at most this far away [m]; a robot farther from its goal heads
 /// straight for it until it comes within range (the search window, the straight line's bounding
 /// box grown by twice the clearance, then spans at most about 40 m x 40 m, 40,000 cells).
@@ -53,7 +57,8 @@ struct RouteBuffers {
 /// The shortest route from `from` to `goal` on a kRouteCellM grid that keeps every obstacle's
 /// clearance and a disk of radius_m (plus Arena::kPlanGapM) inside the arena, searched in the
 /// straight line's bounding box grown by twice the largest clearance. nullopt when the straight
-/// line is clear, the goal is beyond kRouteRangeM, or no route exists in the window.
+/// line is clear within kRouteBlockedWithinM, the goal is beyond kRouteRangeM, or no route exists
+/// in the window.
 std::optional<Route> find_route(const Vec2& from, const Vec2& goal,
                                 std::span<const RouteObstacle> obstacles, const Params& params,
                                 const Arena& arena, RouteBuffers& buffers);
