@@ -531,10 +531,11 @@ class IntervalPhases {
                           required_clearance(robots_[i], robots_[j], params_));
       if (ratio >= worst_ratio) continue;
       // Braking is for the robot whose braking ends the conflict: the one that gives way, unless
-      // the other drives into it even where it stops (then the other brakes); when both did, a
-      // robot parked next to another's goal and that robot's approach stopped each other, every
-      // interval, forever [ours].
-      if (!flags.braked[j]) {
+      // the other drives into it even where it stops (then the other brakes, and in the next
+      // pass this one brakes too or re-picks against that); when both did, a robot standing next
+      // to another's goal and that robot's approach stopped each other, every interval, forever
+      // [ours]. A parked robot cannot brake: whoever conflicts with it brakes, as before.
+      if (!flags.braked[j] && robots_[j].phase != RobotPhase::parked) {
         const bool brake_mine = gives_way(robots_[i], robots_[j], params_)
                                     ? stop_resolves(i, j, committed)
                                     : !stop_resolves(j, i, committed);
@@ -555,6 +556,7 @@ class IntervalPhases {
     RobotPlan& plan = plans_[i];
     plan.path = choice.path.path;
     plan.approach = choice.approach;
+    plan.violations = std::max(plan.violations, choice.path.violations);
     plan.choice = {true, choice.path.heading,
                    wrap_angle(choice.path.heading - robots_[i].goal_heading())};
     flags.threat[i] = -1;

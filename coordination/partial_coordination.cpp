@@ -406,7 +406,10 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
     add(make_segment(s, heading, accel, horizon, params), heading, accel);
   add(make_stop(s, goal_heading, horizon, params), goal_heading, 0.0);
   if (in_approach_range(robot.goal_distance(), s.v, params)) {
-    add(make_approach(s, robot.goal, params), goal_heading, 0.0, true);
+    // The approach drives to the goal itself, which is not on the aim's line when routed.
+    const Vec2 to_goal = robot.goal - s.p;
+    add(make_approach(s, robot.goal, params),
+        to_goal.squaredNorm() > 1e-18 ? heading_of(to_goal) : s.heading, 0.0, true);
   }
   std::vector<char> slower_made(fast_count, moving || turn_in_place ? 0 : 1);
   auto take_first_safe = [&] {

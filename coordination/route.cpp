@@ -165,11 +165,8 @@ void RoutePlanner::update(Snapshot& robots, const Params& params, const Arena& a
   const double clearance = params.route_clearance_m;
   if (clearance <= 0.0) return;
   parked_points_.clear();
-  parked_index_.clear();
-  for (int i = 0; i < static_cast<int>(robots.size()); ++i) {
-    if (robots[i].phase != RobotPhase::parked) continue;
-    parked_points_.push_back(robots[i].state.p);
-    parked_index_.push_back(i);
+  for (const RobotView& r : robots) {
+    if (r.phase == RobotPhase::parked) parked_points_.push_back(r.state.p);
   }
   if (parked_points_.empty()) return;
   parked_grid_.build(parked_points_, 2.0 * clearance);

@@ -21,12 +21,13 @@ namespace multinav {
 /// about one cell on top of the clearance on each side.
 inline constexpr double kRouteCellM = 0.2;
 /// Routes are searched only when the straight line is blocked within this distance of the robot
-/// [m] (three look-ahead plans at v_max): an obstacle farther along is left until the robot comes
-/// closer, when the others may have moved on or parked elsewhere.
+/// [m] (about three look-ahead plans at v_max, 7.2 m, rounded up): an obstacle farther along is
+/// left until the robot comes closer, and the search is the largest planning cost of a run.
 inline constexpr double kRouteBlockedWithinM = 8.0;
 /// Routes are searched for goals at most this far away [m]; a robot farther from its goal heads
 /// straight for it until it comes within range (the search window, the straight line's bounding
-/// box grown by twice the clearance, then spans at most about 40 m x 40 m, 40,000 cells).
+/// box grown by twice the clearance plus a cell on each side, then spans at most about 36 m on a
+/// side and, for the safe clearance, some 20,000 cells).
 inline constexpr double kRouteRangeM = 30.0;
 
 /// A parked robot as an obstacle of the route search: centre and the distance to keep [m].
@@ -56,7 +57,8 @@ struct RouteBuffers {
 
 /// The shortest route from `from` to `goal` on a kRouteCellM grid that keeps every obstacle's
 /// clearance and a disk of radius_m (plus Arena::kPlanGapM) inside the arena, searched in the
-/// straight line's bounding box grown by twice the largest clearance. nullopt when the straight
+/// straight line's bounding box grown by twice the largest clearance plus a cell, within the
+/// arena. nullopt when the straight
 /// line is clear within kRouteBlockedWithinM, the goal is beyond kRouteRangeM, or no route exists
 /// in the window.
 std::optional<Route> find_route(const Vec2& from, const Vec2& goal,
@@ -74,7 +76,6 @@ class RoutePlanner {
 
  private:
   std::vector<Vec2> parked_points_;
-  std::vector<int> parked_index_;
   SpatialGrid parked_grid_;
   std::vector<RouteObstacle> obstacles_;
   RouteBuffers buffers_;

@@ -100,6 +100,7 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
       c.path = static_cast<int>(paths.size());
       paths.push_back(path_of(c));
       const RobotState end = paths.back().state_at(dt);
+      // Along the route around parked robots when the robot has one [ours].
       c.bound = dt + straight_line_time(self.distance_to_go_m(end.p), end.v, params);
       if (turn_violation || !walls) c.violates = turn_violation ? 1 : 0;
       cands.push_back(c);

@@ -65,6 +65,8 @@ HalfPlane wall_half_plane(const Vec2& position, const Vec2& normal, double offse
 }
 
 Vec2 orca_preferred_velocity(const RobotView& robot, const Params& params) {
+  // Towards the aim (the route's waypoint around parked robots, else the goal), at the speed
+  // that can still stop at the end of the route [ours].
   const Vec2 to_aim = robot.aim() - robot.state.p;
   const double d = to_aim.norm();
   if (d < 1e-9) return Vec2::Zero();

@@ -51,6 +51,9 @@ PlanCommand PfmPlanner::plan(const PlanRequest& request) const {
   const double dead_ahead = deg_to_rad(p.pfm_dead_ahead_deg);
 
   PfmForces forces;
+  // The field is built around the aim (the route's waypoint around parked robots, else the goal)
+  // [ours]: with the goal itself in the repulsion, as Ge and Cui have it, more robots circled for
+  // good (96-97.5 % of random scenes arrived instead of 98-99 %).
   forces.attraction = p.pfm_xi * (self.aim() - q);
   for (int j : request.neighbors) {
     const RobotView& other = request.robots[j];

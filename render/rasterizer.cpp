@@ -94,7 +94,8 @@ int segments(float radius) {
                     16, 720);
 }
 
-/// An upper bound of the vertices a command tessellates into at scale k: reserving the sum (up to
+/// An estimate of the vertices a command tessellates into at scale k (short for dashed strokes,
+/// which VertexStream grows for): reserving the sum (up to
 /// one batch) up front avoids growing a multi-megabyte buffer step by step (first-touch page
 /// faults dominate otherwise), and a small drawing does not reserve a whole batch.
 std::size_t vertex_estimate(const Command& c, float k) {
@@ -125,6 +126,11 @@ class VertexStream {
       : buf_(buffer), batch_(batch), flush_(std::move(flush)) {}
 
   void triangle(const Vertex& a, const Vertex& b, const Vertex& c) {
+    // Grown here, not by push_back's doubling, so that it never holds more than a batch (a
+    // command's vertex estimate can fall short: dashed strokes).
+    if (buf_.size() + 3 > buf_.capacity()) {
+      buf_.reserve(std::min(batch_, std::max<std::size_t>(3 * 1024, 2 * buf_.capacity())));
+    }
     buf_.push_back(a);
     buf_.push_back(b);
     buf_.push_back(c);

@@ -114,7 +114,7 @@ constexpr std::array kRows{
               "A robot whose straight line to its goal passes a parked robot closer than this "
               "heads for the next waypoint of the shortest route around them; 0: none. "
               "safe: 1.4, paper: 0."},
-             Real<Params>{&Params::route_clearance_m, 0, 100}},
+             Real<Params>{&Params::route_clearance_m, 0, 10}},
     ParamRow{{"approach_sees_others", "",
               "Whether robots in final approach keep watching for critical robots (safe) "
               "or drive in blindly (paper)."},

@@ -393,9 +393,6 @@ Scene sparse_crowd(int robots, const Params& params) {
   return random_scene(def, params);
 }
 
-// The run keeps one workspace for all its intervals: whatever an earlier interval left in it (a
-// larger crowd, a jammed circle, another preset or strategy) must not show in the next one's
-// plans or decisions.
 // Seen in a random 16-robot scene: robot 4, on its way elsewhere, stopped 0.92 m from robot 10's
 // goal, and robot 10, next to its goal, wants to drive onto it. Robot 4 gives way, but its
 // braking cannot end the conflict (robot 10 would drive into it where it stands); when both were
@@ -425,10 +422,18 @@ TEST(Braking, TheRobotWhoseBrakingEndsTheConflictBrakesAndTheOtherMoves) {
     moved = std::max(moved, (plans[i].path.state_at(params.dt_s).p - robots[i].state.p).norm());
   }
   EXPECT_GT(moved, 0.05);
+  // Robot 10, whose approach robot 4 could not get out of by braking, is the one held (at rest,
+  // it stays); robot 4 drives away from robot 10's goal.
+  EXPECT_LT((plans[1].path.state_at(params.dt_s).p - robots[1].state.p).norm(), 1e-9);
+  EXPECT_GT((plans[0].path.state_at(params.dt_s).p - robots[1].goal).norm(),
+            (robots[0].state.p - robots[1].goal).norm() + 1e-3);
   // What moves keeps its distance: no closer than the two are now.
   EXPECT_GE(closest, (robots[0].state.p - robots[1].state.p).norm() - 1e-6);
 }
 
+// The run keeps one workspace for all its intervals: whatever an earlier interval left in it (a
+// larger crowd, a jammed circle, another preset or strategy) must not show in the next one's
+// plans or decisions.
 TEST(IntervalWorkspace, AReusedWorkspacePlansAsAFreshOne) {
   const auto planner = make_planner("pfm");
   IntervalWorkspace workspace;

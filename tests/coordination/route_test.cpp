@@ -119,13 +119,29 @@ TEST(RoutePlanner, SetsTheWaypointOfABlockedRobotOnly) {
 
 TEST(RoutePlanner, AGoalNextToAParkedRobotStaysReachable) {
   // Goals may lie 2 r apart: from a parked robot next to its goal the route keeps no more than
-  // the goal's distance.
+  // the goal's distance (here 1.08 m, under the 1.4 m clearance), else the goal is walled in.
   RoutePlanner routes;
   Snapshot robots = gate_snapshot();
-  robots[2].goal = Vec2(10.05, 11.2);  // 1.56 m from either parked robot, beyond the gate
+  robots[2].goal = Vec2(9.6, 10.9);
+  ASSERT_LT((robots[2].goal - robots[0].state.p).norm(), 1.1);
   routes.update(robots, preset_params(Preset::safe), kArena);
   ASSERT_TRUE(robots[2].has_waypoint);
-  EXPECT_LT(robots[2].route_rest_m + (robots[2].waypoint - robots[2].state.p).norm(), 20.0);
+  const double straight = robots[2].goal_distance();
+  EXPECT_LT(robots[2].route_rest_m + (robots[2].waypoint - robots[2].state.p).norm(),
+            1.4 * straight);  // round parked robot 1, not the gate
+}
+
+TEST(Route, NoneWhileTheBlockIsFartherThanTheSearchDistance) {
+  // The gate lies 13 m ahead: beyond kRouteBlockedWithinM the robot heads straight on for now.
+  RouteBuffers buffers;
+  const Params params = preset_params(Preset::safe);
+  const Vec2 from(10.05, 1.0), goal(10.05, 19.0);
+  std::vector<RouteObstacle> far_gate = {{Vec2(9.0, 14.0), 1.4}, {Vec2(11.1, 14.0), 1.4}};
+  EXPECT_FALSE(segment_clear(from, goal, far_gate));
+  EXPECT_FALSE(find_route(from, goal, far_gate, params, kArena, buffers));
+  // The same gate 6 m ahead is searched around.
+  for (RouteObstacle& o : far_gate) o.centre.y() = 7.0;
+  EXPECT_TRUE(find_route(from, goal, far_gate, params, kArena, buffers));
 }
 
 // End to end: a robot whose straight line runs through a gate of two parked robots 2.1 m apart.
