@@ -294,16 +294,36 @@ class IntervalPhases {
 
   // Scored: robot i's best safe motion, and the choice the next interval's hysteresis reads.
   SampledChoice scored_repick(int i, const CheckedPath& own) {
-    RobotPlan& plan = plans_[i];
     const SampledChoice choice = scored_motion(robots_, i, planned_accel(i), own, neighbors_.of(i),
                                                book_, memory_[i].previous, params_, context_.arena);
+    take_scored(i, choice);
+    return choice;
+  }
+
+  // Robot i's plan becomes a scored choice (the choice the next interval's hysteresis reads
+  // only when coordination made it).
+  void take_scored(int i, const SampledChoice& choice) {
+    RobotPlan& plan = plans_[i];
     if (!choice.own) {
       plan.choice = {true, choice.path.heading,
                      wrap_angle(choice.path.heading - robots_[i].goal_heading())};
     }
     plan.path = choice.path.path;
     plan.approach = choice.approach;
-    return choice;
+  }
+
+  // The decision a re-pick of robot i records, in `round`, against robot `critical`.
+  Decision repick_decision(int i, int critical, int round, const CheckedPath& picked) const {
+    const Vec2 r = robots_[critical].state.p - robots_[i].state.p;
+    return {context_.interval,
+            round,
+            i,
+            critical,
+            r.norm(),
+            wrap_angle(heading_of(r) - robots_[i].goal_heading()),
+            wrap_angle(picked.heading - robots_[i].goal_heading()),
+            picked.accel,
+            Role::partial};
   }
 
   // Phase 5: yielding robots re-pick their heading against the others' phase-4 plans.
@@ -446,16 +466,7 @@ class IntervalPhases {
     plan.approach = choice.approach;
     flags.next_stuck[i] = !choice.clear;
     flags.repicked[i] = 1;
-    const Vec2 r = robots_[worst].state.p - robots_[i].state.p;
-    flags.repick[i] = {context_.interval,
-                       round,
-                       i,
-                       worst,
-                       r.norm(),
-                       wrap_angle(heading_of(r) - robots_[i].goal_heading()),
-                       wrap_angle(choice.path.heading - robots_[i].goal_heading()),
-                       choice.path.accel,
-                       Role::partial};
+    flags.repick[i] = repick_decision(i, worst, round, choice.path);
   }
 
   // The last line of defence (scored coordination) [ours]: a plan whose part inside this interval
@@ -497,8 +508,7 @@ class IntervalPhases {
         if (flags.threat[i] < 0) continue;
         const RobotView& robot = robots_[i];
         flags.braked[i] = 1;
-        plans_[i].path =
-            make_stop(robot.state, robot.goal_heading(), plan_length_s(params_), params_);
+        plans_[i].path = stop_path(i);
         plans_[i].approach = false;
         plans_[i].choice = {};
         book_.set(i, plans_[i].path);
@@ -553,31 +563,22 @@ class IntervalPhases {
         scored_motion(robots_, i, accel, CheckedPath{plans_[i].path, 0.0, accel, 0}, near, book_,
                       memory_[i].previous, params_, context_.arena);
     if (!choice.clear) return;
-    RobotPlan& plan = plans_[i];
-    plan.path = choice.path.path;
-    plan.approach = choice.approach;
-    plan.violations = std::max(plan.violations, choice.path.violations);
-    plan.choice = {true, choice.path.heading,
-                   wrap_angle(choice.path.heading - robots_[i].goal_heading())};
+    take_scored(i, choice);
+    plans_[i].violations = std::max(plans_[i].violations, choice.path.violations);
     flags.threat[i] = -1;
     flags.changed[i] = 1;
-    const Vec2 r = robots_[j].state.p - robots_[i].state.p;
-    flags.repick[i] = {context_.interval,
-                       params_.rounds,
-                       i,
-                       j,
-                       r.norm(),
-                       wrap_angle(heading_of(r) - robots_[i].goal_heading()),
-                       wrap_angle(choice.path.heading - robots_[i].goal_heading()),
-                       choice.path.accel,
-                       Role::partial};
+    flags.repick[i] = repick_decision(i, j, params_.rounds, choice.path);
+  }
+
+  // What a braked robot does: brake to rest at b_max and hold, facing along its goal line.
+  Trajectory stop_path(int i) const {
+    const RobotView& robot = robots_[i];
+    return make_stop(robot.state, robot.goal_heading(), plan_length_s(params_), params_);
   }
 
   // Robot i's positions over the first `count` book times if it braked to rest now.
   std::vector<Vec2> stop_samples(int i, int count) const {
-    const RobotView& robot = robots_[i];
-    const Trajectory stop =
-        make_stop(robot.state, robot.goal_heading(), plan_length_s(params_), params_);
+    const Trajectory stop = stop_path(i);
     std::vector<Vec2> out(static_cast<std::size_t>(count));
     for (int k = 0; k < count; ++k) out[k] = stop.state_at(k * book_.step()).p;
     return out;

@@ -598,8 +598,7 @@ Rasterizer::~Rasterizer() {
 }
 
 std::vector<VertexRange> vertex_batches(std::size_t vertices, std::size_t max_batch) {
-  // Whole triangles per batch, at least one.
-  const std::size_t batch = std::max<std::size_t>(3, max_batch / 3 * 3);
+  const std::size_t batch = whole_triangle_batch(max_batch);
   std::vector<VertexRange> out;
   for (std::size_t first = 0; first < vertices; first += batch) {
     out.push_back({first, std::min(batch, vertices - first)});
@@ -657,8 +656,7 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
   // blamed on the first draw.
   check_gl("setting up a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
 
-  // Whole triangles per batch, at least one (as vertex_batches splits).
-  const std::size_t batch = std::max<std::size_t>(3, m.batch_vertices / 3 * 3);
+  const std::size_t batch = whole_triangle_batch(m.batch_vertices);
   std::size_t estimate = 0;
   for (const Command& c : list.commands) {
     if (on_canvas(c, list)) estimate += vertex_estimate(c, static_cast<float>(k));

@@ -34,6 +34,12 @@ struct Image {
 /// 2^22 vertices are 80 MiB, far inside that, and few enough calls not to cost time.
 inline constexpr std::size_t kMaxBatchVertices = (std::size_t{1} << 22) / 3 * 3;
 
+/// The vertices of one draw call for a batch limit of `max_batch`: rounded down to whole
+/// triangles, at least one triangle.
+inline std::size_t whole_triangle_batch(std::size_t max_batch) {
+  return max_batch < 3 ? 3 : max_batch / 3 * 3;
+}
+
 struct VertexRange {
   std::size_t first = 0, count = 0;
 };
