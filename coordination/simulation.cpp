@@ -43,12 +43,13 @@ struct Simulation::Impl {
             {0.0, spec.start.x(), spec.start.y(), rad_to_deg(robots[i].state.heading)});
       }
     }
-    executor = options.box2d ? make_box2d_executor(scene.arena(), starts, params)
-                             : make_analytic_executor(scene.arena(), starts, params);
-    // One pool for the whole run: its workers wait between intervals.
+    // One pool for the whole run: its workers wait between intervals. Box2D's sub-steps use it
+    // too, to compute the plans' targets ahead.
     result.threads = std::min(resolve_threads(options.threads), std::max(1, n));
     if (result.threads > 1) pool = std::make_unique<ThreadPool>(result.threads);
     context.pool = pool.get();
+    executor = options.box2d ? make_box2d_executor(scene.arena(), starts, params, pool.get())
+                             : make_analytic_executor(scene.arena(), starts, params);
     memory.resize(n);
     arrival.assign(n, -1.0);
     paths.resize(n);
@@ -134,8 +135,9 @@ struct Simulation::Impl {
   const int n;
   RunResult result;
   Snapshot robots;
-  std::unique_ptr<Executor> executor;
+  // Before the executor, which uses it: destroyed after it.
   std::unique_ptr<ThreadPool> pool;
+  std::unique_ptr<Executor> executor;
   std::vector<RobotMemory> memory;
   std::vector<double> arrival;
   std::vector<Trajectory> paths;

@@ -3,6 +3,7 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -10,6 +11,7 @@
 
 #include "engine/spatial_grid.hpp"
 #include "scenes/foundation/cpu_time.hpp"
+#include "scenes/foundation/parallel.hpp"
 
 // Box2D 2.4 times every island solve with b2Timer (gettimeofday, up to six reads per island per
 // step) for b2World::GetProfile(), which multinav never reads. An isolated robot is an island of
@@ -141,6 +143,69 @@ class Sampler {
 // ---------------------------------------------------------------------------------------------
 // Box2D
 
+/// Tracking speed limit [m/s]: the plan's top speed plus room to correct a push-off.
+double tracking_speed_cap_mps(const Params& params) {
+  return 2.0 * params.v_max + 0.05;
+}
+
+/// The next few sub-steps' plan targets, computed on one thread and taken in order on another: a
+/// ring of kRows rows of one target per robot. Targets depend on the plans only, never on the
+/// physics, so computing them ahead changes no result.
+class TargetsAhead {
+ public:
+  /// Before each interval, with no thread inside.
+  void start(std::size_t robots) {
+    robots_ = robots;
+    rows_.resize(kRows * robots);
+    computed_.store(0);
+    taken_.store(0);
+    stopped_.store(false);
+  }
+  /// The computing thread: row k holds plans[i].state_at((k + 1) h).p, at most kRows rows ahead
+  /// of the taking. Returns early once stop() is called.
+  void compute(std::span<const Trajectory> plans, int steps, double h) {
+    for (int k = 0; k < steps; ++k) {
+      for (int taken = taken_.load(std::memory_order_acquire); taken <= k - kRows;
+           taken = taken_.load(std::memory_order_acquire)) {
+        if (stopped_.load(std::memory_order_acquire)) return;
+        taken_.wait(taken, std::memory_order_acquire);
+      }
+      if (stopped_.load(std::memory_order_acquire)) return;
+      Vec2* row = rows_.data() + static_cast<std::size_t>(k % kRows) * robots_;
+      const double t_next_local = (k + 1) * h;
+      for (std::size_t i = 0; i < robots_; ++i) row[i] = plans[i].state_at(t_next_local).p;
+      computed_.store(k + 1, std::memory_order_release);
+      computed_.notify_one();
+    }
+  }
+  /// The stepping thread: row k, once computed (rows are taken in order, each released after).
+  std::span<const Vec2> row(int k) {
+    for (int computed = computed_.load(std::memory_order_acquire); computed <= k;
+         computed = computed_.load(std::memory_order_acquire)) {
+      computed_.wait(computed, std::memory_order_acquire);
+    }
+    return {rows_.data() + static_cast<std::size_t>(k % kRows) * robots_, robots_};
+  }
+  void release(int k) {
+    taken_.store(k + 1, std::memory_order_release);
+    taken_.notify_one();
+  }
+  /// The stepping thread is done (or gave up): the computing thread stops waiting for it.
+  void stop() {
+    stopped_.store(true, std::memory_order_release);
+    taken_.fetch_add(1, std::memory_order_acq_rel);
+    taken_.notify_one();
+  }
+
+ private:
+  /// Rows ahead: enough that the computing thread rarely waits, few enough to stay in cache.
+  static constexpr int kRows = 8;
+  std::size_t robots_ = 0;
+  std::vector<Vec2> rows_;
+  std::atomic<int> computed_{0}, taken_{0};
+  std::atomic<bool> stopped_{false};
+};
+
 constexpr uintptr_t kWallTag = 0;  // body user data: 0 = wall, i + 1 = robot i
 
 class ContactRecorder : public b2ContactListener {
@@ -168,10 +233,11 @@ class ContactRecorder : public b2ContactListener {
 
 class Box2DExecutor final : public Executor {
  public:
-  Box2DExecutor(const Arena& arena, std::span<const Vec2> starts, const Params& params)
-      : params_(params), world_(b2Vec2(0.0f, 0.0f)), probe_(params.d_min_m) {
+  Box2DExecutor(const Arena& arena, std::span<const Vec2> starts, const Params& params,
+                ThreadPool* pool)
+      : params_(params), pool_(pool), world_(b2Vec2(0.0f, 0.0f)), probe_(params.d_min_m) {
     world_.SetContactListener(&recorder_);
-    world_.SetAllowSleeping(true);
+    configure_box2d_world(world_, params);
 
     b2BodyDef wall_def;
     wall_def.type = b2_staticBody;
@@ -215,34 +281,35 @@ class Box2DExecutor final : public Executor {
 
   void execute(std::span<const Trajectory> plans, double t0, double duration_s,
                double sample_every_s, const SampleCallback& on_sample) override {
-    const double cpu0 = thread_cpu_seconds();
     const int steps =
         std::max(1, static_cast<int>(std::ceil(duration_s * params_.physics_hz - 1e-9)));
-    const double h = duration_s / steps;
-    // Tracking speed limit: the plan's top speed plus room to correct a push-off.
-    const double v_cap = 2.0 * params_.v_max + 0.05;
-    Sampler sampler(t0, t0 + duration_s, sample_every_s);
-    for (int k = 0; k < steps; ++k) {
-      const double t_next_local = (k + 1) * h;
-      for (std::size_t i = 0; i < bodies_.size(); ++i) {
-        const Vec2 target = plans[i].state_at(t_next_local).p;
-        targets_[i] = target;
-        Vec2 v = (target - positions_[i]) / h;
-        const double speed = v.norm();
-        if (speed > v_cap) v *= v_cap / speed;
-        bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
-      }
-      recorder_.time = t0 + k * h;
-      world_.Step(static_cast<float>(h), params_.velocity_iterations, params_.position_iterations);
-      read_positions();
-      for (std::size_t i = 0; i < bodies_.size(); ++i) {
-        const double error = (positions_[i] - targets_[i]).squaredNorm();
-        max_error2_ = std::max(max_error2_, error);
-      }
-      probe_.probe_closest(t0 + (k + 1) * h, positions_);
-      excluded_cpu_ += sampler.after(t0 + (k + 1) * h, on_sample);
+    if (pool_ == nullptr || pool_->threads() < 2) {
+      const double cpu0 = thread_cpu_seconds();
+      step_all(plans, t0, duration_s, steps, sample_every_s, on_sample, nullptr);
+      cpu_ += thread_cpu_seconds() - cpu0;
+      return;
     }
-    cpu_ += thread_cpu_seconds() - cpu0;
+    // The targets are a pure function of the plans, so one core can compute them ahead while the
+    // other steps Box2D: the same numbers, only sooner. Role 0 steps, role 1 computes; the pool
+    // hands the two roles to its two threads in whichever order they wake.
+    targets_ahead_.start(bodies_.size());
+    double role_cpu[2] = {0.0, 0.0};
+    pool_->parallel_for(2, [&](int role) {
+      const double cpu0 = thread_cpu_seconds();
+      if (role == 0) {
+        // However the stepping ends (a sample callback may throw), the computing role must not
+        // wait for rows that will never be taken.
+        struct Stop {
+          TargetsAhead& ring;
+          ~Stop() { ring.stop(); }
+        } stop{targets_ahead_};
+        step_all(plans, t0, duration_s, steps, sample_every_s, on_sample, &targets_ahead_);
+      } else {
+        targets_ahead_.compute(plans, steps, duration_s / steps);
+      }
+      role_cpu[role] = thread_cpu_seconds() - cpu0;
+    });
+    cpu_ += role_cpu[0] + role_cpu[1];
   }
 
   Vec2 position(int i) const override { return positions_[i]; }
@@ -252,6 +319,44 @@ class Box2DExecutor final : public Executor {
   double max_tracking_error_m() const override { return std::sqrt(max_error2_); }
 
  private:
+  /// Steps Box2D through one interval of `steps` equal sub-steps. Each sub-step's targets
+  /// (where the plans put the robots at its end) come from `ahead` when another thread computes
+  /// them, else they are computed here.
+  void step_all(std::span<const Trajectory> plans, double t0, double duration_s, int steps,
+                double sample_every_s, const SampleCallback& on_sample, TargetsAhead* ahead) {
+    const double h = duration_s / steps;
+    const double v_cap = tracking_speed_cap_mps(params_);
+    Sampler sampler(t0, t0 + duration_s, sample_every_s);
+    for (int k = 0; k < steps; ++k) {
+      std::span<const Vec2> targets;
+      if (ahead != nullptr) {
+        targets = ahead->row(k);
+      } else {
+        const double t_next_local = (k + 1) * h;
+        for (std::size_t i = 0; i < bodies_.size(); ++i) {
+          targets_[i] = plans[i].state_at(t_next_local).p;
+        }
+        targets = targets_;
+      }
+      for (std::size_t i = 0; i < bodies_.size(); ++i) {
+        Vec2 v = (targets[i] - positions_[i]) / h;
+        const double speed = v.norm();
+        if (speed > v_cap) v *= v_cap / speed;
+        bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
+      }
+      recorder_.time = t0 + k * h;
+      world_.Step(static_cast<float>(h), params_.velocity_iterations, params_.position_iterations);
+      for (std::size_t i = 0; i < bodies_.size(); ++i) {
+        const b2Vec2 p = bodies_[i]->GetPosition();
+        positions_[i] = Vec2(p.x, p.y);
+        max_error2_ = std::max(max_error2_, (positions_[i] - targets[i]).squaredNorm());
+      }
+      if (ahead != nullptr) ahead->release(k);
+      probe_.probe_closest(t0 + (k + 1) * h, positions_);
+      excluded_cpu_ += sampler.after(t0 + (k + 1) * h, on_sample);
+    }
+  }
+
   void read_positions() {
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
       const b2Vec2 p = bodies_[i]->GetPosition();
@@ -260,8 +365,10 @@ class Box2DExecutor final : public Executor {
   }
 
   Params params_;
+  ThreadPool* pool_;
   b2World world_;
   ContactRecorder recorder_;
+  TargetsAhead targets_ahead_;
   std::vector<b2Body*> bodies_;
   std::vector<Vec2> positions_;
   /// Where each robot's plan puts it at the end of the current sub-step.
@@ -348,9 +455,23 @@ class AnalyticExecutor final : public Executor {
 
 }  // namespace
 
+void configure_box2d_world(b2World& world, const Params& params) {
+  // Robots may rest: a parked robot's body sleeps until something touches it.
+  world.SetAllowSleeping(true);
+  // No forces are ever applied (bodies are driven by their velocities), so there is nothing
+  // for Box2D to clear after each step.
+  world.SetAutoClearForces(false);
+  // Continuous collision (time of impact against the walls) exists to stop fast bodies
+  // tunnelling through thin geometry. While a robot moves less than a tenth of its radius per
+  // sub-step (1.1 cm against 5 cm with the defaults), the discrete contacts catch every touch
+  // and the time-of-impact pass over all bodies at every step is wasted.
+  world.SetContinuousPhysics(tracking_speed_cap_mps(params) / params.physics_hz >=
+                             0.1 * params.radius_m);
+}
+
 std::unique_ptr<Executor> make_box2d_executor(const Arena& arena, std::span<const Vec2> starts,
-                                              const Params& params) {
-  return std::make_unique<Box2DExecutor>(arena, starts, params);
+                                              const Params& params, ThreadPool* pool) {
+  return std::make_unique<Box2DExecutor>(arena, starts, params, pool);
 }
 
 std::unique_ptr<Executor> make_analytic_executor(const Arena& arena, std::span<const Vec2> starts,

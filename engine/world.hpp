@@ -15,7 +15,11 @@
 #include "scenes/arena.hpp"
 #include "scenes/params.hpp"
 
+class b2World;
+
 namespace multinav {
+
+class ThreadPool;
 
 /// One contact that began between two robots or a robot and a wall.
 struct ContactEvent {
@@ -66,9 +70,16 @@ class Executor {
   virtual double max_tracking_error_m() const = 0;
 };
 
+/// The settings of the Box2D world that verifies motion with these parameters (sleeping, force
+/// clearing, continuous collision); the benchmarks' bare-Box2D floor uses them too.
+void configure_box2d_world(b2World& world, const Params& params);
+
 /// Box2D verification (SPEC 2, 8): 60 Hz sub-steps, 8 velocity / 3 position iterations by default.
+/// With a pool of two or more threads (optional; it must outlive the executor and be idle during
+/// execute()), a second thread computes the plans' targets for the next sub-steps while Box2D
+/// steps; the results are the same as without one.
 std::unique_ptr<Executor> make_box2d_executor(const Arena& arena, std::span<const Vec2> starts,
-                                              const Params& params);
+                                              const Params& params, ThreadPool* pool = nullptr);
 
 /// Planner-level executor: robots land exactly on their plans; "contacts" are overlaps
 /// (centre distance < 2 r) beginning at a check step (params.check_step_s).

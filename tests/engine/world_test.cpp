@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
+#include "scenes/foundation/parallel.hpp"
+
 namespace multinav {
 namespace {
 
@@ -51,6 +55,88 @@ TEST(Box2DExecutor, WallContactIsRecorded) {
   EXPECT_EQ(world->contacts()[0].b, ContactEvent::kWall);
   EXPECT_NEAR(world->contacts()[0].point.x(), 0.0, 0.02);
   EXPECT_GT(world->position(0).x(), 0.45);  // the wall stops it
+}
+
+// Robots on a ring driving through its centre: contacts, pushes and samples, so every output of
+// the executor depends on the targets of every sub-step.
+struct CrowdRun {
+  std::vector<Vec2> positions;
+  std::vector<ContactEvent> contacts;
+  ClosestPair closest;
+  double tracking_error_m = 0.0;
+  std::vector<Vec2> sampled;
+};
+
+CrowdRun run_crowd(ThreadPool* pool) {
+  const Params params;
+  std::vector<Vec2> starts;
+  std::vector<Trajectory> plans;
+  for (int i = 0; i < 24; ++i) {
+    const double a = 2.0 * kPi * i / 24.0;
+    starts.push_back(Vec2(10.0, 10.0) + 8.0 * Vec2(std::cos(a), std::sin(a)));
+    const double heading = a + kPi + 0.1 * (i % 3);
+    plans.push_back(make_segment({starts.back(), heading, 0.2}, heading + 0.3, 0.05, 2.0, params));
+  }
+  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params, pool);
+  CrowdRun run;
+  for (int interval = 0; interval < 20; ++interval) {
+    world->execute(plans, 2.0 * interval, 2.0, 0.25,
+                   [&](double) { run.sampled.push_back(world->position(interval % 24)); });
+    for (int i = 0; i < 24; ++i) {
+      const RobotState s = plans[i].state_at(2.0);
+      plans[i] =
+          make_segment({world->position(i), s.heading, s.v}, s.heading + 0.2, 0.05, 2.0, params);
+    }
+  }
+  for (int i = 0; i < 24; ++i) run.positions.push_back(world->position(i));
+  run.contacts = world->contacts();
+  run.closest = world->closest_pair();
+  run.tracking_error_m = world->max_tracking_error_m();
+  return run;
+}
+
+TEST(Box2DExecutor, TargetsComputedAheadOnASecondThreadGiveTheSameRun) {
+  const CrowdRun alone = run_crowd(nullptr);
+  ThreadPool pool(2);
+  const CrowdRun pooled = run_crowd(&pool);
+  ASSERT_FALSE(alone.contacts.empty());
+  EXPECT_GT(alone.tracking_error_m, 0.01);  // pushes: the bodies left their plans
+  ASSERT_EQ(pooled.positions.size(), alone.positions.size());
+  for (std::size_t i = 0; i < alone.positions.size(); ++i) {
+    EXPECT_EQ(pooled.positions[i], alone.positions[i]) << "robot " << i;
+  }
+  ASSERT_EQ(pooled.contacts.size(), alone.contacts.size());
+  for (std::size_t k = 0; k < alone.contacts.size(); ++k) {
+    EXPECT_EQ(pooled.contacts[k].t, alone.contacts[k].t);
+    EXPECT_EQ(pooled.contacts[k].a, alone.contacts[k].a);
+    EXPECT_EQ(pooled.contacts[k].b, alone.contacts[k].b);
+  }
+  EXPECT_EQ(pooled.closest.distance, alone.closest.distance);
+  EXPECT_EQ(pooled.closest.t, alone.closest.t);
+  EXPECT_EQ(pooled.tracking_error_m, alone.tracking_error_m);
+  EXPECT_EQ(pooled.sampled, alone.sampled);
+}
+
+TEST(Box2DExecutor, AThrowingSampleCallbackStopsTheTargetThreadToo) {
+  const Params params;
+  const std::vector<Vec2> starts{Vec2(2, 2), Vec2(6, 6)};
+  ThreadPool pool(2);
+  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params, &pool);
+  const std::vector<Trajectory> plans{make_segment({starts[0], 0.0, 0.2}, 0.0, 0.0, 10.0, params),
+                                      make_segment({starts[1], 0.0, 0.2}, 0.0, 0.0, 10.0, params)};
+  int samples = 0;
+  // Thrown at the first sample (0.25 s, sub-step 15), long before the target thread is done: it
+  // must stop waiting for the stepping thread, or this never returns.
+  EXPECT_THROW(world->execute(plans, 0.0, 10.0, 0.25,
+                              [&](double) {
+                                ++samples;
+                                throw std::runtime_error("disk full");
+                              }),
+               std::runtime_error);
+  EXPECT_EQ(samples, 1);
+  // The pool and the executor still work afterwards.
+  world->execute(plans, 0.0, 10.0, 0.0, {});
+  EXPECT_GT(world->position(0).x(), 2.5);
 }
 
 TEST(AnalyticExecutor, DetectsOverlapAsContact) {

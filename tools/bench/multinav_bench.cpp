@@ -220,7 +220,8 @@ std::pair<double, double> bare_box2d_seconds(const Scene& scene, const Params& p
   const double t0 = wall_seconds();
   const double cpu0 = thread_cpu_seconds();
   b2World world(b2Vec2(0.0f, 0.0f));
-  world.SetAllowSleeping(false);
+  configure_box2d_world(world, params);
+  world.SetAllowSleeping(false);  // every disk stays awake
   b2BodyDef wall_def;
   b2Body* walls = world.CreateBody(&wall_def);
   const float w = static_cast<float>(scene.arena_w), h = static_cast<float>(scene.arena_h);
