@@ -372,9 +372,14 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
     const double heading = goal_heading + k * step;
     if (std::abs(wrap_angle(heading - s.heading)) <= max_turn + 1e-9) headings.push_back(heading);
   }
-  if (previous.coordinated && std::abs(wrap_angle(previous.heading - s.heading)) <= max_turn) {
-    headings.push_back(previous.heading);
-  }
+  // The previous heading, when this interval's turn reaches it. Beyond theta_max it was an escape:
+  // with escapes_compete it waits for the escapes below, and competes with them [ours].
+  const bool previous_reachable =
+      previous.coordinated && std::abs(wrap_angle(previous.heading - s.heading)) <= max_turn;
+  const bool previous_escape =
+      previous_reachable && params.escapes_compete &&
+      std::abs(wrap_angle(previous.heading - goal_heading)) > params.theta_max_rad() + 1e-9;
+  if (previous_reachable && !previous_escape) headings.push_back(previous.heading);
   if (headings.empty()) {
     // Nothing on the grid is reachable this interval: turn as far as allowed towards the goal.
     const double turn = wrap_angle(goal_heading - s.heading);
@@ -434,6 +439,16 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
   // Boxed in within theta_max of the goal line (a jam in a crowd): back out, on headings beyond
   // theta_max as far as the interval's turn allows, before giving up [ours].
   const int escape_steps = static_cast<int>(std::floor(kPi / step + 1e-9));
+  // Held first, an escape heading stays safe for as long as the robot runs ahead of one it
+  // yields to, which then sweeps it along, away from its goal, interval after interval; among
+  // the other escapes, one that steps aside and lets that robot pass can win.
+  if (previous_escape) {
+    add(make_segment(s, previous.heading, accel, horizon, params), previous.heading, accel);
+    if (moving) {
+      add(make_segment_to_speed(s, previous.heading, 0.5 * s.v, params.b_max, horizon, params),
+          previous.heading, 0.0);
+    }
+  }
   for (int k = steps + 1; k <= escape_steps; ++k) {
     for (double sign : {-1.0, 1.0}) {
       double heading = goal_heading + sign * k * step;

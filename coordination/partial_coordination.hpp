@@ -105,7 +105,8 @@ struct PreviousChoice {
 };
 
 /// Scored partial coordination (safe preset) [ours]: candidate motions are `own` (the planner's
-/// command, always first: it is kept whenever it is safe), the previous heading, every heading on a
+/// command, always first: it is kept whenever it is safe), the previous heading (with
+/// escapes_compete, only among the escapes when it lies beyond theta_max), every heading on a
 /// sample_step grid within +-theta_max of the goal line that the interval's turn allows, each at
 /// the planner's acceleration, holding speed, slowing to half speed at b_max, and a step (one
 /// interval along it, then braking to rest), and, for a robot at rest, turning in place all the way

@@ -131,6 +131,11 @@ constexpr std::array kRows{
               "Scored coordination: the extra cost of passing on the left, so that "
               "symmetric meetings resolve on one side."},
              Real<Params>{&Params::keep_right_s, 0, 60}},
+    ParamRow{{"escapes_compete", "",
+              "Scored coordination: a heading beyond theta_max kept from the previous "
+              "interval competes only with the other escapes, once nothing within theta_max "
+              "is safe (true), or is tried with the headings within theta_max (false)."},
+             Flag<Params>{&Params::escapes_compete}},
     ParamRow{{"sample_step_deg", "deg", "Heading grid step of sampled partial coordination."},
              Real<Params>{&Params::sample_step_deg, 0.5, 45}},
     ParamRow{{"check_step_s", "s", "Time step of path-clearance checks over the look-ahead."},

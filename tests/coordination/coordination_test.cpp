@@ -431,6 +431,81 @@ TEST(Braking, TheRobotWhoseBrakingEndsTheConflictBrakesAndTheOtherMoves) {
   EXPECT_GE(closest, (robots[0].state.p - robots[1].state.p).norm() - 1e-6);
 }
 
+// A robot that escaped (turned beyond theta_max of its goal line, as nothing nearer was safe)
+// ahead of a robot it yields to must not hold that escape heading merely because it stays safe:
+// it does, for as long as the robot runs ahead of the other. The state is interval 8 of random
+// scene 89 of `compare --random 200 --robots 8 --seed 1` (nn; robots 4 and 6, far off, left out):
+// robot 8 (goal to the north-east) escaped south-east last interval, with robot 1 (right of way)
+// coming down from the north and robot 3 next to it. Holding that heading first, robots 1 and 3
+// swept it 7 m south, interval after interval (104.8 s against 31.6 s on its straight line;
+// T / T_line 1.41 for the scene). With escapes_compete the held heading competes with the other
+// escapes, and a better one wins.
+TEST(ScoredCoordination, AnEscapeHeadingCompetesWithTheOtherEscapesInsteadOfBeingHeld) {
+  const struct {
+    int id;
+    double x, y, heading, v, gx, gy;
+    RobotPhase phase;
+    bool coordinated;
+    double previous_heading, previous_deviation;
+  } rows[] = {
+      {1, 9.911307334899902, 12.43555736541748, -1.464508981279214, 0.3, 10.01, 4.35,
+       RobotPhase::moving, false, 0.0, 0.0},
+      {2, 7.2942304611206055, 12.318826675415039, -0.9428871272461823, 0.3, 10.88, 9.73,
+       RobotPhase::moving, false, 0.0, 0.0},
+      {3, 11.89539909362793, 10.166810035705566, -2.605239982961809, 0.21907398772892805, 9.56,
+       11.47, RobotPhase::moving, true, -2.605239982961809, 0.959931088596881},
+      {5, 11.44956111907959, 13.247856140136719, -2.553338984150604, 0.3, 2.51, 2.93,
+       RobotPhase::moving, true, -2.553338984150604, -0.2617993877991496},
+      {7, 14.11721134185791, 4.867559909820557, 1.3776065328052873, 0.3, 16.7, 18.07,
+       RobotPhase::moving, false, 0.0, 0.0},
+      {8, 8.888042449951172, 9.86355972290039, -1.1961812525498954, 0.28751505815461037, 13.0,
+       14.15, RobotPhase::moving, true, -1.1961812525498954, -1.9198621771937625},
+  };
+  Snapshot robots;
+  std::vector<RobotMemory> memory;
+  for (const auto& r : rows) {
+    RobotView view;
+    view.id = r.id;
+    view.state = {Vec2(r.x, r.y), r.heading, r.v};
+    view.goal = Vec2(r.gx, r.gy);
+    view.phase = r.phase;
+    robots.push_back(view);
+    RobotMemory m;
+    m.previous = {r.coordinated, r.previous_heading, r.previous_deviation};
+    memory.push_back(m);
+  }
+  const auto planner = make_planner("nn");
+  const int eight = 5;
+  auto plans = [&](bool escapes_compete) {
+    Params params = preset_params(Preset::safe);
+    params.escapes_compete = escapes_compete;
+    const IntervalContext ctx{params, *planner, Strategy::two, 8, Arena{19.95, 19.95}, {}};
+    return plan_interval(ctx, robots, memory, nullptr);
+  };
+  const Params params = preset_params(Preset::safe);
+  const RobotView& robot = robots[eight];
+  const double escape = memory[eight].previous.heading;
+  ASSERT_GT(std::abs(wrap_angle(escape - robot.goal_heading())), params.theta_max_rad());
+  // As before: the escape heading is held.
+  const RobotState held = plans(false)[eight].path.state_at(params.dt_s);
+  EXPECT_NEAR(wrap_angle(held.heading - escape), 0.0, 1e-9);
+  // Competing, another heading wins, and the robot ends the interval nearer its goal.
+  const std::vector<RobotPlan> competing = plans(true);
+  const RobotState end = competing[eight].path.state_at(params.dt_s);
+  EXPECT_GT(std::abs(wrap_angle(end.heading - escape)), deg_to_rad(params.sample_step_deg));
+  EXPECT_LT((robot.goal - end.p).norm(), (robot.goal - held.p).norm() - 0.02);
+  // And it keeps its distance from every other robot's plan over the look-ahead.
+  for (std::size_t j = 0; j < robots.size(); ++j) {
+    if (static_cast<int>(j) == eight) continue;
+    for (int k = 0; k <= 32; ++k) {
+      const double t = params.horizon_s * k / 32.0;
+      EXPECT_GE((competing[eight].path.state_at(t).p - competing[j].path.state_at(t).p).norm(),
+                params.path_clearance_m - 1e-9)
+          << "robot " << robots[j].id << " at t = " << t;
+    }
+  }
+}
+
 // The run keeps one workspace for all its intervals: whatever an earlier interval left in it (a
 // larger crowd, a jammed circle, another preset or strategy) must not show in the next one's
 // plans or decisions.

@@ -37,6 +37,7 @@ TEST(Presets, SafeIsTheStructDefaults) {
   EXPECT_EQ(safe.on_violation, OnViolation::turn_in_place);
   EXPECT_TRUE(safe.approach_sees_others);
   EXPECT_TRUE(safe.yield_to_parked);
+  EXPECT_TRUE(safe.escapes_compete);
   EXPECT_EQ(safe.parked_clearance_m, 2.0);
 }
 
@@ -121,6 +122,7 @@ TEST(ParamTable, ListsEveryFieldInOrder) {
                                           "yield_to_parked",
                                           "hysteresis_s",
                                           "keep_right_s",
+                                          "escapes_compete",
                                           "sample_step_deg",
                                           "check_step_s",
                                           "pfm_xi",
@@ -315,8 +317,8 @@ TEST(ApplyParam, DocumentedRangesAreTheCheckedRanges) {
     }
     ++checked;
   }
-  // Every parameter but the 4 enums and the 2 booleans.
-  EXPECT_EQ(checked, static_cast<int>(param_table().size()) - 6);
+  // Every parameter but the 4 enums and the 3 booleans.
+  EXPECT_EQ(checked, static_cast<int>(param_table().size()) - 7);
 }
 
 TEST(CheckParams, Relations) {
