@@ -3,13 +3,13 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <set>
 #include <utility>
 
 #include "engine/spatial_grid.hpp"
+#include "engine/targets_ahead.hpp"
 #include "scenes/foundation/cpu_time.hpp"
 #include "scenes/foundation/parallel.hpp"
 
@@ -148,64 +148,6 @@ double tracking_speed_cap_mps(const Params& params) {
   return 2.0 * params.v_max + 0.05;
 }
 
-/// The next few sub-steps' plan targets, computed on one thread and taken in order on another: a
-/// ring of kRows rows of one target per robot. Targets depend on the plans only, never on the
-/// physics, so computing them ahead changes no result.
-class TargetsAhead {
- public:
-  /// Before each interval, with no thread inside.
-  void start(std::size_t robots) {
-    robots_ = robots;
-    rows_.resize(kRows * robots);
-    computed_.store(0);
-    taken_.store(0);
-    stopped_.store(false);
-  }
-  /// The computing thread: row k holds plans[i].state_at((k + 1) h).p, at most kRows rows ahead
-  /// of the taking. Returns early once stop() is called.
-  void compute(std::span<const Trajectory> plans, int steps, double h) {
-    for (int k = 0; k < steps; ++k) {
-      for (int taken = taken_.load(std::memory_order_acquire); taken <= k - kRows;
-           taken = taken_.load(std::memory_order_acquire)) {
-        if (stopped_.load(std::memory_order_acquire)) return;
-        taken_.wait(taken, std::memory_order_acquire);
-      }
-      if (stopped_.load(std::memory_order_acquire)) return;
-      Vec2* row = rows_.data() + static_cast<std::size_t>(k % kRows) * robots_;
-      const double t_next_local = (k + 1) * h;
-      for (std::size_t i = 0; i < robots_; ++i) row[i] = plans[i].state_at(t_next_local).p;
-      computed_.store(k + 1, std::memory_order_release);
-      computed_.notify_one();
-    }
-  }
-  /// The stepping thread: row k, once computed (rows are taken in order, each released after).
-  std::span<const Vec2> row(int k) {
-    for (int computed = computed_.load(std::memory_order_acquire); computed <= k;
-         computed = computed_.load(std::memory_order_acquire)) {
-      computed_.wait(computed, std::memory_order_acquire);
-    }
-    return {rows_.data() + static_cast<std::size_t>(k % kRows) * robots_, robots_};
-  }
-  void release(int k) {
-    taken_.store(k + 1, std::memory_order_release);
-    taken_.notify_one();
-  }
-  /// The stepping thread is done (or gave up): the computing thread stops waiting for it.
-  void stop() {
-    stopped_.store(true, std::memory_order_release);
-    taken_.fetch_add(1, std::memory_order_acq_rel);
-    taken_.notify_one();
-  }
-
- private:
-  /// Rows ahead: enough that the computing thread rarely waits, few enough to stay in cache.
-  static constexpr int kRows = 8;
-  std::size_t robots_ = 0;
-  std::vector<Vec2> rows_;
-  std::atomic<int> computed_{0}, taken_{0};
-  std::atomic<bool> stopped_{false};
-};
-
 constexpr uintptr_t kWallTag = 0;  // body user data: 0 = wall, i + 1 = robot i
 
 class ContactRecorder : public b2ContactListener {
@@ -292,7 +234,7 @@ class Box2DExecutor final : public Executor {
     // The targets are a pure function of the plans, so one core can compute them ahead while the
     // other steps Box2D: the same numbers, only sooner. Role 0 steps, role 1 computes; the pool
     // hands the two roles to its two threads in whichever order they wake.
-    targets_ahead_.start(bodies_.size());
+    targets_ahead_.start(bodies_.size(), steps);
     double role_cpu[2] = {0.0, 0.0};
     pool_->parallel_for(2, [&](int role) {
       const double cpu0 = thread_cpu_seconds();

@@ -1,4 +1,5 @@
-# tests for engine: kinematics, neighbour search and critical robots, the Box2D world.
+# tests for engine: kinematics, neighbour search and critical robots, the Box2D world and its target hand-over.
 multinav_add_test(engine_trajectory_test trajectory_test.cpp LIBS multinav_engine)
 multinav_add_test(engine_critical_test critical_test.cpp LIBS multinav_engine)
 multinav_add_test(engine_world_test world_test.cpp LIBS multinav_engine)
+multinav_add_test(engine_targets_ahead_test targets_ahead_test.cpp LIBS multinav_engine)
