@@ -166,7 +166,7 @@ class IntervalPhases {
         book_(buffers.book),
         work_(buffers.work),
         plans_(buffers.plans) {
-    find_neighbors(robots_, params_, buffers.grid, neighbors_);
+    find_neighbors(robots_, params_, buffers.grid, neighbors_, context.pool);
     work_.assign(n_, RobotWork{});
     plans_.assign(n_, RobotPlan{});
   }

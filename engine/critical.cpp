@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/trajectory.hpp"
+#include "scenes/foundation/parallel.hpp"
 
 namespace multinav {
 
@@ -22,22 +23,36 @@ double neighbor_radius(const Params& params) {
 }
 
 void find_neighbors(const Snapshot& robots, const Params& params, SpatialGrid& grid,
-                    NeighborLists& out) {
+                    NeighborLists& out, ThreadPool* pool) {
   const int n = static_cast<int>(robots.size());
   std::vector<Vec2> positions(n);
   for (int i = 0; i < n; ++i) positions[i] = robots[i].state.p;
   const double radius = neighbor_radius(params);
   grid.build(positions, radius);
-  out.offsets.assign(n + 1, 0);
-  out.indices.clear();
-  for (int i = 0; i < n; ++i) {
-    const std::size_t first = out.indices.size();
+  // Each robot's list on its own (in parallel with a pool), then joined in robot order: at 1000
+  // robots the searches were a tenth of an interval's planning, on one thread.
+  out.lists.resize(n);
+  const auto search = [&](int i) {
+    std::vector<int>& list = out.lists[i];
+    list.clear();
     grid.for_each_within(positions[i], radius, [&](int j) {
-      if (j != i) out.indices.push_back(j);
+      if (j != i) list.push_back(j);
     });
     // Cells are visited row by row; sort so the list is in index order whatever the grid shape.
-    std::sort(out.indices.begin() + static_cast<std::ptrdiff_t>(first), out.indices.end());
-    out.offsets[i + 1] = static_cast<int>(out.indices.size());
+    std::sort(list.begin(), list.end());
+  };
+  if (pool != nullptr) {
+    pool->parallel_for(n, search);
+  } else {
+    for (int i = 0; i < n; ++i) search(i);
+  }
+  out.offsets.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    out.offsets[i + 1] = out.offsets[i] + static_cast<int>(out.lists[i].size());
+  }
+  out.indices.resize(static_cast<std::size_t>(out.offsets[n]));
+  for (int i = 0; i < n; ++i) {
+    std::copy(out.lists[i].begin(), out.lists[i].end(), out.indices.begin() + out.offsets[i]);
   }
 }
 

@@ -12,6 +12,8 @@
 
 namespace multinav {
 
+class ThreadPool;
+
 struct ClosestApproach {
   /// Time of closest approach [s], in [0, horizon].
   double t_star = 0.0;
@@ -40,6 +42,8 @@ struct CriticalInfo {
 struct NeighborLists {
   std::vector<int> offsets;
   std::vector<int> indices;
+  /// find_neighbors' per-robot lists before they are joined (kept to reuse their memory).
+  std::vector<std::vector<int>> lists;
   std::span<const int> of(int i) const {
     return std::span<const int>(indices).subspan(offsets[i], offsets[i + 1] - offsets[i]);
   }
@@ -49,9 +53,10 @@ struct NeighborLists {
 /// potential field's range, or the parked clearance) within the look-ahead at top speed.
 double neighbor_radius(const Params& params);
 
-/// Builds `grid` over the snapshot's positions and fills the neighbour lists.
+/// Builds `grid` over the snapshot's positions and fills the neighbour lists, searching on
+/// `pool` when given (the lists are the same either way).
 void find_neighbors(const Snapshot& robots, const Params& params, SpatialGrid& grid,
-                    NeighborLists& out);
+                    NeighborLists& out, ThreadPool* pool = nullptr);
 
 /// Whether a robot is in its end game: parked, in final approach, or within final-approach range.
 bool in_end_game(const RobotView& robot, const Params& params);

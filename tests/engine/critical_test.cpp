@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <set>
 
+#include "scenes/foundation/parallel.hpp"
 #include "scenes/foundation/rng.hpp"
 
 namespace multinav {
@@ -68,6 +69,38 @@ TEST(SpatialGrid, RadiusQueriesAndClosePairsMatchBruteForce) {
       }
     }
     EXPECT_EQ(pairs, pairs_want);
+  }
+}
+
+TEST(Critical, NeighbourListsAreEveryOtherRobotInRangeInIndexOrderWithOrWithoutAPool) {
+  Rng rng(12);
+  const Params params;
+  const double radius = neighbor_radius(params);
+  ThreadPool pool(2);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Snapshot robots = random_layout(rng, 300, 60.0);
+    SpatialGrid grid_alone, grid_pooled;
+    NeighborLists alone, pooled;
+    find_neighbors(robots, params, grid_alone, alone);
+    // Filled twice: the second call reuses the lists of the first.
+    find_neighbors(random_layout(rng, 50, 60.0), params, grid_pooled, pooled, &pool);
+    find_neighbors(robots, params, grid_pooled, pooled, &pool);
+    ASSERT_EQ(pooled.offsets, alone.offsets);
+    ASSERT_EQ(pooled.indices, alone.indices);
+    std::size_t total = 0;
+    for (int i = 0; i < static_cast<int>(robots.size()); ++i) {
+      std::vector<int> want;
+      for (int j = 0; j < static_cast<int>(robots.size()); ++j) {
+        if (j != i && (robots[j].state.p - robots[i].state.p).squaredNorm() <= radius * radius) {
+          want.push_back(j);
+        }
+      }
+      const std::span<const int> got = alone.of(i);
+      ASSERT_EQ(std::vector<int>(got.begin(), got.end()), want)
+          << "trial " << trial << " robot " << i;
+      total += want.size();
+    }
+    EXPECT_GT(total, robots.size());  // the layouts are dense enough to have neighbours
   }
 }
 
