@@ -372,8 +372,9 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
     const double heading = goal_heading + k * step;
     if (std::abs(wrap_angle(heading - s.heading)) <= max_turn + 1e-9) headings.push_back(heading);
   }
-  // The previous heading, when this interval's turn reaches it. Beyond theta_max it was an escape:
-  // with escapes_compete it waits for the escapes below, and competes with them [ours].
+  // The previous heading, when this interval's turn reaches it. Beyond theta_max of this
+  // interval's goal line it is an escape heading: with escapes_compete it waits for the escapes
+  // below, and competes with them [ours].
   const bool previous_reachable =
       previous.coordinated && std::abs(wrap_angle(previous.heading - s.heading)) <= max_turn;
   const bool previous_escape =

@@ -25,8 +25,10 @@ struct RunOptions {
   bool record_decisions = true;
   /// Optional observer of every planner call.
   PlanObserver observer;
-  /// Planning threads, the calling thread included (0: all cores). The result does not depend on
-  /// it; planning_cpu_s counts every thread's CPU.
+  /// Threads of the run's pool, the calling thread included (0: all cores): planning runs on all
+  /// of them, and with Box2D two of them share the sub-steps (one steps, one computes the plans'
+  /// targets ahead). The result does not depend on it; planning_cpu_s and physics_cpu_s count
+  /// every thread's CPU.
   int threads = 1;
   /// Optional stop request (a signal), polled before every interval: when it returns true the run
   /// ends there with RunResult::stopped set (its outcome is then incomplete, not a verdict).
@@ -74,7 +76,7 @@ struct RunResult {
   int planner_calls = 0;
   double planning_cpu_s = 0.0;
   double physics_cpu_s = 0.0;
-  /// Planning threads used.
+  /// Threads of the run's pool used (RunOptions::threads).
   int threads = 1;
   /// RunOptions::stop asked the run to end early.
   bool stopped = false;

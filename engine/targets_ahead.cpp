@@ -15,7 +15,7 @@ void TargetsAhead::start(std::size_t robots, int steps) {
   stopped_.store(false);
 }
 
-void TargetsAhead::compute(std::span<const Trajectory> plans, int steps, double h) {
+void TargetsAhead::compute(std::span<const Trajectory> plans, int steps, double step_s) noexcept {
   for (int k = 0; k < steps; ++k) {
     // Row k reuses the slot of row k - rows_, which must have been released.
     for (int taken = taken_.load(std::memory_order_acquire); taken <= k - rows_;
@@ -25,7 +25,7 @@ void TargetsAhead::compute(std::span<const Trajectory> plans, int steps, double 
     }
     if (stopped_.load(std::memory_order_acquire)) return;
     Vec2* row = targets_.data() + static_cast<std::size_t>(k % rows_) * robots_;
-    const double t_next_local = (k + 1) * h;
+    const double t_next_local = (k + 1) * step_s;
     for (std::size_t i = 0; i < robots_; ++i) row[i] = plans[i].state_at(t_next_local).p;
     computed_.store(k + 1, std::memory_order_release);
     computed_.notify_one();

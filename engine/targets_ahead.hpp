@@ -16,9 +16,10 @@ namespace multinav {
 /// Targets depend on the plans only, never on the physics, so computing them ahead changes no
 /// result.
 ///
-/// The ring holds a whole interval when that fits in `max_bytes` (120 rows with the defaults:
-/// 1.9 MB at 1000 robots, 19 MB at 10,000), so the computing thread never waits for the taking
-/// one: with a ring of 8 rows, a wake-up at every sub-step cost as much as the work it moved.
+/// The ring holds a whole interval when that fits in `max_bytes` (with the defaults up to about
+/// 17,000 robots), so the computing thread does not wait for the taking one: with a ring of 8
+/// rows, a wake-up at every sub-step cost as much as the work it moved (docs/performance.md).
+/// Longer intervals or more robots wrap the ring, and the hand-over per sub-step comes back.
 class TargetsAhead {
  public:
   static constexpr std::size_t kDefaultMaxBytes = std::size_t{32} << 20;
@@ -31,9 +32,10 @@ class TargetsAhead {
 
   /// Before each interval of `steps` sub-steps, with no thread inside.
   void start(std::size_t robots, int steps);
-  /// The computing thread: row k holds plans[i].state_at((k + 1) h).p, computed at most a ring
-  /// ahead of the taking. Returns early once stop() is called.
-  void compute(std::span<const Trajectory> plans, int steps, double h);
+  /// The computing thread: row k holds plans[i].state_at((k + 1) step_s).p, computed at most a
+  /// ring ahead of the taking. Returns early once stop() is called. It cannot throw, so the
+  /// taking thread never waits for a row that will not come.
+  void compute(std::span<const Trajectory> plans, int steps, double step_s) noexcept;
   /// The taking thread: row k, waiting until it is computed. Rows are taken in order, k = 0, 1,
   /// ..., each released before the next is asked for.
   std::span<const Vec2> row(int k);

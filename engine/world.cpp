@@ -247,7 +247,8 @@ class Box2DExecutor final : public Executor {
         } stop{targets_ahead_};
         step_all(plans, t0, duration_s, steps, sample_every_s, on_sample, &targets_ahead_);
       } else {
-        targets_ahead_.compute(plans, steps, duration_s / steps);
+        targets_ahead_.compute(plans, steps, duration_s / steps);  // noexcept: never leaves
+                                                                   // the stepping role waiting
       }
       role_cpu[role] = thread_cpu_seconds() - cpu0;
     });
@@ -313,7 +314,8 @@ class Box2DExecutor final : public Executor {
   TargetsAhead targets_ahead_;
   std::vector<b2Body*> bodies_;
   std::vector<Vec2> positions_;
-  /// Where each robot's plan puts it at the end of the current sub-step.
+  /// Where each robot's plan puts it at the end of the current sub-step (without a pool; with
+  /// one, targets_ahead_ holds them).
   std::vector<Vec2> targets_;
   ClearanceProbe probe_;
   double cpu_ = 0.0, excluded_cpu_ = 0.0;
@@ -403,12 +405,15 @@ void configure_box2d_world(b2World& world, const Params& params) {
   // No forces are ever applied (bodies are driven by their velocities), so there is nothing
   // for Box2D to clear after each step.
   world.SetAutoClearForces(false);
-  // Continuous collision (time of impact against the walls) exists to stop fast bodies
-  // tunnelling through thin geometry. While a robot moves less than a tenth of its radius per
-  // sub-step (1.1 cm against 5 cm with the defaults), the discrete contacts catch every touch
-  // and the time-of-impact pass over all bodies at every step is wasted.
-  world.SetContinuousPhysics(tracking_speed_cap_mps(params) / params.physics_hz >=
-                             0.1 * params.radius_m);
+  // Continuous collision (time of impact against the walls) stops fast bodies tunnelling
+  // through thin geometry, and Box2D's time of impact only acts on a body that moves more than
+  // about three linear slops (1.5 cm) in a step: measured with 100 start offsets per speed, a
+  // wall contact came a sub-step later without it from 1.7 cm per step on, never at 1.5 cm or
+  // less. Below that (and below a tenth of the radius: no tunnelling) the pass over all bodies
+  // at every step is wasted; with the defaults a robot moves at most 1.1 cm per sub-step. Faster
+  // robots keep it, so their runs are as before.
+  const double step_m = tracking_speed_cap_mps(params) / params.physics_hz;
+  world.SetContinuousPhysics(step_m >= std::min(0.1 * params.radius_m, 3.0 * b2_linearSlop));
 }
 
 std::unique_ptr<Executor> make_box2d_executor(const Arena& arena, std::span<const Vec2> starts,

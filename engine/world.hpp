@@ -77,7 +77,8 @@ void configure_box2d_world(b2World& world, const Params& params);
 /// Box2D verification (SPEC 2, 8): 60 Hz sub-steps, 8 velocity / 3 position iterations by default.
 /// With a pool of two or more threads (optional; it must outlive the executor and be idle during
 /// execute()), a second thread computes the plans' targets for the next sub-steps while Box2D
-/// steps; the results are the same as without one.
+/// steps; the results are the same as without one. Box2D then steps, and the sample callback
+/// runs, on whichever of the pool's threads takes that role (the caller's thread waits).
 std::unique_ptr<Executor> make_box2d_executor(const Arena& arena, std::span<const Vec2> starts,
                                               const Params& params, ThreadPool* pool = nullptr);
 

@@ -107,12 +107,10 @@ struct Params {
   /// Scored coordination: what passing on the left (a counter-clockwise deviation) costs over
   /// passing on the right [s], so that symmetric meetings resolve on one side. [ours]
   double keep_right_s = 0.5;
-  /// Scored coordination: whether a heading beyond theta_max kept from the previous interval (an
-  /// escape, chosen when nothing within theta_max was safe) is tried only among this interval's
-  /// escapes, once nothing within theta_max is safe again (true), or first, with the headings
-  /// within theta_max (false, as before). Tried first, it stays safe for as long as the robot
-  /// runs ahead of one it yields to, so that robot swept it along, away from its goal, interval
-  /// after interval, when stepping aside would have let it pass. The paper preset does not use
+  /// Scored coordination: whether the previous interval's heading, when it lies beyond theta_max
+  /// of this interval's goal line (an escape heading), is tried only among this interval's
+  /// escapes, once nothing within theta_max is safe (true), or first, with the headings within
+  /// theta_max (false, as before). Why: docs/coordination.md. The paper preset does not use
   /// scored coordination. [ours]
   bool escapes_compete = true;
   /// Heading grid step of sampled partial coordination [deg].

@@ -36,7 +36,7 @@ std::uint64_t parse_byte_count(const std::string& text);
 /// Throws UsageError naming `what` if the report needs more than render::kMaxFrames at `fps`.
 void check_frame_count(double end_time_s, long frames, double fps, const std::string& what);
 
-/// Adds --threads to `cmd`: `who` ("Planning threads") in [0, kMaxThreads], 0 for all cores.
+/// Adds --threads to `cmd`: `who` (what they are for) in [0, kMaxThreads], 0 for all cores.
 void add_threads_option(CLI::App* cmd, int& threads, const std::string& who);
 /// Throws UsageError when --threads is outside [0, kMaxThreads].
 void check_threads(int threads);

@@ -203,7 +203,7 @@ void register_run(CLI::App& app, int& exit_code) {
                 "Planner-level model instead of Box2D (no physics verification)");
   run->add_flag("--no-timings", args->no_timings,
                 "Write CPU times as null, so identical runs give byte-identical reports");
-  add_threads_option(run, args->threads, "Planning threads");
+  add_threads_option(run, args->threads, "Threads for planning and Box2D's sub-steps");
   run->add_flag("--quiet", args->quiet, "Print nothing (exit status and report only)");
   run->add_option("--plot", args->plot_path,
                   "Also draw the path plot here (PNG; SVG or PDF by extension)")

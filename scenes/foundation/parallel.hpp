@@ -28,7 +28,9 @@ class ThreadPool {
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
   /// Runs fn(0..n-1) on every thread of the pool and returns when all have finished. Rethrows the
-  /// first exception (lowest index). Not reentrant: call it from one thread at a time.
+  /// first exception (lowest index). Not reentrant: call it from one thread at a time. With
+  /// n <= threads(), indices are handed out one at a time, so every index gets a thread of its
+  /// own and they may wait for each other (the Box2D executor's two roles rely on this).
   void parallel_for(int n, const std::function<void(int)>& fn);
   /// CPU time the workers (not the calling thread) spent inside parallel_for so far [s].
   double worker_cpu_seconds() const;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <thread>
 
 namespace multinav {
@@ -23,15 +24,17 @@ TEST(TargetsAhead, ASmallRingWrapsAndHandsOverEveryRowInOrder) {
   ring.start(plans.size(), steps);
   ASSERT_EQ(ring.rows(), TargetsAhead::kMinRows);
   std::thread computing([&] { ring.compute(plans, steps, h); });
+  int wrong = 0;
   for (int k = 0; k < steps; ++k) {
     const std::span<const Vec2> row = ring.row(k);
-    ASSERT_EQ(row.size(), plans.size());
-    for (std::size_t i = 0; i < plans.size(); ++i) {
-      ASSERT_EQ(row[i], plans[i].state_at((k + 1) * h).p) << "step " << k << ", robot " << i;
+    for (std::size_t i = 0; i < plans.size() && i < row.size(); ++i) {
+      if (row[i] != plans[i].state_at((k + 1) * h).p) ++wrong;
     }
+    if (row.size() != plans.size()) ++wrong;
     ring.release(k);
   }
   computing.join();
+  EXPECT_EQ(wrong, 0);
 }
 
 TEST(TargetsAhead, AWholeIntervalFitsWithTheDefaultLimit) {
@@ -54,6 +57,9 @@ TEST(TargetsAhead, StopReleasesAComputingThreadThatWaitsForRoom) {
     ring.row(k);
     ring.release(k);
   }
+  // Long enough for it to fill the ring and go to sleep, so that only stop()'s wake-up (not its
+  // flag, read before sleeping) can end the wait.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ring.stop();
   computing.join();  // never returns if stop() did not wake it
   SUCCEED();

@@ -119,14 +119,17 @@ TEST(Box2DExecutor, TargetsComputedAheadOnASecondThreadGiveTheSameRun) {
 
 TEST(Box2DExecutor, AThrowingSampleCallbackStopsTheTargetThreadToo) {
   const Params params;
-  const std::vector<Vec2> starts{Vec2(2, 2), Vec2(6, 6)};
+  // 4000 robots over a 10 s interval (600 sub-steps): more than the target ring holds (32 MiB is
+  // 524 rows of 4000), so the target thread fills it and waits for the stepping thread.
+  std::vector<Vec2> starts;
+  for (int i = 0; i < 4000; ++i) starts.push_back(Vec2(1.0 + 1.5 * (i % 64), 1.0 + 1.5 * (i / 64)));
   ThreadPool pool(2);
-  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params, &pool);
-  const std::vector<Trajectory> plans{make_segment({starts[0], 0.0, 0.2}, 0.0, 0.0, 10.0, params),
-                                      make_segment({starts[1], 0.0, 0.2}, 0.0, 0.0, 10.0, params)};
+  auto world = make_box2d_executor(Arena{100.0, 100.0}, starts, params, &pool);
+  std::vector<Trajectory> plans;
+  for (const Vec2& p : starts) plans.push_back(make_segment({p, 0.0, 0.2}, 0.0, 0.0, 10.0, params));
   int samples = 0;
-  // Thrown at the first sample (0.25 s, sub-step 15), long before the target thread is done: it
-  // must stop waiting for the stepping thread, or this never returns.
+  // Thrown at the first sample (0.25 s, sub-step 15): the target thread must stop waiting for
+  // the stepping thread, or this never returns.
   EXPECT_THROW(world->execute(plans, 0.0, 10.0, 0.25,
                               [&](double) {
                                 ++samples;
@@ -135,8 +138,8 @@ TEST(Box2DExecutor, AThrowingSampleCallbackStopsTheTargetThreadToo) {
                std::runtime_error);
   EXPECT_EQ(samples, 1);
   // The pool and the executor still work afterwards.
-  world->execute(plans, 0.0, 10.0, 0.0, {});
-  EXPECT_GT(world->position(0).x(), 2.5);
+  world->execute(plans, 0.0, 0.5, 0.0, {});
+  EXPECT_GT(world->position(0).x(), 1.05);
 }
 
 TEST(AnalyticExecutor, DetectsOverlapAsContact) {

@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace multinav {
@@ -21,6 +24,27 @@ TEST(ThreadPool, RunsEveryIndexOnceAcrossManyCalls) {
         pool.parallel_for(n, [&](int i) { hit[i] += 1; });
         for (int h : hit) ASSERT_EQ(h, 1) << threads << " threads, n = " << n;
       }
+    }
+  }
+}
+
+TEST(ThreadPool, NoMoreIndicesThanThreadsRunAtTheSameTime) {
+  // Each index waits (up to 10 s) until every other has started: only indices on threads of
+  // their own can all get past that.
+  for (int threads : {2, 3}) {
+    ThreadPool pool(threads);
+    for (int repeat = 0; repeat < 20; ++repeat) {
+      std::atomic<int> started{0};
+      std::atomic<int> saw_all{0};
+      pool.parallel_for(threads, [&](int) {
+        started.fetch_add(1);
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (started.load() < threads && std::chrono::steady_clock::now() < until) {
+          std::this_thread::yield();
+        }
+        if (started.load() == threads) saw_all.fetch_add(1);
+      });
+      ASSERT_EQ(saw_all.load(), threads) << threads << " threads";
     }
   }
 }
