@@ -232,8 +232,9 @@ class Box2DExecutor final : public Executor {
       return;
     }
     // The targets are a pure function of the plans, so one core can compute them ahead while the
-    // other steps Box2D: the same numbers, only sooner. Role 0 steps, role 1 computes; the pool
-    // hands the two roles to its two threads in whichever order they wake.
+    // other steps Box2D: the same numbers, only sooner. Role 0 steps, role 1 computes, each on a
+    // thread of its own (parallel_for's promise for n <= threads()); computing cannot throw, so
+    // stepping never waits for a row that will not come.
     targets_ahead_.start(bodies_.size(), steps);
     double role_cpu[2] = {0.0, 0.0};
     pool_->parallel_for(2, [&](int role) {
@@ -247,8 +248,7 @@ class Box2DExecutor final : public Executor {
         } stop{targets_ahead_};
         step_all(plans, t0, duration_s, steps, sample_every_s, on_sample, &targets_ahead_);
       } else {
-        targets_ahead_.compute(plans, steps, duration_s / steps);  // noexcept: never leaves
-                                                                   // the stepping role waiting
+        targets_ahead_.compute(plans, steps, duration_s / steps);
       }
       role_cpu[role] = thread_cpu_seconds() - cpu0;
     });
