@@ -24,9 +24,8 @@ void TargetsAhead::compute(std::span<const Trajectory> plans, int steps, double 
       taken_.wait(taken, std::memory_order_acquire);
     }
     if (stopped_.load(std::memory_order_acquire)) return;
-    Vec2* row = targets_.data() + static_cast<std::size_t>(k % rows_) * robots_;
-    const double t_next_local = (k + 1) * step_s;
-    for (std::size_t i = 0; i < robots_; ++i) row[i] = plans[i].state_at(t_next_local).p;
+    fill_row(plans, k, step_s,
+             {targets_.data() + static_cast<std::size_t>(k % rows_) * robots_, robots_});
     computed_.store(k + 1, std::memory_order_release);
     computed_.notify_one();
   }
@@ -38,6 +37,12 @@ std::span<const Vec2> TargetsAhead::row(int k) {
     computed_.wait(computed, std::memory_order_acquire);
   }
   return {targets_.data() + static_cast<std::size_t>(k % rows_) * robots_, robots_};
+}
+
+void TargetsAhead::fill_row(std::span<const Trajectory> plans, int k, double step_s,
+                            std::span<Vec2> out) noexcept {
+  const double t_next_local = (k + 1) * step_s;
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = plans[i].state_at(t_next_local).p;
 }
 
 void TargetsAhead::release(int k) {

@@ -46,6 +46,11 @@ class TargetsAhead {
   /// Rows of the ring for the current interval.
   int rows() const { return rows_; }
 
+  /// Sub-step k's targets (the one definition, with or without a second thread):
+  /// out[i] = plans[i].state_at((k + 1) step_s).p.
+  static void fill_row(std::span<const Trajectory> plans, int k, double step_s,
+                       std::span<Vec2> out) noexcept;
+
  private:
   std::size_t max_bytes_;
   std::size_t robots_ = 0;

@@ -275,10 +275,7 @@ class Box2DExecutor final : public Executor {
       if (ahead != nullptr) {
         targets = ahead->row(k);
       } else {
-        const double t_next_local = (k + 1) * h;
-        for (std::size_t i = 0; i < bodies_.size(); ++i) {
-          targets_[i] = plans[i].state_at(t_next_local).p;
-        }
+        TargetsAhead::fill_row(plans, k, h, targets_);
         targets = targets_;
       }
       for (std::size_t i = 0; i < bodies_.size(); ++i) {
