@@ -3,7 +3,9 @@
 // writing result i only from fn(i) (never depending on which thread ran it or when).
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -20,11 +22,18 @@ int resolve_threads(int requested);
 class ThreadPool {
  public:
   /// `threads` in total, the calling thread included (0: all cores); starts threads - 1 workers,
-  /// which wait between calls (a run plans every interval on the same pool).
+  /// which wait between calls (a run plans every interval on the same pool): for up to
+  /// kSpinSeconds polling, so that the many short calls of an interval's phases start at once,
+  /// then asleep in the kernel. A pool with more threads than the hardware has never polls
+  /// (polling threads would take the cores from the working ones).
   explicit ThreadPool(int threads);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
+
+  /// How long a waiting thread polls before it sleeps [s]. Waking a sleeping thread took about
+  /// 50 us on the 2-core machine of docs/performance.md, per call, about 14 calls per interval.
+  static constexpr double kSpinSeconds = 200e-6;
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
   /// Runs fn(0..n-1) on every thread of the pool and returns when all have finished. Rethrows the
@@ -38,20 +47,34 @@ class ThreadPool {
  private:
   void work_loop();
   void run_indices();
+  // Waits until ticket_ differs from `seen` (polling first, then asleep); returns the new value.
+  std::uint64_t wait_for_change(std::uint64_t seen);
+  // Wakes the threads asleep in wait_for_change, after ticket_ changed.
+  void wake_sleepers();
 
   std::vector<std::thread> workers_;
-  mutable std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  // The current call (guarded by mutex_ except next_, which the threads share under it too).
+  // kSpinSeconds, or 0 when the pool has more threads than the hardware.
+  double spin_s_ = 0.0;
+  // The current call in one word, so that entering it and closing it are one atomic step each:
+  // the call's number in the high 32 bits (odd while it is open, even once closed), the number
+  // of workers inside it in the low 32 bits. Workers enter only an open call; the caller closes
+  // it only when every index is handed out and no worker is inside.
+  std::atomic<std::uint64_t> ticket_{0};
+  std::atomic<bool> quit_{false};
+  // The open call's work (written before the call opens, read by workers after they enter).
   const std::function<void(int)>* fn_ = nullptr;
   int n_ = 0;
-  int next_ = 0;
-  long generation_ = 0;
-  int busy_ = 0;
-  bool quit_ = false;
+  int chunk_ = 1;
+  std::atomic<int> next_{0};
+  // The lowest failing index and its exception.
+  std::mutex error_mutex_;
   int error_index_ = 0;
   std::exception_ptr error_;
-  double worker_cpu_ = 0.0;
+  std::atomic<std::int64_t> worker_cpu_ns_{0};
+  // Threads asleep in wait_for_change, and what they sleep on.
+  std::atomic<int> sleepers_{0};
+  std::mutex sleep_mutex_;
+  std::condition_variable sleep_cv_;
 };
 
 /// Runs fn(0..n-1) on up to `threads` threads (the calling thread included) of a pool made for

@@ -30,10 +30,15 @@ TEST(ThreadPool, RunsEveryIndexOnceAcrossManyCalls) {
 
 TEST(ThreadPool, NoMoreIndicesThanThreadsRunAtTheSameTime) {
   // Each index waits (up to 10 s) until every other has started: only indices on threads of
-  // their own can all get past that.
+  // their own can all get past that. Every other call comes after the workers went to sleep
+  // (they poll for kSpinSeconds only), so both ways of waking them are used.
   for (int threads : {2, 3}) {
     ThreadPool pool(threads);
     for (int repeat = 0; repeat < 20; ++repeat) {
+      if (repeat % 2 == 1) {
+        std::this_thread::sleep_for(
+            std::chrono::duration<double>(10.0 * ThreadPool::kSpinSeconds + 1e-3));
+      }
       std::atomic<int> started{0};
       std::atomic<int> saw_all{0};
       pool.parallel_for(threads, [&](int) {
