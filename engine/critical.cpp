@@ -61,21 +61,44 @@ bool in_end_game(const RobotView& robot, const Params& params) {
          in_approach_range(robot.goal_distance(), robot.state.v, params);
 }
 
-double pair_clearance(const RobotView& self, const RobotView& other, const Params& params) {
-  if (in_end_game(other, params) || in_end_game(self, params)) return params.parked_clearance_m;
-  return params.d_min_m;
+double pair_clearance(bool either_in_end_game, const Params& params) {
+  return either_in_end_game ? params.parked_clearance_m : params.d_min_m;
 }
+
+double pair_clearance(const RobotView& self, const RobotView& other, const Params& params) {
+  return pair_clearance(in_end_game(other, params) || in_end_game(self, params), params);
+}
+
+namespace {
+
+// What the critical test needs of `self` alone, computed once for all its neighbours (a sine,
+// cosine and arctangent each; the same values as computed per pair).
+struct SelfTerms {
+  Vec2 goal_dir;
+  Vec2 velocity;
+  bool end_game;
+  SelfTerms(const RobotView& self, const Params& params)
+      : goal_dir(unit_vector(self.goal_heading())),
+        velocity(self.velocity()),
+        end_game(in_end_game(self, params)) {}
+};
+
+bool is_critical(const SelfTerms& terms, const RobotView& self, const RobotView& other,
+                 const Params& params, ClosestApproach* approach) {
+  const Vec2 r = other.state.p - self.state.p;
+  // Only robots ahead, within 90 deg of the goal direction, can be critical [ours].
+  if (r.dot(terms.goal_dir) < 0.0) return false;
+  const Vec2 w = other.velocity() - terms.velocity;
+  const ClosestApproach cpa = closest_approach(r, w, params.horizon_s);
+  if (approach) *approach = cpa;
+  return cpa.distance < pair_clearance(terms.end_game || in_end_game(other, params), params);
+}
+
+}  // namespace
 
 bool is_critical(const RobotView& self, const RobotView& other, const Params& params,
                  ClosestApproach* approach) {
-  const Vec2 r = other.state.p - self.state.p;
-  // Only robots ahead, within 90 deg of the goal direction, can be critical [ours].
-  const Vec2 goal_dir = unit_vector(self.goal_heading());
-  if (r.dot(goal_dir) < 0.0) return false;
-  const Vec2 w = other.velocity() - self.velocity();
-  const ClosestApproach cpa = closest_approach(r, w, params.horizon_s);
-  if (approach) *approach = cpa;
-  return cpa.distance < pair_clearance(self, other, params);
+  return is_critical(SelfTerms(self, params), self, other, params, approach);
 }
 
 CriticalInfo most_critical(const Snapshot& robots, int i, std::span<const int> neighbors,
@@ -83,9 +106,10 @@ CriticalInfo most_critical(const Snapshot& robots, int i, std::span<const int> n
   CriticalInfo best;
   double best_d2 = 0.0;
   const RobotView& self = robots[i];
+  const SelfTerms terms(self, params);
   for (int j : neighbors) {
     ClosestApproach cpa;
-    if (!is_critical(self, robots[j], params, &cpa)) continue;
+    if (!is_critical(terms, self, robots[j], params, &cpa)) continue;
     const double d2 = (robots[j].state.p - self.state.p).squaredNorm();
     if (best.critical < 0 || d2 < best_d2) {
       best.critical = j;

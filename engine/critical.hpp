@@ -66,6 +66,8 @@ bool in_end_game(const RobotView& robot, const Params& params);
 /// be as close as parked_clearance_m, so two robots arriving at neighbouring goals must not demand
 /// d_min of each other, or neither could ever park [ours].
 double pair_clearance(const RobotView& self, const RobotView& other, const Params& params);
+/// The same, given whether either robot is in its end game.
+double pair_clearance(bool either_in_end_game, const Params& params);
 
 /// Whether robot j is critical for robot i (SPEC 3), and the closest approach.
 bool is_critical(const RobotView& self, const RobotView& other, const Params& params,

@@ -31,8 +31,7 @@ RobotState advance_from(const RobotState& s, double c0, double s0, const MotionP
     const double dy = (-vt * c1 + s.v * c0) * inv_w + a * (s1 - s0) * inv_w2;
     out.p = s.p + Vec2(dx, dy);
   }
-  // remainder() is costly on the hot path; most headings are already in range.
-  if (out.heading > kPi || out.heading <= -kPi) out.heading = wrap_angle(out.heading);
+  out.heading = wrap_angle(out.heading);
   return out;
 }
 

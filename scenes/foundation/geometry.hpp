@@ -20,6 +20,9 @@ inline constexpr double rad_to_deg(double rad) {
 
 /// Wraps an angle into (-pi, pi].
 inline double wrap_angle(double a) {
+  // remainder() is costly and most angles are in range already, where it returns them as they
+  // are (the quotient rounds to 0; at exactly +-pi to even, 0, too).
+  if (a > -kPi && a <= kPi) return a;
   a = std::remainder(a, 2.0 * kPi);
   if (a <= -kPi) a += 2.0 * kPi;
   return a;
