@@ -293,9 +293,11 @@ class IntervalPhases {
   }
 
   // Scored: robot i's best safe motion, and the choice the next interval's hysteresis reads.
+  // `own` is robot i's plan, which the book holds: its samples are read from there.
   SampledChoice scored_repick(int i, const CheckedPath& own) {
-    const SampledChoice choice = scored_motion(robots_, i, planned_accel(i), own, neighbors_.of(i),
-                                               book_, memory_[i].previous, params_, context_.arena);
+    const SampledChoice choice =
+        scored_motion(robots_, i, planned_accel(i), own, neighbors_.of(i), book_,
+                      memory_[i].previous, params_, context_.arena, book_.samples(i));
     take_scored(i, choice);
     return choice;
   }
@@ -331,7 +333,10 @@ class IntervalPhases {
     const bool sampled = params_.partial_coordination == PartialCoordination::sampled;
     if (sampled || scored_ || (context_.strategy == Strategy::two && params_.rounds > 1)) {
       book_.reset(n_, params_);
-      for_each_robot(context_.pool, n_, [&](int i) { book_.set(i, plans_[i].path); });
+      for_each_robot(context_.pool, n_, [&](int i) {
+        book_.set(i, plans_[i].path);
+        work_[i].stale = false;
+      });
     }
     // Scored and sampled re-picks read the others' phase-4 plans through the book only, so each
     // robot's plan is replaced in place; tangent coordination reads the other's plan itself, from
@@ -353,10 +358,12 @@ class IntervalPhases {
         const CheckedPath own =
             planned ? CheckedPath{plan.path, w.heading, w.accel, plan.violations}
                     : CheckedPath{plan.path, robots_[i].goal_heading(), params_.a_max, 0};
-        const bool inside = keeps_clear(robots_, i, own.path, {}, book_, params_, context_.arena);
+        const bool inside =
+            stays_inside(book_.samples(i), own.path.start().p, params_, context_.arena);
         if (w.role != Role::partial && inside) return;
         const int own_violations = plan.violations;
         const SampledChoice choice = scored_repick(i, own);
+        w.stale = true;
         if (planned) {
           w.heading = choice.path.heading;
           w.accel = choice.path.accel;
@@ -384,6 +391,7 @@ class IntervalPhases {
       w.accel = repicked.accel;
       plan.path = repicked.path;
       plan.violations = repicked.violations;
+      w.stale = true;
     });
   }
 

@@ -61,8 +61,21 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
 
 void PathBook::reset(int robots, const Params& params) {
   step_ = params.check_step_s;
-  count_ = static_cast<int>(std::floor(params.horizon_s / step_ + 1e-9)) + 1;
-  points_.assign(static_cast<std::size_t>(robots) * count_, Vec2::Zero());
+  const int count = static_cast<int>(std::floor(params.horizon_s / step_ + 1e-9)) + 1;
+  points_.assign(static_cast<std::size_t>(robots) * count, Vec2::Zero());
+  if (count == count_ && !order_.empty()) return;
+  count_ = count;
+  order_.clear();
+  int stride = 1;
+  while (stride < count - 1) stride *= 2;
+  std::vector<char> seen(count, 0);
+  for (; stride >= 1; stride /= 2) {
+    for (int k = stride; k < count; k += stride) {
+      if (!seen[k]) order_.push_back(k);
+      seen[k] = 1;
+    }
+  }
+  order_.push_back(0);
 }
 
 void PathBook::set(int i, const Trajectory& path) {
@@ -209,6 +222,23 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
 
 namespace {
 
+// The wall rule of scored coordination's safety test: a sample may not be further out of the
+// arena than the path's start.
+class WallRule {
+ public:
+  WallRule(const Vec2& start, const Params& params, const Arena& arena)
+      : arena_(arena),
+        radius_m_(params.radius_m),
+        start_out_m_(arena.outside_m(start, params.radius_m, Arena::kPlanGapM)) {}
+  bool breaks(const Vec2& p) const {
+    return arena_.outside_m(p, radius_m_, Arena::kPlanGapM) > start_out_m_ + 1e-9;
+  }
+
+ private:
+  const Arena& arena_;
+  double radius_m_, start_out_m_;
+};
+
 // Sample positions of `path` at the book's times, and the smallest ratio of distance to required
 // clearance over the neighbours (full: the fallback's measure), or only whether it keeps every
 // clearance (clear: the safety test, with early exits).
@@ -227,29 +257,15 @@ class ClearanceTest {
       // certainly does not (the margin covers the rounding of sqrt(d2) / req).
       near2_.push_back(req > 0.0 ? req * req * (1.0 + 1e-9) : -1.0);
     }
-    // Coarse to fine: the look-ahead's end, then midpoints of ever finer halves, the start last;
-    // an unsafe candidate usually fails within the first few samples.
-    const int count = book.count();
-    int stride = 1;
-    while (stride < count - 1) stride *= 2;
-    std::vector<char> seen(count, 0);
-    for (; stride >= 1; stride /= 2) {
-      for (int k = stride; k < count; k += stride) {
-        if (!seen[k]) order_.push_back(k);
-        seen[k] = 1;
-      }
-    }
-    order_.push_back(0);
   }
 
   // Ratio >= 1 keeps every clearance; -1 when the path leaves the arena over the look-ahead.
   double ratio(const Trajectory& path) {
     samples_.resize(book_.count());
-    const double r = params_.radius_m;
-    const double start_out = arena_.outside_m(path.start().p, r, Arena::kPlanGapM);
+    const WallRule wall(path.start().p, params_, arena_);
     for (int k = 0; k < book_.count(); ++k) {
       samples_[k] = path.state_at(k * book_.step()).p;
-      if (arena_.outside_m(samples_[k], r, Arena::kPlanGapM) > start_out + 1e-9) return -1.0;
+      if (wall.breaks(samples_[k])) return -1.0;
     }
     double worst = std::numeric_limits<double>::infinity();
     for (std::size_t n = 0; n < neighbors_.size(); ++n) {
@@ -263,12 +279,21 @@ class ClearanceTest {
   // sqrt(d2) / req >= 1 at every sample (the minimum over samples commutes with the monotone
   // sqrt and division). Returns at the first sample that fails.
   bool clear(const Trajectory& path) const {
-    const double r = params_.radius_m;
-    const double start_out = arena_.outside_m(path.start().p, r, Arena::kPlanGapM);
+    return clear_at(path.start().p, [&](int k) { return path.state_at(k * book_.step()).p; });
+  }
+  // The same, for a path whose samples at the book's times are given.
+  bool clear(std::span<const Vec2> samples, const Vec2& start) const {
+    return clear_at(start, [&](int k) { return samples[k]; });
+  }
+
+ private:
+  template <class SampleAt>
+  bool clear_at(const Vec2& start, const SampleAt& sample_at) const {
+    const WallRule wall(start, params_, arena_);
     const std::size_t m = neighbors_.size();
-    for (int k : order_) {
-      const Vec2 p = path.state_at(k * book_.step()).p;
-      if (arena_.outside_m(p, r, Arena::kPlanGapM) > start_out + 1e-9) return false;
+    for (int k : book_.coarse_to_fine()) {
+      const Vec2 p = sample_at(k);
+      if (wall.breaks(p)) return false;
       for (std::size_t n = 0; n < m; ++n) {
         const double d2 = (p - book_.samples(neighbors_[n])[k]).squaredNorm();
         if (d2 < near2_[n] && std::sqrt(d2) / required_[n] < 1.0) return false;
@@ -277,13 +302,11 @@ class ClearanceTest {
     return true;
   }
 
- private:
   std::span<const int> neighbors_;
   const PathBook& book_;
   const Params& params_;
   const Arena& arena_;
   std::vector<double> required_, near2_;
-  std::vector<int> order_;
   std::vector<Vec2> samples_;
 };
 
@@ -319,10 +342,18 @@ bool keeps_clear(const std::vector<RobotView>& robots, int self, const Trajector
   return ClearanceTest(robots, self, neighbors, book, params, arena).clear(path);
 }
 
+bool stays_inside(std::span<const Vec2> samples, const Vec2& start, const Params& params,
+                  const Arena& arena) {
+  const WallRule wall(start, params, arena);
+  return std::none_of(samples.begin(), samples.end(),
+                      [&](const Vec2& p) { return wall.breaks(p); });
+}
+
 SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, double accel,
                             const CheckedPath& own, std::span<const int> neighbors,
                             const PathBook& book, const PreviousChoice& previous,
-                            const Params& params, const Arena& arena) {
+                            const Params& params, const Arena& arena,
+                            std::span<const Vec2> own_samples) {
   const RobotView& robot = robots[self];
   const RobotState& s = robot.state;
   const double goal_heading = robot.goal_heading();
@@ -334,7 +365,7 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
 
   SampledChoice out;
   // The planner's command wins whenever it is safe: coordination corrects what is unsafe only.
-  if (test.clear(own.path)) {
+  if (own_samples.empty() ? test.clear(own.path) : test.clear(own_samples, own.path.start().p)) {
     out.path = own;
     out.clear = true;
     out.own = true;

@@ -44,9 +44,13 @@ class PathBook {
   }
   int count() const { return count_; }
   double step() const { return step_; }
+  /// Every sample index once, coarse to fine: the look-ahead's end, then midpoints of ever finer
+  /// halves, the start last. An unsafe candidate usually fails within the first few.
+  std::span<const int> coarse_to_fine() const { return order_; }
 
  private:
   std::vector<Vec2> points_;
+  std::vector<int> order_;
   int count_ = 0;
   double step_ = 0.0;
 };
@@ -118,15 +122,23 @@ struct PreviousChoice {
 /// earliest predicted arrival wins, where changing sides from the previous choice costs
 /// hysteresis_s and passing on the left keep_right_s. Nothing safe: the candidate with the largest
 /// clearance (clear = false).
+/// `own_samples`: own.path's positions at the book's times when the caller has them (robot
+/// self's row of `book` when that holds own.path), else empty; the choice is the same.
 SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, double accel,
                             const CheckedPath& own, std::span<const int> neighbors,
                             const PathBook& book, const PreviousChoice& previous,
-                            const Params& params, const Arena& arena);
+                            const Params& params, const Arena& arena,
+                            std::span<const Vec2> own_samples = {});
 
 /// Whether `path` keeps required_clearance from every neighbour's path in `book` and stays in the
 /// arena over the whole look-ahead (scored coordination's safety test).
 bool keeps_clear(const std::vector<RobotView>& robots, int self, const Trajectory& path,
                  std::span<const int> neighbors, const PathBook& book, const Params& params,
                  const Arena& arena);
+
+/// keeps_clear's wall rule alone, on positions sampled at the book's times along a path that
+/// starts at `start`: no sample further out of the arena than the start.
+bool stays_inside(std::span<const Vec2> samples, const Vec2& start, const Params& params,
+                  const Arena& arena);
 
 }  // namespace multinav
