@@ -22,6 +22,8 @@ inline constexpr std::uint64_t kDefaultMaxPhysicsSteps = 10'000'000;
 /// the report's JSON document and text, the renderer's copy; measured 330) and when none is built
 /// (measured 175, vector growth included), one neighbour-list entry (index, sort, per-neighbour
 /// planning state), one robot's fixed state (Box2D body, plans, memory, results), and the program.
+/// The Box2D executor's copy of one interval's samples (16 bytes per robot and sample) is within
+/// the per-sample sizes: those samples are counted in the run's.
 inline constexpr std::uint64_t kBytesPerPathSample = 400;
 inline constexpr std::uint64_t kBytesPerPathSampleNoReport = 200;
 inline constexpr std::uint64_t kBytesPerNeighborEntry = 16;

@@ -82,14 +82,29 @@ struct Simulation::Impl {
     }
     const double duration = std::min(params.dt_s, params.time_limit_s - t);
     const double t0 = t;
-    executor->execute(paths, t0, duration, options.path_every_s, [&](double ts) {
-      for (int i = 0; i < n; ++i) {
-        if (!recording[i]) continue;
-        const Vec2 p = executor->position(i);
-        const double heading = paths[i].state_at(ts - t0).heading;
-        result.robots[i].path.push_back({ts, p.x(), p.y(), rad_to_deg(heading)});
-      }
-    });
+    // Each path makes room for the whole interval at its first sample. Grown when full, every
+    // path grew at the same sample, and with 8 samples per interval that was the interval's
+    // last: with a pool the samples are taken while Box2D steps on, except the last, which holds
+    // up the next interval (at 1000 robots, up to 20 ms when all paths grew at once).
+    const std::size_t room =
+        options.path_every_s > 0.0
+            ? static_cast<std::size_t>(std::ceil(duration / options.path_every_s)) + 2
+            : 1;
+    bool first_sample = true;
+    executor->execute(paths, t0, duration, options.path_every_s,
+                      [&](double ts, std::span<const Vec2> positions) {
+                        for (int i = 0; i < n; ++i) {
+                          if (!recording[i]) continue;
+                          std::vector<PathSample>& path = result.robots[i].path;
+                          if (first_sample && path.capacity() - path.size() < room) {
+                            path.reserve(std::max(2 * path.capacity(), path.size() + room));
+                          }
+                          const Vec2& p = positions[i];
+                          const double heading = paths[i].state_at(ts - t0).heading;
+                          path.push_back({ts, p.x(), p.y(), rad_to_deg(heading)});
+                        }
+                        first_sample = false;
+                      });
     for (int i = 0; i < n; ++i) {
       if (finish_interval(robots[i], memory[i], plans[i], executor->position(i), duration)) {
         arrival[i] = t0 + plans[i].path.duration();

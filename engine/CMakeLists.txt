@@ -4,6 +4,7 @@ add_library(multinav_engine
   spatial_grid.cpp
   critical.cpp
   world.cpp
-  targets_ahead.cpp)
+  targets_ahead.cpp
+  sample_hand_over.cpp)
 target_include_directories(multinav_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_engine PUBLIC multinav_scenes box2d::box2d)

@@ -119,26 +119,37 @@ class Sampler {
   Sampler(double t0, double t1, double every) : t1_(t1), every_(every) {
     next_ = every > 0.0 ? (std::floor(t0 / every + 1e-9) + 1.0) * every : t1;
   }
-  /// Called after advancing to time t; invokes cb for a due sample. Returns the thread CPU time
-  /// the callback took [s], which the executor's own CPU time excludes. The clock is read only
-  /// around a callback: a thread CPU clock read is a system call (about 2 us on a VM), and
-  /// reading it twice per sub-step cost more than the 8-robot physics itself.
-  double after(double t, const SampleCallback& cb) {
+  /// Called after advancing to time t: the time of the sample due now, or a negative value
+  /// when none is.
+  double due(double t) {
     const bool at_end = t >= t1_ - 1e-9;
-    if (!(t >= next_ - 1e-9 || at_end)) return 0.0;
-    double spent = 0.0;
-    if (cb) {
-      const double cpu0 = thread_cpu_seconds();
-      cb(at_end ? t1_ : t);
-      spent = thread_cpu_seconds() - cpu0;
-    }
+    if (!(t >= next_ - 1e-9 || at_end)) return -1.0;
     while (next_ <= t + 1e-9) next_ += every_ > 0.0 ? every_ : t1_;
-    return spent;
+    return at_end ? t1_ : t;
+  }
+  /// The most samples an interval of `steps` steps from t0 to t1 can have: at most one per step,
+  /// one per grid time in (t0, t1] (each sample moves past at least one, but the last), and the
+  /// end's.
+  static int max_samples(double t0, double t1, double every, int steps) {
+    if (!(every > 0.0)) return 1;
+    const double grid = std::floor((t1 - t0) / every + 1e-9) + 3.0;
+    return static_cast<int>(std::min(static_cast<double>(steps), grid));
   }
 
  private:
   double t1_, every_, next_;
 };
+
+// The sample callback at time ts, with the CPU time it took [s], which the executor's own CPU
+// time excludes. The clock is read only around a callback: a thread CPU clock read is a system
+// call (about 2 us on a VM), and reading it twice per sub-step cost more than the 8-robot physics
+// itself.
+double timed_sample(const SampleCallback& cb, double ts, std::span<const Vec2> positions) {
+  if (!cb) return 0.0;
+  const double cpu0 = thread_cpu_seconds();
+  cb(ts, positions);
+  return thread_cpu_seconds() - cpu0;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Box2D
@@ -227,7 +238,7 @@ class Box2DExecutor final : public Executor {
         std::max(1, static_cast<int>(std::ceil(duration_s * params_.physics_hz - 1e-9)));
     if (pool_ == nullptr || pool_->threads() < 2) {
       const double cpu0 = thread_cpu_seconds();
-      step_all(plans, t0, duration_s, steps, sample_every_s, on_sample, nullptr);
+      step_all(plans, t0, duration_s, steps, sample_every_s, on_sample, nullptr, nullptr);
       cpu_ += thread_cpu_seconds() - cpu0;
       return;
     }
@@ -235,22 +246,36 @@ class Box2DExecutor final : public Executor {
     // other steps Box2D: the same numbers, only sooner. Role 0 steps, role 1 computes, each on a
     // thread of its own (parallel_for's promise for n <= threads()); computing cannot throw, so
     // stepping never waits for a row that will not come.
+    // Then role 1 gives the callback the samples role 0 hands over, so that stepping goes on
+    // meanwhile.
     targets_ahead_.start(bodies_.size(), steps);
+    SampleHandOver* samples = on_sample ? &samples_ : nullptr;
+    if (samples) {
+      samples->start(bodies_.size(),
+                     Sampler::max_samples(t0, t0 + duration_s, sample_every_s, steps));
+    }
     double role_cpu[2] = {0.0, 0.0};
     pool_->parallel_for(2, [&](int role) {
       const double cpu0 = thread_cpu_seconds();
       if (role == 0) {
-        // However the stepping ends (a sample callback may throw), the computing role must not
-        // wait for rows that will never be taken.
+        // However the stepping ends (it stops when the callback failed), the other role must not
+        // wait for rows that will never be taken, nor for samples that will never come.
         struct Stop {
           TargetsAhead& ring;
-          ~Stop() { ring.stop(); }
-        } stop{targets_ahead_};
-        step_all(plans, t0, duration_s, steps, sample_every_s, on_sample, &targets_ahead_);
+          SampleHandOver* samples;
+          ~Stop() {
+            ring.stop();
+            if (samples) samples->close();
+          }
+        } stop{targets_ahead_, samples};
+        step_all(plans, t0, duration_s, steps, sample_every_s, on_sample, &targets_ahead_, samples);
+        role_cpu[0] = thread_cpu_seconds() - cpu0;
       } else {
         targets_ahead_.compute(plans, steps, duration_s / steps);
+        // The callback's time is not the executor's.
+        role_cpu[1] = thread_cpu_seconds() - cpu0;
+        if (samples) samples->give(on_sample);
       }
-      role_cpu[role] = thread_cpu_seconds() - cpu0;
     });
     cpu_ += role_cpu[0] + role_cpu[1];
   }
@@ -265,8 +290,11 @@ class Box2DExecutor final : public Executor {
   /// Steps Box2D through one interval of `steps` equal sub-steps. Each sub-step's targets
   /// (where the plans put the robots at its end) come from `ahead` when another thread computes
   /// them, else they are computed here.
+  /// Samples go to `samples` when another thread gives them to the callback, else to the
+  /// callback here.
   void step_all(std::span<const Trajectory> plans, double t0, double duration_s, int steps,
-                double sample_every_s, const SampleCallback& on_sample, TargetsAhead* ahead) {
+                double sample_every_s, const SampleCallback& on_sample, TargetsAhead* ahead,
+                SampleHandOver* samples) {
     const double h = duration_s / steps;
     const double v_cap = tracking_speed_cap_mps(params_);
     Sampler sampler(t0, t0 + duration_s, sample_every_s);
@@ -293,7 +321,15 @@ class Box2DExecutor final : public Executor {
       }
       if (ahead != nullptr) ahead->release(k);
       probe_.probe_closest(t0 + (k + 1) * h, positions_);
-      excluded_cpu_ += sampler.after(t0 + (k + 1) * h, on_sample);
+      const double ts = sampler.due(t0 + (k + 1) * h);
+      if (ts < 0.0) continue;
+      if (samples == nullptr) {
+        excluded_cpu_ += timed_sample(on_sample, ts, positions_);
+      } else if (samples->failed()) {
+        return;  // the callback threw: the run ends with its exception
+      } else {
+        samples->put(ts, positions_);
+      }
     }
   }
 
@@ -309,6 +345,7 @@ class Box2DExecutor final : public Executor {
   b2World world_;
   ContactRecorder recorder_;
   TargetsAhead targets_ahead_;
+  SampleHandOver samples_;
   std::vector<b2Body*> bodies_;
   std::vector<Vec2> positions_;
   /// Where each robot's plan puts it at the end of the current sub-step (without a pool; with
@@ -348,7 +385,8 @@ class AnalyticExecutor final : public Executor {
         for (std::size_t i = 0; i < positions_.size(); ++i) {
           positions_[i] = plans[i].state_at(t_local).p;
         }
-        excluded_cpu_ += sampler.after(t0 + t_local, on_sample);
+        const double ts = sampler.due(t0 + t_local);
+        if (ts >= 0.0) excluded_cpu_ += timed_sample(on_sample, ts, positions_);
       }
       const double t = t0 + (k + 1) * h;
       std::set<std::pair<int, int>> overlapping;

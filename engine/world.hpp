@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "engine/sample_hand_over.hpp"
 #include "engine/trajectory.hpp"
 #include "scenes/arena.hpp"
 #include "scenes/params.hpp"
@@ -46,15 +47,12 @@ struct ClosestPair {
   Vec2 point = Vec2::Zero();
 };
 
-/// Called at each path sample time t (absolute [s]) during execute(); positions are current.
-using SampleCallback = std::function<void(double t)>;
-
 class Executor {
  public:
   virtual ~Executor() = default;
   /// Moves every robot along plans[i] (local time 0 .. duration_s) starting at absolute time
   /// `t0`. Calls `on_sample` at the first step at or after every multiple of `sample_every_s` in
-  /// (t0, t0 + duration_s], and at t0 + duration_s.
+  /// (t0, t0 + duration_s], and at t0 + duration_s (it must not call the executor).
   virtual void execute(std::span<const Trajectory> plans, double t0, double duration_s,
                        double sample_every_s, const SampleCallback& on_sample) = 0;
   /// Current centre of robot i [m].
@@ -77,8 +75,9 @@ void configure_box2d_world(b2World& world, const Params& params);
 /// Box2D verification (SPEC 2, 8): 60 Hz sub-steps, 8 velocity / 3 position iterations by default.
 /// With a pool of two or more threads (optional; it must outlive the executor and be idle during
 /// execute()), a second thread computes the plans' targets for the next sub-steps while Box2D
-/// steps; the results are the same as without one. Box2D then steps, and the sample callback
-/// runs, on whichever of the pool's threads takes that role (the caller's thread waits).
+/// steps, then runs the sample callback on the positions Box2D hands over (SampleHandOver); the
+/// results are the same as without one. Box2D steps on whichever of the pool's threads takes
+/// that role (the caller's thread waits).
 std::unique_ptr<Executor> make_box2d_executor(const Arena& arena, std::span<const Vec2> starts,
                                               const Params& params, ThreadPool* pool = nullptr);
 

@@ -16,7 +16,8 @@ TEST(Box2DExecutor, BodyTracksItsPlan) {
   auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params);
   const Trajectory plan = make_segment({Vec2(2, 2), 0.0, 0.0}, 0.7, 0.05, 16.0, params);
   int samples = 0;
-  world->execute(std::vector<Trajectory>{plan}, 0.0, 16.0, 0.5, [&](double) { ++samples; });
+  world->execute(std::vector<Trajectory>{plan}, 0.0, 16.0, 0.5,
+                 [&](double, std::span<const Vec2>) { ++samples; });
   EXPECT_EQ(samples, 32);  // every 0.5 s up to 16 s
   // Box2D works in float: centimetre agreement with the closed form after 16 s.
   EXPECT_NEAR((world->position(0) - plan.state_at(16.0).p).norm(), 0.0, 1e-3);
@@ -80,8 +81,9 @@ CrowdRun run_crowd(ThreadPool* pool) {
   auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params, pool);
   CrowdRun run;
   for (int interval = 0; interval < 20; ++interval) {
-    world->execute(plans, 2.0 * interval, 2.0, 0.25,
-                   [&](double) { run.sampled.push_back(world->position(interval % 24)); });
+    world->execute(plans, 2.0 * interval, 2.0, 0.25, [&](double, std::span<const Vec2> positions) {
+      run.sampled.push_back(positions[interval % 24]);
+    });
     for (int i = 0; i < 24; ++i) {
       const RobotState s = plans[i].state_at(2.0);
       plans[i] =
@@ -117,10 +119,11 @@ TEST(Box2DExecutor, TargetsComputedAheadOnASecondThreadGiveTheSameRun) {
   EXPECT_EQ(pooled.sampled, alone.sampled);
 }
 
-TEST(Box2DExecutor, AThrowingSampleCallbackStopsTheTargetThreadToo) {
+TEST(Box2DExecutor, AThrowingSampleCallbackEndsTheIntervalOnBothThreads) {
   const Params params;
   // 4000 robots over a 10 s interval (600 sub-steps): more than the target ring holds (32 MiB is
-  // 524 rows of 4000), so the target thread fills it and waits for the stepping thread.
+  // 524 rows of 4000), so the target thread fills it and waits for the stepping thread, which
+  // meanwhile hands over samples; the callback then runs on the target thread.
   std::vector<Vec2> starts;
   for (int i = 0; i < 4000; ++i) starts.push_back(Vec2(1.0 + 1.5 * (i % 64), 1.0 + 1.5 * (i / 64)));
   ThreadPool pool(2);
@@ -128,10 +131,10 @@ TEST(Box2DExecutor, AThrowingSampleCallbackStopsTheTargetThreadToo) {
   std::vector<Trajectory> plans;
   for (const Vec2& p : starts) plans.push_back(make_segment({p, 0.0, 0.2}, 0.0, 0.0, 10.0, params));
   int samples = 0;
-  // Thrown at the first sample (0.25 s, sub-step 15): the target thread must stop waiting for
-  // the stepping thread, or this never returns.
+  // Thrown at the first sample (0.25 s, sub-step 15): no later sample reaches the callback, and
+  // the run ends with the callback's exception.
   EXPECT_THROW(world->execute(plans, 0.0, 10.0, 0.25,
-                              [&](double) {
+                              [&](double, std::span<const Vec2>) {
                                 ++samples;
                                 throw std::runtime_error("disk full");
                               }),
@@ -140,6 +143,42 @@ TEST(Box2DExecutor, AThrowingSampleCallbackStopsTheTargetThreadToo) {
   // The pool and the executor still work afterwards.
   world->execute(plans, 0.0, 0.5, 0.0, {});
   EXPECT_GT(world->position(0).x(), 1.05);
+}
+
+// Every sample (time and positions) for awkward spacings: finer than the sub-steps, not dividing
+// the interval, coarser than it, and intervals that start off the sample grid. With a pool the
+// samples go through the hand-over, which must have made room for all of them.
+TEST(Box2DExecutor, SamplesAreTheSameWithAndWithoutAPool) {
+  const Params params;
+  const std::vector<Vec2> starts{Vec2(3, 3), Vec2(8, 4), Vec2(12, 15)};
+  auto record = [&](ThreadPool* pool, double every, double t0, double duration) {
+    auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params, pool);
+    std::vector<Trajectory> plans;
+    for (const Vec2& p : starts)
+      plans.push_back(make_segment({p, 0.3, 0.2}, 0.8, 0.05, 8.0, params));
+    std::vector<double> times;
+    std::vector<Vec2> positions;
+    for (int interval = 0; interval < 3; ++interval) {
+      world->execute(plans, t0 + interval * duration, duration, every,
+                     [&](double t, std::span<const Vec2> p) {
+                       times.push_back(t);
+                       positions.insert(positions.end(), p.begin(), p.end());
+                     });
+    }
+    return std::make_pair(times, positions);
+  };
+  ThreadPool pool(2);
+  for (double every : {0.005, 0.1, 0.3, 0.7, 5.0}) {
+    for (double t0 : {0.0, 0.37}) {
+      for (double duration : {2.0, 1.3}) {
+        const auto alone = record(nullptr, every, t0, duration);
+        const auto pooled = record(&pool, every, t0, duration);
+        ASSERT_FALSE(alone.first.empty());
+        EXPECT_EQ(pooled.first, alone.first) << every << " " << t0 << " " << duration;
+        EXPECT_EQ(pooled.second, alone.second) << every << " " << t0 << " " << duration;
+      }
+    }
+  }
 }
 
 TEST(AnalyticExecutor, DetectsOverlapAsContact) {
