@@ -1,8 +1,10 @@
 #include "engine/trajectory.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace multinav {
@@ -46,7 +48,13 @@ void Trajectory::append(const MotionPiece& piece) {
   assert(count_ < kMaxPieces);
   if (count_ >= kMaxPieces) return;
   const Knot& k = knots_[count_];
-  knots_[count_ + 1] = Knot::at(advance_from(k.s, k.cos_h, k.sin_h, piece, piece.duration_s));
+  const RobotState end = advance_from(k.s, k.cos_h, k.sin_h, piece, piece.duration_s);
+  // A piece that does not turn usually ends on the heading it began with, bit for bit: its
+  // cosine and sine are the knot's (the same function of the same bits), with no new sincos.
+  knots_[count_ + 1] =
+      std::bit_cast<std::uint64_t>(end.heading) == std::bit_cast<std::uint64_t>(k.s.heading)
+          ? Knot{end, k.cos_h, k.sin_h}
+          : Knot::at(end);
   pieces_[count_++] = piece;
   duration_ += piece.duration_s;
 }
