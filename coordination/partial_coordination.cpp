@@ -327,11 +327,13 @@ double predicted_arrival_s(const Trajectory& path, const RobotView& robot, const
   for (int k = 1; k <= 4; ++k) {
     const double t = horizon * k / 4.0;
     const RobotState s = path.state_at(t);
+    const double straight = t + straight_line_time(robot.distance_to_go_m(s.p), s.v, params);
+    // The turn only adds (and rounding is monotone): no arctangent for a time that cannot win.
+    if (straight >= best) continue;
     const Vec2 to_aim = robot.aim() - s.p;
     const double turn =
         to_aim.norm() > 1e-9 ? std::abs(wrap_angle(heading_of(to_aim) - s.heading)) : 0.0;
-    best = std::min(
-        best, t + straight_line_time(robot.distance_to_go_m(s.p), s.v, params) + turn / omega);
+    best = std::min(best, straight + turn / omega);
   }
   return best;
 }
