@@ -167,8 +167,9 @@ class IntervalPhases {
         work_(buffers.work),
         plans_(buffers.plans) {
     find_neighbors(robots_, params_, buffers.grid, neighbors_, context.pool);
-    work_.assign(n_, RobotWork{});
-    plans_.assign(n_, RobotPlan{});
+    // Reset per robot by phase 1, on all threads.
+    work_.resize(n_);
+    plans_.resize(n_);
   }
 
   void run() {
@@ -184,9 +185,12 @@ class IntervalPhases {
   }
 
  private:
-  // Phase 1: every robot's course, and its most critical robot, from the frozen snapshot.
+  // Phase 1: every robot's record and plan reset, its course, and its most critical robot, from
+  // the frozen snapshot.
   void find_courses() {
     for_each_robot(context_.pool, n_, [&](int i) {
+      work_[i] = RobotWork{};
+      plans_[i] = RobotPlan{};
       RobotWork& w = work_[i];
       const RobotView& robot = robots_[i];
       if (const std::optional<Course> settled = settled_course(robot, params_)) {
