@@ -86,10 +86,8 @@ struct Simulation::Impl {
     // path grew at the same sample, and with 8 samples per interval that was the interval's
     // last: with a pool the samples are taken while Box2D steps on, except the last, which holds
     // up the next interval (at 1000 robots, up to 20 ms when all paths grew at once).
-    const std::size_t room =
-        options.path_every_s > 0.0
-            ? static_cast<std::size_t>(std::ceil(duration / options.path_every_s)) + 2
-            : 1;
+    const auto room =
+        static_cast<std::size_t>(executor->max_samples(duration, options.path_every_s));
     bool first_sample = true;
     executor->execute(paths, t0, duration, options.path_every_s,
                       [&](double ts, std::span<const Vec2> positions) {

@@ -6,6 +6,7 @@
 namespace multinav {
 
 void SampleHandOver::start(std::size_t robots, int samples) {
+  if (samples >= kClosed) throw std::logic_error("path sample hand-over: too many samples");
   robots_ = robots;
   capacity_ = std::max(0, samples);
   positions_.resize(static_cast<std::size_t>(capacity_) * robots);

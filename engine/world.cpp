@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -119,21 +120,21 @@ class Sampler {
   Sampler(double t0, double t1, double every) : t1_(t1), every_(every) {
     next_ = every > 0.0 ? (std::floor(t0 / every + 1e-9) + 1.0) * every : t1;
   }
-  /// Called after advancing to time t: the time of the sample due now, or a negative value
-  /// when none is.
-  double due(double t) {
+  /// Called after advancing to time t: the time of the sample due now, if one is.
+  std::optional<double> due(double t) {
     const bool at_end = t >= t1_ - 1e-9;
-    if (!(t >= next_ - 1e-9 || at_end)) return -1.0;
+    if (!(t >= next_ - 1e-9 || at_end)) return std::nullopt;
     while (next_ <= t + 1e-9) next_ += every_ > 0.0 ? every_ : t1_;
     return at_end ? t1_ : t;
   }
-  /// The most samples an interval of `steps` steps from t0 to t1 can have: at most one per step,
-  /// one per grid time in (t0, t1] (each sample moves past at least one, but the last), and the
-  /// end's.
-  static int max_samples(double t0, double t1, double every, int steps) {
+  /// The most samples an interval of `steps` steps (0: any number) of `duration_s` can have: at
+  /// most one per step, one per grid time in the interval (each sample moves past at least one,
+  /// but the last), the end's, and one for rounding. (Intervals of a 1000 Hz run after 3e8 s
+  /// would need more: the 1e-9 tolerances are then below the rounding of the times.)
+  static int max_samples(double duration_s, double every, int steps) {
     if (!(every > 0.0)) return 1;
-    const double grid = std::floor((t1 - t0) / every + 1e-9) + 3.0;
-    return static_cast<int>(std::min(static_cast<double>(steps), grid));
+    const double grid = std::floor(duration_s / every + 1e-9) + 3.0;
+    return static_cast<int>(steps > 0 ? std::min(static_cast<double>(steps), grid) : grid);
   }
 
  private:
@@ -234,8 +235,7 @@ class Box2DExecutor final : public Executor {
 
   void execute(std::span<const Trajectory> plans, double t0, double duration_s,
                double sample_every_s, const SampleCallback& on_sample) override {
-    const int steps =
-        std::max(1, static_cast<int>(std::ceil(duration_s * params_.physics_hz - 1e-9)));
+    const int steps = box2d_steps(duration_s);
     if (pool_ == nullptr || pool_->threads() < 2) {
       const double cpu0 = thread_cpu_seconds();
       step_all(plans, t0, duration_s, steps, sample_every_s, on_sample, nullptr, nullptr);
@@ -250,10 +250,7 @@ class Box2DExecutor final : public Executor {
     // meanwhile.
     targets_ahead_.start(bodies_.size(), steps);
     SampleHandOver* samples = on_sample ? &samples_ : nullptr;
-    if (samples) {
-      samples->start(bodies_.size(),
-                     Sampler::max_samples(t0, t0 + duration_s, sample_every_s, steps));
-    }
+    if (samples) samples->start(bodies_.size(), max_samples(duration_s, sample_every_s));
     double role_cpu[2] = {0.0, 0.0};
     pool_->parallel_for(2, [&](int role) {
       const double cpu0 = thread_cpu_seconds();
@@ -285,6 +282,9 @@ class Box2DExecutor final : public Executor {
   const ClosestPair& closest_pair() const override { return probe_.closest(); }
   double cpu_seconds() const override { return cpu_ - excluded_cpu_; }
   double max_tracking_error_m() const override { return std::sqrt(max_error2_); }
+  int max_samples(double duration_s, double sample_every_s) const override {
+    return Sampler::max_samples(duration_s, sample_every_s, box2d_steps(duration_s));
+  }
 
  private:
   /// Steps Box2D through one interval of `steps` equal sub-steps. Each sub-step's targets
@@ -321,16 +321,20 @@ class Box2DExecutor final : public Executor {
       }
       if (ahead != nullptr) ahead->release(k);
       probe_.probe_closest(t0 + (k + 1) * h, positions_);
-      const double ts = sampler.due(t0 + (k + 1) * h);
-      if (ts < 0.0) continue;
+      const std::optional<double> ts = sampler.due(t0 + (k + 1) * h);
+      if (!ts) continue;
       if (samples == nullptr) {
-        excluded_cpu_ += timed_sample(on_sample, ts, positions_);
+        excluded_cpu_ += timed_sample(on_sample, *ts, positions_);
       } else if (samples->failed()) {
         return;  // the callback threw: the run ends with its exception
       } else {
-        samples->put(ts, positions_);
+        samples->put(*ts, positions_);
       }
     }
+  }
+
+  int box2d_steps(double duration_s) const {
+    return std::max(1, static_cast<int>(std::ceil(duration_s * params_.physics_hz - 1e-9)));
   }
 
   void read_positions() {
@@ -385,8 +389,9 @@ class AnalyticExecutor final : public Executor {
         for (std::size_t i = 0; i < positions_.size(); ++i) {
           positions_[i] = plans[i].state_at(t_local).p;
         }
-        const double ts = sampler.due(t0 + t_local);
-        if (ts >= 0.0) excluded_cpu_ += timed_sample(on_sample, ts, positions_);
+        if (const std::optional<double> ts = sampler.due(t0 + t_local)) {
+          excluded_cpu_ += timed_sample(on_sample, *ts, positions_);
+        }
       }
       const double t = t0 + (k + 1) * h;
       std::set<std::pair<int, int>> overlapping;
@@ -420,6 +425,9 @@ class AnalyticExecutor final : public Executor {
   const ClosestPair& closest_pair() const override { return probe_.closest(); }
   double cpu_seconds() const override { return cpu_ - excluded_cpu_; }
   double max_tracking_error_m() const override { return 0.0; }
+  int max_samples(double duration_s, double sample_every_s) const override {
+    return Sampler::max_samples(duration_s, sample_every_s, 0);
+  }
 
  private:
   Params params_;

@@ -55,6 +55,8 @@ class Executor {
   /// (t0, t0 + duration_s], and at t0 + duration_s (it must not call the executor).
   virtual void execute(std::span<const Trajectory> plans, double t0, double duration_s,
                        double sample_every_s, const SampleCallback& on_sample) = 0;
+  /// The most sample callbacks one execute() of `duration_s` makes with this spacing.
+  virtual int max_samples(double duration_s, double sample_every_s) const = 0;
   /// Current centre of robot i [m].
   virtual Vec2 position(int i) const = 0;
   virtual const std::vector<ContactEvent>& contacts() const = 0;

@@ -43,19 +43,20 @@ ThreadPool::ThreadPool(int threads) {
 
 ThreadPool::~ThreadPool() {
   quit_.store(true);
-  // Wakes every worker, polling or asleep: the ticket changes.
+  // Wakes every worker, polling or asleep: the call number changes.
   ticket_.fetch_add(2 * kOneCall);
-  wake_sleepers();
+  wake(workers_waiting_);
   for (std::thread& t : workers_) t.join();
 }
 
-std::uint64_t ThreadPool::wait_for_change(std::uint64_t seen) {
+template <class Done>
+std::uint64_t ThreadPool::wait_until(Waiting& waiting, const Done& done) {
   const auto until = std::chrono::steady_clock::now() +
                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                          std::chrono::duration<double>(spin_s_));
   for (int polls = 1;; ++polls) {
-    const std::uint64_t now = ticket_.load(std::memory_order_acquire);
-    if (now != seen) return now;
+    const std::uint64_t now = ticket_.load();
+    if (done(now)) return now;
     if (polls % 64 == 0 && std::chrono::steady_clock::now() >= until) break;
     cpu_relax();
   }
@@ -63,17 +64,17 @@ std::uint64_t ThreadPool::wait_for_change(std::uint64_t seen) {
   // the count (both sequentially consistent): either this thread sees the new ticket, or the
   // waker sees it counted and wakes it under the mutex.
   std::unique_lock<std::mutex> lock(sleep_mutex_);
-  sleepers_.fetch_add(1);
+  waiting.sleepers.fetch_add(1);
   std::uint64_t now = 0;
-  sleep_cv_.wait(lock, [&] { return (now = ticket_.load()) != seen; });
-  sleepers_.fetch_sub(1);
+  waiting.cv.wait(lock, [&] { return done(now = ticket_.load()); });
+  waiting.sleepers.fetch_sub(1);
   return now;
 }
 
-void ThreadPool::wake_sleepers() {
-  if (sleepers_.load() == 0) return;
+void ThreadPool::wake(Waiting& waiting) {
+  if (waiting.sleepers.load() == 0) return;
   { std::lock_guard<std::mutex> lock(sleep_mutex_); }
-  sleep_cv_.notify_all();
+  waiting.cv.notify_all();
 }
 
 void ThreadPool::run_indices() {
@@ -98,30 +99,30 @@ void ThreadPool::run_indices() {
 }
 
 void ThreadPool::work_loop() {
-  // The ticket as the pool was made (not as this thread finds it: a call may be open already).
-  std::uint64_t seen = 0;
-  std::uint64_t last_call = ~std::uint64_t{0};
+  // The call number as the pool was made (not as this thread finds it: a call may be open
+  // already). Workers wait for it to change only: the count of workers inside changes as
+  // others come and go, and waking on that woke every sleeping worker at every departure.
+  std::uint64_t seen_call = 0;
   for (;;) {
-    // After `seen` was read: a pool destroyed before this thread first ran has changed the
+    // After `seen_call` was read: a pool destroyed before this thread first ran has changed the
     // ticket already, and set quit_ before that.
     if (quit_.load()) return;
-    std::uint64_t ticket = wait_for_change(seen);
+    std::uint64_t ticket =
+        wait_until(workers_waiting_, [&](std::uint64_t t) { return (t >> 32) != seen_call; });
     if (quit_.load()) return;
-    // Enter the call if it is open and new to this worker; a call that closed meanwhile, or the
-    // counts other workers change, only send it round again.
-    while (is_open(ticket) && (ticket >> 32) != last_call &&
-           !ticket_.compare_exchange_weak(ticket, ticket + 1, std::memory_order_acquire)) {
+    seen_call = ticket >> 32;
+    // Enter the call if it is still open; one that closed meanwhile only sends this worker round
+    // again (to find the call number changed at once).
+    while (is_open(ticket) && (ticket >> 32) == seen_call &&
+           !ticket_.compare_exchange_weak(ticket, ticket + 1)) {
     }
-    seen = ticket;
-    if (!is_open(ticket) || (ticket >> 32) == last_call) continue;
-    last_call = ticket >> 32;
-    seen = ticket + 1;
+    if (!is_open(ticket) || (ticket >> 32) != seen_call) continue;
     const double cpu0 = thread_cpu_seconds();
     run_indices();
     worker_cpu_ns_.fetch_add(static_cast<std::int64_t>((thread_cpu_seconds() - cpu0) * 1e9),
                              std::memory_order_relaxed);
-    seen = ticket_.fetch_sub(1) - 1;
-    wake_sleepers();
+    // The last worker out wakes the caller, which waits for nobody to be inside.
+    if (inside(ticket_.fetch_sub(1) - 1) == 0) wake(caller_waiting_);
   }
 }
 
@@ -151,17 +152,13 @@ void ThreadPool::parallel_for(int n, const std::function<void(int)>& fn) {
   std::uint64_t ticket = ticket_.load(std::memory_order_relaxed);
   ticket = (((ticket >> 32) + 1) << 32);
   ticket_.store(ticket);
-  wake_sleepers();
+  wake(workers_waiting_);
   run_indices();
   // Close once nobody is inside: a worker that comes later finds the call closed and leaves it.
   const std::uint64_t closed = ticket + kOneCall;
-  std::uint64_t now = ticket_.load(std::memory_order_acquire);
   for (;;) {
-    if (inside(now) == 0) {
-      if (ticket_.compare_exchange_weak(now, closed, std::memory_order_acq_rel)) break;
-      continue;
-    }
-    now = wait_for_change(now);
+    std::uint64_t now = wait_until(caller_waiting_, [](std::uint64_t t) { return inside(t) == 0; });
+    if (ticket_.compare_exchange_strong(now, closed)) break;
   }
   fn_ = nullptr;
   std::exception_ptr error = error_;

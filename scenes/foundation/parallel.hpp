@@ -41,16 +41,24 @@ class ThreadPool {
   /// n <= threads(), indices are handed out one at a time, so every index gets a thread of its
   /// own and they may wait for each other (the Box2D executor's two roles rely on this).
   void parallel_for(int n, const std::function<void(int)>& fn);
-  /// CPU time the workers (not the calling thread) spent inside parallel_for so far [s].
+  /// CPU time the workers (not the calling thread) spent inside parallel_for so far [s]; their
+  /// polling between calls is not counted (the calling thread's, inside a call, is its own).
   double worker_cpu_seconds() const;
 
  private:
   void work_loop();
   void run_indices();
-  // Waits until ticket_ differs from `seen` (polling first, then asleep); returns the new value.
-  std::uint64_t wait_for_change(std::uint64_t seen);
-  // Wakes the threads asleep in wait_for_change, after ticket_ changed.
-  void wake_sleepers();
+  // Threads of one kind (workers waiting for a call, the caller waiting for the workers) asleep
+  // in wait_until, and what they sleep on.
+  struct Waiting {
+    std::atomic<int> sleepers{0};
+    std::condition_variable cv;
+  };
+  // Waits until done(ticket_) (polling first, then asleep in `waiting`); returns that ticket.
+  template <class Done>
+  std::uint64_t wait_until(Waiting& waiting, const Done& done);
+  // Wakes the threads asleep in `waiting`, after ticket_ changed.
+  void wake(Waiting& waiting);
 
   std::vector<std::thread> workers_;
   // kSpinSeconds, or 0 when the pool has more threads than the hardware.
@@ -71,10 +79,8 @@ class ThreadPool {
   int error_index_ = 0;
   std::exception_ptr error_;
   std::atomic<std::int64_t> worker_cpu_ns_{0};
-  // Threads asleep in wait_for_change, and what they sleep on.
-  std::atomic<int> sleepers_{0};
   std::mutex sleep_mutex_;
-  std::condition_variable sleep_cv_;
+  Waiting workers_waiting_, caller_waiting_;
 };
 
 /// Runs fn(0..n-1) on up to `threads` threads (the calling thread included) of a pool made for

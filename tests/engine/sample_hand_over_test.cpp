@@ -59,7 +59,7 @@ TEST(SampleHandOver, CloseEndsTheWaitWithNoSampleLeft) {
   EXPECT_EQ(given, 0);
 }
 
-TEST(SampleHandOver, AThrowingCallbackIsReportedToBothThreads) {
+TEST(SampleHandOver, AThrowingCallbackSetsFailedAndTheLaterSamplesAreDropped) {
   SampleHandOver samples;
   samples.start(3, 5);
   for (int k = 0; k < 3; ++k) samples.put(k, positions_at(k));

@@ -15,7 +15,8 @@ namespace multinav {
 namespace {
 
 TEST(ThreadPool, RunsEveryIndexOnceAcrossManyCalls) {
-  for (int threads : {1, 2, 3}) {
+  // 16: more threads than most test machines have cores (such a pool never polls).
+  for (int threads : {1, 2, 3, 16}) {
     ThreadPool pool(threads);
     EXPECT_EQ(pool.threads(), threads);
     for (int n : {0, 1, 2, 7, 1000}) {
@@ -31,7 +32,8 @@ TEST(ThreadPool, RunsEveryIndexOnceAcrossManyCalls) {
 TEST(ThreadPool, NoMoreIndicesThanThreadsRunAtTheSameTime) {
   // Each index waits (up to 10 s) until every other has started: only indices on threads of
   // their own can all get past that. Every other call comes after the workers went to sleep
-  // (they poll for kSpinSeconds only), so both ways of waking them are used.
+  // (they poll for kSpinSeconds only), so both ways of waking them are used (a pool with more
+  // threads than the hardware never polls: it is woken from sleep only).
   for (int threads : {2, 3}) {
     ThreadPool pool(threads);
     for (int repeat = 0; repeat < 20; ++repeat) {
@@ -69,9 +71,9 @@ TEST(ThreadPool, RethrowsTheLowestIndexAfterAllRan) {
     }
     for (int h : hit) EXPECT_EQ(h, 1);
     // The pool still works after an exception.
-    int sum = 0;
-    pool.parallel_for(1, [&](int) { sum = 1; });
-    EXPECT_EQ(sum, 1);
+    std::vector<int> again(100, 0);
+    pool.parallel_for(100, [&](int i) { again[i] = 1; });
+    for (int h : again) EXPECT_EQ(h, 1);
   }
 }
 
