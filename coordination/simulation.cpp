@@ -85,7 +85,7 @@ struct Simulation::Impl {
     // Each path makes room for the whole interval at its first sample. Grown when full, every
     // path grew at the same sample, and with 8 samples per interval that was the interval's
     // last: with a pool the samples are taken while Box2D steps on, except the last, which holds
-    // up the next interval (at 1000 robots, up to 20 ms when all paths grew at once).
+    // up the next interval (at 1000 robots 27-35 ms per 60 s run, measured).
     const auto room =
         static_cast<std::size_t>(executor->max_samples(duration, options.path_every_s));
     bool first_sample = true;
