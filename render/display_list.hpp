@@ -11,12 +11,9 @@
 #include <variant>
 #include <vector>
 
-namespace multinav::render {
+#include "render/palette.hpp"
 
-struct Rgba {
-  std::uint8_t r = 0, g = 0, b = 0, a = 255;
-  friend bool operator==(const Rgba&, const Rgba&) = default;
-};
+namespace multinav::render {
 
 /// Pixel coordinates: x to the right, y down, origin at the image's top-left corner.
 struct Point {

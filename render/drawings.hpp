@@ -22,15 +22,11 @@ struct Viewport {
   }
 };
 
-/// The colour of the i-th robot of a drawing and its line style: kPaletteSize distinct colours
-/// (colour-blind safe first), then the palette repeats dashed, then dotted (36 distinct styles).
-inline constexpr std::size_t kPaletteSize = 12;
+/// The colour of the i-th robot of a drawing and its line style (render/palette.hpp).
 Rgba robot_colour(std::size_t index);
 Dash robot_dash(std::size_t index);
 /// A sequential colour scale (viridis) at f in [0, 1] (clamped), for colour-by speed or time.
 Rgba scale_colour(double f);
-/// Contacts are the only pure red in any drawing.
-inline constexpr Rgba kContactRed{220, 0, 0, 255};
 
 /// A "nice" step (1, 2 or 5 times a power of ten) giving at most `max_ticks` ticks over `range`.
 double nice_step(double range, int max_ticks);

@@ -7,30 +7,12 @@
 
 namespace multinav::render {
 
-namespace {
-// Okabe & Ito (2008), "Color Universal Design" (without yellow, which vanishes on white), then
-// five of Paul Tol's "muted" colours that stay apart from them: 12 colours, none pure red (red is
-// for contacts only).
-constexpr std::array<Rgba, kPaletteSize> kPalette = {{{0, 114, 178, 255},
-                                                      {230, 159, 0, 255},
-                                                      {0, 158, 115, 255},
-                                                      {204, 121, 167, 255},
-                                                      {86, 180, 233, 255},
-                                                      {213, 94, 0, 255},
-                                                      {0, 0, 0, 255},
-                                                      {51, 34, 136, 255},
-                                                      {153, 153, 51, 255},
-                                                      {136, 34, 85, 255},
-                                                      {68, 170, 153, 255},
-                                                      {120, 120, 120, 255}}};
-}  // namespace
-
 Rgba robot_colour(std::size_t index) {
-  return kPalette[index % kPalette.size()];
+  return rgb_hex(kRobotPaletteHex[index % kPaletteSize]);
 }
 
 Dash robot_dash(std::size_t index) {
-  switch ((index / kPaletteSize) % 3) {
+  switch ((index / kPaletteSize) % kLineStyleCount) {
     case 0:
       return Dash::solid;
     case 1:
@@ -41,16 +23,9 @@ Dash robot_dash(std::size_t index) {
 }
 
 Rgba scale_colour(double f) {
-  // Viridis (perceptually uniform, colour-blind safe, prints in grey), 9 stops.
-  static constexpr std::array<Rgba, 9> kStops = {{{68, 1, 84, 255},
-                                                  {71, 45, 123, 255},
-                                                  {59, 82, 139, 255},
-                                                  {44, 114, 142, 255},
-                                                  {33, 145, 140, 255},
-                                                  {40, 174, 128, 255},
-                                                  {94, 201, 98, 255},
-                                                  {173, 220, 48, 255},
-                                                  {253, 231, 37, 255}}};
+  // Viridis (perceptually uniform, colour-blind safe, prints in grey), 9 stops, 0xRRGGBB.
+  static constexpr std::array<std::uint32_t, 9> kStops = {
+      0x440154, 0x472d7b, 0x3b528b, 0x2c728e, 0x21918c, 0x28ae80, 0x5ec962, 0xaddc30, 0xfde725};
   if (!(f > 0)) f = 0;  // nan too
   f = std::min(f, 1.0);
   const double x = f * (kStops.size() - 1);
@@ -59,7 +34,7 @@ Rgba scale_colour(double f) {
   auto mix = [w](std::uint8_t a, std::uint8_t b) {
     return static_cast<std::uint8_t>(std::lround(a + (b - a) * w));
   };
-  const Rgba a = kStops[i], b = kStops[i + 1];
+  const Rgba a = rgb_hex(kStops[i]), b = rgb_hex(kStops[i + 1]);
   return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), 255};
 }
 

@@ -18,8 +18,10 @@ module.exports = [
     },
   },
   {
-    // The page: a classic script inlined into the HTML, run in the browser.
-    files: ['viewer.js'],
+    // The page's modules: classic scripts inlined into the HTML one after another, run in the
+    // browser; each names what it offers (/* exported */) and what it uses of the others (/* global */).
+    files: ['*.js'],
+    ignores: ['eslint.config.js'],
     languageOptions: { sourceType: 'script', ecmaVersion: 2022, globals: globals.browser },
     rules: { strict: ['error', 'global'] },
   },

@@ -10,6 +10,8 @@
 #include <zlib.h>
 #include <nlohmann/json.hpp>
 
+#include "coordination/report_format.hpp"
+#include "render/palette.hpp"
 #include "render/viewer/viewer_assets.hpp"
 #include "scenes/foundation/file_io.hpp"
 
@@ -93,7 +95,7 @@ bool interpolates(const std::vector<render::PathSampleView>& path, std::size_t f
 
 /// Replaces every occurrence of `token` in `text` once; throws if it is missing (a broken page
 /// template must fail the build's tests, not produce an empty page).
-void fill(std::string& text, std::string_view token, std::string_view value) {
+void fill_slot(std::string& text, std::string_view token, std::string_view value) {
   const std::size_t at = text.find(token);
   if (at == std::string::npos) {
     throw std::logic_error("viewer page template lacks " + std::string(token));
@@ -199,8 +201,8 @@ std::string viewer_data_json(const render::ReportView& report) {
   }
 
   // One array per field (interval, round, robot, critical, distance_m, angle_deg, deviation_deg,
-  // accel, role: 0 free, 1 zero, 2 partial), which compresses better than rows; numbers rounded
-  // to the precision the decision table shows.
+  // accel, role: the role's index in kRoleNames, which the page gets in its tables), which
+  // compresses better than rows; numbers rounded to the precision the decision table shows.
   json decisions = json::object();
   const char* fields[] = {"interval",  "round",         "robot", "critical", "distance_m",
                           "angle_deg", "deviation_deg", "accel", "role"};
@@ -233,12 +235,26 @@ std::string viewer_data_json(const render::ReportView& report) {
   return escaped;
 }
 
+std::string viewer_tables_json() {
+  json palette = json::array();
+  for (const std::uint32_t rgb : render::kRobotPaletteHex) palette.push_back(render::css_hex(rgb));
+  json roles = json::array();
+  for (const std::string_view name : kRoleNames) roles.push_back(name);
+  return json{{"palette", std::move(palette)},
+              {"line_styles", render::kLineStyleCount},
+              {"contact", render::css_hex(render::kContactRedHex)},
+              {"roles", std::move(roles)}}
+      .dump();
+}
+
 std::string viewer_html(const render::ReportView& report) {
   std::string page(page_html());
   // The code first: the data may be large, and must not be searched for the other tokens.
-  fill(page, "/*@viewer.css@*/", viewer_css());
-  fill(page, "/*@viewer.js@*/", viewer_js());
-  fill(page, "@viewer-data@", compressed_base64(viewer_data_json(report)));
+  for (const PageAsset& asset : page_assets()) {
+    fill_slot(page, "/*@" + std::string(asset.name) + "@*/", asset.text);
+  }
+  fill_slot(page, "@viewer-tables@", viewer_tables_json());
+  fill_slot(page, "@viewer-data@", compressed_base64(viewer_data_json(report)));
   return page;
 }
 

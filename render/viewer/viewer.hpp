@@ -1,5 +1,5 @@
 // The interactive HTML viewer of a run (issue 11): one self-contained page, with the report's data
-// and the page's code (render/viewer/page.html, viewer.js, viewer.css, inlined at build time)
+// and the page's code (render/viewer/page.html, its scripts and viewer.css, inlined at build time)
 // inside, that works offline from a double-click: no server, no network request (the page's
 // Content-Security-Policy forbids them). Links only the report reader, never OSMesa.
 #pragma once
@@ -22,6 +22,13 @@ inline constexpr double kHeadingTolerance_deg = 0.01;
 /// The data the page reads (a compact JSON text, "multinav-viewer-data/1"): the report's header,
 /// robots with decimated paths, contacts, closest approach and decisions as rows.
 std::string viewer_data_json(const render::ReportView& report);
+
+/// The tables the page shares with the path plot and the Python module (a JSON object, inlined
+/// as #viewer-tables): "palette", the robots' colours of render/palette.hpp as "#rrggbb";
+/// "line_styles", after how many rounds of the palette the styles repeat; "contact", the contact
+/// colour; "roles", the role names of the report format, whose indices are the role codes of the
+/// data's decisions.
+std::string viewer_tables_json();
 
 /// `text` compressed (zlib format) and base64-encoded: how the page carries its data, which the
 /// browser inflates (DecompressionStream) before parsing. Repetitive JSON shrinks about tenfold.

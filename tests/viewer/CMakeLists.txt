@@ -1,7 +1,8 @@
 # tests for the HTML viewer (issue 11).
-# viewer_test: the page's data and HTML (decimation, escaping, no network) and `multinav view`'s
+# viewer_test: the page's data and HTML (decimation, escaping, no network, the plot's palette) and `multinav view`'s
 # bad-input handling, end to end.
-multinav_add_test(viewer_test viewer_test.cpp LIBS multinav_viewer nlohmann_json::nlohmann_json)
+# Links the drawing library too: the page's palette is checked against the plot's robot_colour.
+multinav_add_test(viewer_test viewer_test.cpp LIBS multinav_viewer multinav_render nlohmann_json::nlohmann_json)
 target_include_directories(viewer_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/tools)
 target_compile_definitions(viewer_test PRIVATE MULTINAV_EXE="$<TARGET_FILE:multinav>")
 add_dependencies(viewer_test multinav)

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "process_util.hpp"
+#include "render/drawings.hpp"
 #include "render/render.hpp"
 #include "render/viewer/viewer.hpp"
 #include "render/viewer/viewer_assets.hpp"
@@ -108,16 +109,68 @@ TEST(ViewerPage, CarriesCodeAndDataInlineAndNamesNoNetworkResource) {
   const render::ReportView report = render::parse_report(small_report("demo"), "demo.json");
   const std::string page = viewer::viewer_html(report);
   EXPECT_EQ(page.find("@viewer-data@"), std::string::npos);
-  EXPECT_EQ(page.find("/*@viewer.js@*/"), std::string::npos);
-  EXPECT_EQ(page.find("/*@viewer.css@*/"), std::string::npos);
-  EXPECT_NE(page.find(std::string(viewer::viewer_js()).substr(0, 200)), std::string::npos);
+  EXPECT_EQ(page.find("@viewer-tables@"), std::string::npos);
+  EXPECT_EQ(page.find("/*@"), std::string::npos) << "every slot of the template is filled";
+  ASSERT_GE(viewer::page_assets().size(), 2u);
+  std::size_t previous = 0;
+  for (const viewer::PageAsset& asset : viewer::page_assets()) {
+    // Each file once, in the listed order; the inlined code must not end its own element.
+    const std::size_t at = page.find(std::string(asset.text.substr(0, 200)));
+    EXPECT_NE(at, std::string::npos) << asset.name;
+    EXPECT_GT(at, previous) << asset.name << " comes after the file before it";
+    previous = at;
+    EXPECT_EQ(std::string(asset.text).find(asset.name.ends_with(".css") ? "</style" : "</script"),
+              std::string::npos)
+        << asset.name;
+  }
   EXPECT_NE(page.find("default-src 'none'"), std::string::npos);
   for (const char* remote : {"http:", "https:", "//cdn", "src=\"", "@import", "url("}) {
     EXPECT_EQ(page.find(remote), std::string::npos) << remote;
   }
-  // The inlined code must not end its own <script> or <style> element.
-  EXPECT_EQ(std::string(viewer::viewer_js()).find("</script"), std::string::npos);
-  EXPECT_EQ(std::string(viewer::viewer_css()).find("</style"), std::string::npos);
+}
+
+/// The #viewer-tables block of a page, parsed.
+nlohmann::json page_tables(const std::string& page) {
+  const std::string open = "id=\"viewer-tables\">";
+  const std::size_t begin = page.find(open);
+  const std::size_t end = page.find("</script>", begin);
+  if (begin == std::string::npos || end == std::string::npos) return nullptr;
+  return nlohmann::json::parse(page.substr(begin + open.size(), end - begin - open.size()));
+}
+
+TEST(ViewerPage, ItsPaletteAndLineStylesAreThePlots) {
+  const render::ReportView report = render::parse_report(small_report("demo"), "demo.json");
+  const nlohmann::json tables = page_tables(viewer::viewer_html(report));
+  ASSERT_TRUE(tables.is_object());
+  const std::size_t colours = tables["palette"].size();
+  const std::size_t styles = tables["line_styles"].get<std::size_t>();
+  ASSERT_GT(colours, 0u);
+  // The page gives robot i the colour palette[i % colours] and the line style
+  // (i / colours) % styles (render/viewer/model.js): the path plot's robot_colour and robot_dash.
+  for (std::size_t i = 0; i < 2 * colours * styles; ++i) {
+    const std::string css = tables["palette"][i % colours];
+    ASSERT_EQ(css.size(), 7u) << css;
+    const render::Rgba rgb = render::rgb_hex(std::stoul(css.substr(1), nullptr, 16));
+    EXPECT_EQ(rgb, render::robot_colour(i)) << "robot " << i << ": " << css;
+    EXPECT_EQ((i / colours) % styles, static_cast<std::size_t>(render::robot_dash(i))) << i;
+  }
+  EXPECT_EQ(
+      render::rgb_hex(std::stoul(tables["contact"].get<std::string>().substr(1), nullptr, 16)),
+      render::kContactRed);
+}
+
+TEST(ViewerPage, RoleCodesIndexTheRoleNamesItCarries) {
+  nlohmann::json source = small_report("demo");
+  source["decisions"][0]["role"] = "partial";
+  const render::ReportView report = render::parse_report(source, "demo.json");
+  const nlohmann::json tables = page_tables(viewer::viewer_html(report));
+  ASSERT_TRUE(tables.is_object());
+  const nlohmann::json data = nlohmann::json::parse(viewer::viewer_data_json(report));
+  const int code = data["decisions"]["role"][0];
+  ASSERT_GE(code, 0);
+  ASSERT_LT(static_cast<std::size_t>(code), tables["roles"].size());
+  EXPECT_EQ(tables["roles"][code], "partial");
+  EXPECT_EQ(tables["roles"].size(), kRoleNames.size());
 }
 
 TEST(ViewerPage, DataKeepsTheDecisionsAndDecimatesThePath) {

@@ -17,6 +17,7 @@
 #include "coordination/run.hpp"
 #include "coordination/simulation.hpp"
 #include "planners/planner.hpp"
+#include "render/palette.hpp"
 #include "render/render.hpp"
 #include "scenes/foundation/file_io.hpp"
 #include "scenes/scene.hpp"
@@ -37,7 +38,7 @@ struct ContactRecord {
 struct DecisionRecord {
   std::int32_t interval, round, robot, critical;
   double distance_m, angle_rad, deviation_rad, accel;
-  std::int32_t role;  // 0 free, 1 zero (keeps its plan), 2 partial (yields)
+  std::int32_t role;  // index into ROLES (kRoleNames)
 };
 
 using Overrides = std::vector<std::pair<std::string, nlohmann::json>>;
@@ -300,6 +301,16 @@ PYBIND11_MODULE(_multinav, m) {
   PYBIND11_NUMPY_DTYPE(ContactRecord, t, a, b, x, y);
   PYBIND11_NUMPY_DTYPE(DecisionRecord, interval, round, robot, critical, distance_m, angle_rad,
                        deviation_rad, accel, role);
+  // The role names (a decision's role code is its index) and the robots' colours of the path plot
+  // and the viewer ("#rrggbb", for matplotlib), from their one C++ definition.
+  py::tuple roles(kRoleNames.size());
+  for (std::size_t i = 0; i < kRoleNames.size(); ++i) roles[i] = std::string(kRoleNames[i]);
+  m.attr("ROLES") = roles;
+  py::tuple palette(render::kPaletteSize);
+  for (std::size_t i = 0; i < render::kPaletteSize; ++i) {
+    palette[i] = render::css_hex(render::kRobotPaletteHex[i]);
+  }
+  m.attr("ROBOT_PALETTE") = palette;
 
   py::class_<cli::LoadedScene>(m, "Scene", "A scene: arena, robots' starts and goals, params.")
       .def_property_readonly("name", [](const cli::LoadedScene& s) { return s.scene.name; })

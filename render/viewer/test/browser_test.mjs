@@ -17,10 +17,9 @@ import zlib from 'node:zlib';
 
 const SKIP = 77;
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-// The path plot's colours (render/plot_common.cpp robot_colour), which the page must use.
-const PALETTE = [[0, 114, 178], [230, 159, 0], [0, 158, 115], [204, 121, 167], [86, 180, 233],
-  [213, 94, 0], [0, 0, 0]];
 const VIEWPORT = { width: 1280, height: 760 };
+// A built-in scene with more than 7 robots.
+const MANY_ROBOTS_SCENE = 'paper-3';
 
 function skip(why) {
   console.log(`SKIP: ${why}`);
@@ -103,6 +102,15 @@ function decodePng(buffer) {
 
 const near = (a, b, tolerance) => a.every((v, i) => Math.abs(v - b[i]) <= tolerance);
 
+/** The robots' colours a page carries (#viewer-tables; viewer_test checks them against the path
+ * plot's), as [r, g, b]. */
+function pagePalette(file) {
+  const html = fs.readFileSync(file, 'utf8');
+  const match = html.match(/<script type="application\/json" id="viewer-tables">(.*?)<\/script>/s);
+  if (!match) throw new Error(`${file} has no #viewer-tables block`);
+  return JSON.parse(match[1]).palette.map((hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)));
+}
+
 // --- The report, read here independently of the page. ---
 function positionAt(robot, t) {
   const p = robot.path;
@@ -184,7 +192,7 @@ async function canvasShot(page) {
   return { image: decodePng(await page.screenshot()), box };
 }
 
-async function robotsDrawnAt(page, report, t, label) {
+async function robotsDrawnAt(page, report, palette, t, label) {
   const { image, box } = await canvasShot(page);
   const scale = await scaleOf(page);
   const radiusPx = report.params.radius_m * scale;
@@ -195,9 +203,10 @@ async function robotsDrawnAt(page, report, t, label) {
     // Half a radius behind the heading: inside the disk, clear of the white heading line.
     const h = (heading * Math.PI) / 180;
     const colour = image.at(box.x + px - 0.5 * radiusPx * Math.cos(h), box.y + py + 0.5 * radiusPx * Math.sin(h));
-    if (near(colour, PALETTE[index % PALETTE.length], 4)) right += 1;
+    const expected = palette[index % palette.length];
+    if (near(colour, expected, 4)) right += 1;
     else {console.log(`     robot ${robot.id} at (${px.toFixed(1)}, ${py.toFixed(1)}) px: got rgb(${colour}), `
-      + `expected rgb(${PALETTE[index % PALETTE.length]})`);}
+      + `expected rgb(${expected})`);}
   }
   check(right === report.robots.length, `${label}: ${right}/${report.robots.length} robots drawn in their colour `
     + `where the report puts them at t = ${t} s`);
@@ -209,10 +218,11 @@ async function testPositionsAndSelection(browser, dir, binary, problems, screens
   runMultinav(binary, ['run', 'crossing', '--report', reportFile, '--view', pageFile, '--no-timings', '--quiet']);
   const report = JSON.parse(fs.readFileSync(reportFile, 'utf8'));
   const page = await newPage(browser, problems);
+  const palette = pagePalette(pageFile);
   const t = spreadOutTime(report);
   await open(page, pageFile, `#t=${t}`);
   check(Math.abs(Number(await page.locator('#clock').getAttribute('data-t')) - t) < 1e-9, `#t=${t} opens at that time`);
-  await robotsDrawnAt(page, report, t, 'crossing');
+  await robotsDrawnAt(page, report, palette, t, 'crossing');
 
   // The same pixels at the start: robots have moved, so most must now show something else.
   await open(page, pageFile, '#t=0');
@@ -221,7 +231,7 @@ async function testPositionsAndSelection(browser, dir, binary, problems, screens
   for (const [index, robot] of report.robots.entries()) {
     const [, x, y] = positionAt(robot, t);
     const [px, py] = await screenOf(page, x, y);
-    if (near(image.at(box.x + px, box.y + py), PALETTE[index % PALETTE.length], 4)) stillThere += 1;
+    if (near(image.at(box.x + px, box.y + py), palette[index % palette.length], 4)) stillThere += 1;
   }
   check(stillThere < report.robots.length / 2, `at t = 0 the robots are elsewhere (${stillThere} still there)`);
 
@@ -295,6 +305,27 @@ async function testPositionsAndSelection(browser, dir, binary, problems, screens
     await page.screenshot({ path: screenshot });
     console.log(`wrote ${screenshot}`);
   }
+  await page.close();
+}
+
+/** A scene with more robots than the old 7-colour page had: robots 8 on get the plot's 8th colour
+ * on, not the first colour again. */
+async function testPaletteBeyondSeven(browser, dir, binary, problems) {
+  const reportFile = path.join(dir, 'many.json');
+  const pageFile = path.join(dir, 'many.html');
+  runMultinav(binary, ['run', MANY_ROBOTS_SCENE, '--report', reportFile, '--view', pageFile, '--no-timings',
+    '--quiet']);
+  const report = JSON.parse(fs.readFileSync(reportFile, 'utf8'));
+  const palette = pagePalette(pageFile);
+  check(report.robots.length > 7 && palette.length > 7,
+    `${MANY_ROBOTS_SCENE}: ${report.robots.length} robots, a palette of ${palette.length} colours`);
+  const page = await newPage(browser, problems);
+  const t = spreadOutTime(report);
+  await open(page, pageFile, `#t=${t}`);
+  const drawnWith = await page.evaluate(() => window.multinavViewer.palette);
+  check(JSON.stringify(drawnWith.map((hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16))))
+    === JSON.stringify(palette), 'the page draws with the palette it carries');
+  await robotsDrawnAt(page, report, palette, t, MANY_ROBOTS_SCENE);
   await page.close();
 }
 
@@ -391,6 +422,7 @@ async function main() {
   const problems = [];
   try {
     await testPositionsAndSelection(browser, dir, binary, problems, screenshot);
+    await testPaletteBeyondSeven(browser, dir, binary, problems);
     await testContacts(browser, dir, binary, problems);
   } finally {
     await browser.close();

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._multinav import (
+    ROBOT_PALETTE,
+    ROLES,
     PlanRequest,
     Scene,
     builtin_scenes,
@@ -28,6 +30,8 @@ from ._multinav import (
 )
 
 __all__ = [
+    "ROBOT_PALETTE",
+    "ROLES",
     "PlanRequest",
     "Result",
     "RobotResult",
@@ -43,9 +47,9 @@ __all__ = [
     "Simulation",
 ]
 
-# Column order of RobotResult.path, and the role codes of Result.decisions["role"].
+# Column order of RobotResult.path. Result.decisions["role"] is an index into ROLES; ROBOT_PALETTE
+# is the path plot's and the viewer's robot colours ("#rrggbb"): both come from the native module.
 PATH_COLUMNS = ("t_s", "x_m", "y_m", "heading_deg")
-ROLES = ("free", "zero", "partial")
 # Columns of Simulation.states and PlanRequest.robots; phase 0 moving, 1 approach, 2 parked.
 STATE_COLUMNS = (
     "id",

@@ -54,6 +54,18 @@ def test_run_result_arrays():
     assert report["format"] == "multinav-report/1"
 
 
+def test_role_codes_index_roles_and_the_palette_is_the_plots():
+    res = multinav.run("crossing", planner="pfm", strategy=2, preset="safe")
+    report = json.loads(res.report_json())
+    assert len(report["decisions"]) == len(res.decisions) > 0
+    names = [multinav.ROLES[code] for code in res.decisions["role"]]
+    assert names == [d["role"] for d in report["decisions"]]
+    assert "partial" in names
+    palette = multinav.ROBOT_PALETTE
+    assert len(set(palette)) == len(palette) >= 7
+    assert all(len(c) == 7 and c[0] == "#" and int(c[1:], 16) >= 0 for c in palette)
+
+
 def test_contacts_are_reported():
     res = multinav.run("head-on", planner="straight", strategy=1)
     assert not res.collision_free
