@@ -30,6 +30,41 @@ constexpr long kMaxFootprints = 8000;
 /// Colour-scale paths are split into runs of this many levels.
 constexpr int kScaleLevels = 48;
 
+/// The plot's proportions. A name ending in `_tick`, `_label` or `_leg` is a multiple of that
+/// text's size (tick labels, axis titles, legend) in px, `_u` of the line-width unit, `_pt` of a
+/// point; the rest say what they are a fraction of.
+struct PathPlotLayout {
+  float margin_tick = 0.4f;  // around the figure
+  float tick_len_tick = 0.45f;
+  float line_pitch = 1.25f;     // of titles, tick labels and axis titles, in their own size
+  float title_gap_tick = 0.6f;  // below the title block
+  // Left of the arena: the y axis title, this gap, tick labels, this gap, the ticks.
+  float y_title_gap_tick = 0.4f, tick_label_gap_tick = 0.3f;
+  // Below it: the ticks, a line of tick labels (baseline this far down), this gap, the x title.
+  float tick_baseline_tick = 1.05f, x_title_gap_tick = 0.45f, x_title_line_label = 1.05f;
+  // Right of it: the legend after this gap, or only this gap.
+  float legend_gap_tick = 0.8f, right_gap_tick = 0.6f;
+  // The legend goes below when the arena would get less than this share of the width.
+  float min_arena_share = 0.6f;
+  // A tall arena is at most this many widths tall, and this share of kMaxSize.
+  float max_height_of_width = 1.25f, max_height_of_max_size = 0.6f;
+  float min_grid_px = 6.0f;
+  // Tick labels at least this many widths of "00.0" (plus one text size) apart.
+  float label_spacing_widths = 2.2f;
+  // Paths; in a crowd they thin down to this share.
+  float path_u = 2.6f, min_crowd_path_factor = 0.4f, faint_path_u = 1.2f;
+  // Legend rows, swatches, padding, the gap from swatch to text; the colour bar's height, its
+  // labels' line and its title's line.
+  float legend_row_leg = 1.45f, legend_swatch_leg = 2.6f, legend_pad_leg = 0.6f;
+  float legend_text_gap_leg = 0.5f;
+  float bar_leg = 0.8f, bar_labels_leg = 1.3f, bar_title_leg = 1.4f;
+  // Start markers: with large text (the slide preset) this share of the tick size, never below
+  // min_marker_pt, and at most this share of the side of the square each robot has.
+  float marker_of_tick_pt = 0.6f, min_marker_pt = 1.2f, marker_of_robot_side = 0.125f;
+  float title_baseline_raise = 0.3f;  // of the line's text size, above the line's bottom
+};
+constexpr PathPlotLayout kLayout{};
+
 std::string robot_time(const RobotReportView& r) {
   if (!r.reached || !r.travel_time_s) return "not reached";
   return fixed_text(*r.travel_time_s, 1) + " s";
@@ -108,8 +143,14 @@ double segment_speed(const PathSampleView& a, const PathSampleView& b) {
   return std::isfinite(v) ? v : 0.0;
 }
 
-Plan make_plan(const ReportView& report, const PlotOptions& options, const Font& font) {
-  Plan p;
+/// The colour slot's line style for robot i (palette), or the faint style.
+Stroke path_stroke(const Plan& p, std::size_t i) {
+  if (p.slot[i] < 0) return Stroke{kFaint, kLayout.faint_path_u * p.u};
+  const auto s = static_cast<std::size_t>(p.slot[i]);
+  return Stroke{robot_colour(s), p.path_w, robot_dash(s)};
+}
+
+void plan_sizes(Plan& p, const PlotOptions& options) {
   p.fig = resolve_figure(options);
   p.P = p.fig.px_per_pt();
   p.u = static_cast<float>(p.fig.line_pt) * p.P;
@@ -118,13 +159,14 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
   p.fs_title = static_cast<float>(p.fig.title_pt) * p.P;
   p.fs_sub = p.fs_tick;
   p.fs_leg = static_cast<float>(p.fig.legend_pt) * p.P;
-  p.margin = 0.4f * p.fs_tick;
-  p.tick_len = 0.45f * p.fs_tick;
+  p.margin = kLayout.margin_tick * p.fs_tick;
+  p.tick_len = kLayout.tick_len_tick * p.fs_tick;
   p.width = p.fig.width_px;
-  const float W = static_cast<float>(p.width);
-  const std::size_t n = report.robots.size();
+}
 
-  // Who is drawn in colour.
+/// Who is drawn in colour (a slot of the palette each), what colours the paths, the rings.
+void plan_colours(Plan& p, const ReportView& report, const PlotOptions& options) {
+  const std::size_t n = report.robots.size();
   const std::set<int> subset(options.robots.begin(), options.robots.end());
   p.slot.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
@@ -148,22 +190,33 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
     p.scale_max = report.end_time_s > 0 ? report.end_time_s : 1.0;
   }
   // Paths thin out with the number of coloured robots (area per robot shrinks).
-  p.path_w = 2.6f * p.u;
+  p.path_w = kLayout.path_u * p.u;
   if (p.crowd) {
-    p.path_w *= std::max(
-        0.4f, std::sqrt(static_cast<float>(kCrowdRobots) / static_cast<float>(p.coloured)));
+    p.path_w *= std::max(kLayout.min_crowd_path_factor, std::sqrt(static_cast<float>(kCrowdRobots) /
+                                                                  static_cast<float>(p.coloured)));
   }
+}
 
-  // Legend entries.
+std::string closest_text(const ReportView& report) {
+  if (!report.closest_approach || !report.min_clearance_m) return "closest approach";
+  return "closest: " + fixed_text(*report.min_clearance_m, 2) + " m, " +
+         std::to_string(report.closest_approach->a) + "\u2013" +
+         std::to_string(*report.closest_approach->b);
+}
+
+/// The legend's entries and the sizes of its rows, swatches and entries.
+void plan_legend_entries(Plan& p, const ReportView& report, const Font& font) {
+  const std::size_t n = report.robots.size();
   const bool by_robot = p.colour_by == ColourBy::robot;
   if (by_robot && !p.crowd && p.coloured > 0) {
     p.entries.push_back({Swatch::line, "Robot: travel time", {}, true});
     for (std::size_t i = 0; i < n; ++i) {
-      if (p.slot[i] < 0) continue;
-      const auto s = static_cast<std::size_t>(p.slot[i]);
-      p.entries.push_back(
-          {Swatch::line, std::to_string(report.robots[i].id) + ": " + robot_time(report.robots[i]),
-           Stroke{robot_colour(s), p.path_w, robot_dash(s)}});
+      if (p.slot[i] >= 0) {
+        p.entries.push_back(
+            {Swatch::line,
+             std::to_string(report.robots[i].id) + ": " + robot_time(report.robots[i]),
+             path_stroke(p, i)});
+      }
     }
   }
   p.entries.push_back({Swatch::line, "Marks", {}, true});
@@ -175,7 +228,7 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
   }
   if (p.coloured < n) {
     p.entries.push_back({Swatch::line, "other robots (" + std::to_string(n - p.coloured) + ")",
-                         Stroke{kFaint, 1.2f * p.u}});
+                         Stroke{kFaint, kLayout.faint_path_u * p.u}});
   }
   p.entries.push_back({Swatch::start, "start (robot number)", {}});
   p.entries.push_back({Swatch::goal, "goal", {}});
@@ -192,27 +245,25 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
   }
   p.entries.push_back(
       {Swatch::contact, "contact (" + std::to_string(report.contacts.size()) + ")", {}});
-  p.entries.push_back({Swatch::closest,
-                       report.closest_approach && report.min_clearance_m
-                           ? "closest: " + fixed_text(*report.min_clearance_m, 2) + " m, " +
-                                 std::to_string(report.closest_approach->a) + "\u2013" +
-                                 std::to_string(*report.closest_approach->b)
-                           : std::string("closest approach"),
-                       {}});
-  p.leg_row = 1.45f * p.fs_leg;
-  p.leg_swatch = 2.6f * p.fs_leg;
-  p.leg_pad = 0.6f * p.fs_leg;
+  p.entries.push_back({Swatch::closest, closest_text(report), {}});
+  p.leg_row = kLayout.legend_row_leg * p.fs_leg;
+  p.leg_swatch = kLayout.legend_swatch_leg * p.fs_leg;
+  p.leg_pad = kLayout.legend_pad_leg * p.fs_leg;
   float text_w = 0;
   for (const LegendEntry& e : p.entries)
     text_w = std::max(text_w, font.text_width(e.text, p.fs_leg));
-  p.leg_entry_w = p.leg_swatch + 0.5f * p.fs_leg + text_w;
-  p.bar_h = by_robot ? 0.0f : 0.8f * p.fs_leg + 1.3f * p.fs_leg + p.fs_leg * 1.4f;
+  p.leg_entry_w = p.leg_swatch + kLayout.legend_text_gap_leg * p.fs_leg + text_w;
+  p.bar_h = by_robot ? 0.0f
+                     : kLayout.bar_leg * p.fs_leg + kLayout.bar_labels_leg * p.fs_leg +
+                           p.fs_leg * kLayout.bar_title_leg;
+}
 
-  // Title block.
+/// The title and subtitle lines, wrapped to the width; returns the block's height [px].
+float plan_titles(Plan& p, const ReportView& report, const Font& font) {
   std::string title = "Scene " + report.scene + " \u00b7 planner " + report.planner +
                       " \u00b7 strategy " + std::to_string(report.strategy);
   if (!report.preset.empty()) title += " \u00b7 preset " + report.preset;
-  std::string sub = std::to_string(n) + " robots \u00b7 " +
+  std::string sub = std::to_string(report.robots.size()) + " robots \u00b7 " +
                     (report.collision_free ? "collision-free"
                                            : std::to_string(report.contacts.size()) + " contacts") +
                     " \u00b7 " + (report.all_reached ? "all reached" : "not all reached");
@@ -223,73 +274,87 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
     sub += " \u00b7 min clearance " + fixed_text(*report.min_clearance_m, 2) + " m";
   }
   sub += " \u00b7 \u0394T = " + tick_label(report.dt_s, 0.01) + " s";
-  const float text_span = W - 2 * p.margin;
+  const float text_span = static_cast<float>(p.width) - 2 * p.margin;
   p.title_lines = wrap(font, title, p.fs_title, text_span);
   p.sub_lines = wrap(font, sub, p.fs_sub, text_span);
   p.title_top = p.margin;
-  const float title_h = static_cast<float>(p.title_lines.size()) * 1.25f * p.fs_title +
-                        static_cast<float>(p.sub_lines.size()) * 1.25f * p.fs_sub +
-                        0.6f * p.fs_tick;
+  return static_cast<float>(p.title_lines.size()) * kLayout.line_pitch * p.fs_title +
+         static_cast<float>(p.sub_lines.size()) * kLayout.line_pitch * p.fs_sub +
+         kLayout.title_gap_tick * p.fs_tick;
+}
 
-  // Horizontal layout: y axis title, tick labels, arena, legend (right, or below when the arena
-  // would get less than 60 % of the width).
+/// The horizontal layout: where the arena goes and at what scale.
+struct ArenaFit {
+  float left = 0, right = 0, scale = 1;  // [px], [px], [px/m]
+};
+
+/// y axis title, tick labels, arena, legend (right, or below when the arena would get less than
+/// kLayout.min_arena_share of the width); sets the grid and label steps and the legend's side.
+ArenaFit plan_arena(Plan& p, const ReportView& report, const Font& font) {
+  const float W = static_cast<float>(p.width);
   const double aw = report.arena_w, ah = report.arena_h;
   auto left_block = [&](double step) {
     float lw = 0;
     for (int i = 0; i * step <= ah + 1e-9 && i < 1000; ++i) {
       lw = std::max(lw, font.text_width(tick_label(i * step, step), p.fs_tick));
     }
-    return p.margin + 1.25f * p.fs_label + 0.4f * p.fs_tick + lw + 0.3f * p.fs_tick + p.tick_len;
+    return p.margin + kLayout.line_pitch * p.fs_label + kLayout.y_title_gap_tick * p.fs_tick + lw +
+           kLayout.tick_label_gap_tick * p.fs_tick + p.tick_len;
   };
-  const float bottom_block =
-      p.tick_len + 1.25f * p.fs_tick + 0.45f * p.fs_tick + 1.05f * p.fs_label + p.margin;
   const float leg_w_right = p.leg_entry_w + 2 * p.leg_pad;
   double step = nice_step(std::max(aw, ah), 5);
-  float left = left_block(step), right = 0, scale = 1;
+  ArenaFit fit{left_block(step), 0, 1};
   for (int pass = 0; pass < 2; ++pass) {
-    const float right_leg = leg_w_right + 0.8f * p.fs_tick + p.margin;
-    const float right_plain = p.margin + 0.6f * p.fs_tick;
-    p.legend_right = W - left - right_leg >= 0.6f * W;
-    right = p.legend_right ? right_leg : right_plain;
-    const float avail_w = std::max(8.0f, W - left - right);
-    // A tall arena is capped at 1.25 times the width (and the image at kMaxSize).
-    const float max_h = std::max(8.0f, std::min(1.25f * W, static_cast<float>(kMaxSize) * 0.6f));
-    scale = std::min(avail_w / static_cast<float>(aw), max_h / static_cast<float>(ah));
+    const float right_leg = leg_w_right + kLayout.legend_gap_tick * p.fs_tick + p.margin;
+    const float right_plain = p.margin + kLayout.right_gap_tick * p.fs_tick;
+    p.legend_right = W - fit.left - right_leg >= kLayout.min_arena_share * W;
+    fit.right = p.legend_right ? right_leg : right_plain;
+    const float avail_w = std::max(8.0f, W - fit.left - fit.right);
+    // A tall arena is capped at kLayout.max_height_of_width times the width (and the image at
+    // kMaxSize).
+    const float max_h =
+        std::max(8.0f, std::min(kLayout.max_height_of_width * W,
+                                static_cast<float>(kMaxSize) * kLayout.max_height_of_max_size));
+    fit.scale = std::min(avail_w / static_cast<float>(aw), max_h / static_cast<float>(ah));
     // Labels at least 3.5 label widths apart, on multiples of the grid step.
     // Grid lines no closer than kGridPt (in print: a 1 m grid on a 70 m arena at 3.5 in would
     // be a grey wash), on 1-2-5 steps.
-    const float min_gap = std::max(6.0f, kGridPt * p.P);
-    p.grid = scale >= min_gap ? 1.0 : nice_step(min_gap / scale, 1);
-    const float label_px = 2.2f * font.text_width("00.0", p.fs_tick) + p.fs_tick;
-    p.label_step = std::max(p.grid, nice_step(label_px / scale, 1));
+    const float min_gap = std::max(kLayout.min_grid_px, kGridPt * p.P);
+    p.grid = fit.scale >= min_gap ? 1.0 : nice_step(min_gap / fit.scale, 1);
+    const float label_px =
+        kLayout.label_spacing_widths * font.text_width("00.0", p.fs_tick) + p.fs_tick;
+    p.label_step = std::max(p.grid, nice_step(label_px / fit.scale, 1));
     step = p.label_step;
-    left = left_block(step);
+    fit.left = left_block(step);
   }
-  const float arena_w_px = scale * static_cast<float>(aw);
-  const float arena_h_px = scale * static_cast<float>(ah);
-  const float arena_top = p.title_top + title_h;
-  p.vp.scale = scale;
-  p.vp.left = left + (W - left - right - arena_w_px) / 2;
-  p.vp.bottom = arena_top + arena_h_px;
+  return fit;
+}
 
-  // Legend box.
-  const auto rows_in = [&](int cols) {
-    int rows = 0, in_section = 0;
-    for (const LegendEntry& e : p.entries) {
-      if (e.header) {
-        rows += (in_section + cols - 1) / cols + 1;
-        in_section = 0;
-      } else {
-        ++in_section;
-      }
+/// The rows the legend's entries take in `cols` columns (headers take a row of their own).
+int legend_rows(const Plan& p, int cols) {
+  int rows = 0, in_section = 0;
+  for (const LegendEntry& e : p.entries) {
+    if (e.header) {
+      rows += (in_section + cols - 1) / cols + 1;
+      in_section = 0;
+    } else {
+      ++in_section;
     }
-    return rows + (in_section + cols - 1) / cols;
-  };
+  }
+  return rows + (in_section + cols - 1) / cols;
+}
+
+/// The legend's box (right of the arena, or below it in columns) and the image's height.
+void plan_legend_box(Plan& p, float arena_top) {
+  const float W = static_cast<float>(p.width);
+  const float bottom_block = p.tick_len + kLayout.line_pitch * p.fs_tick +
+                             kLayout.x_title_gap_tick * p.fs_tick +
+                             kLayout.x_title_line_label * p.fs_label + p.margin;
   float H = 0;
   if (p.legend_right) {
     p.leg_cols = 1;
-    p.leg_w = leg_w_right;
-    p.leg_h = static_cast<float>(rows_in(1)) * p.leg_row + 2 * p.leg_pad + p.bar_h;
+    p.leg_w = p.leg_entry_w + 2 * p.leg_pad;
+    p.leg_h = static_cast<float>(legend_rows(p, 1)) * p.leg_row + 2 * p.leg_pad + p.bar_h;
     p.leg_x0 = W - p.margin - p.leg_w;
     p.leg_y0 = arena_top;
     H = std::max(p.vp.bottom + bottom_block, p.leg_y0 + p.leg_h + p.margin);
@@ -297,29 +362,44 @@ Plan make_plan(const ReportView& report, const PlotOptions& options, const Font&
     const float span = W - 2 * p.margin - 2 * p.leg_pad;
     p.leg_cols = std::max(1, static_cast<int>(span / (p.leg_entry_w + p.fs_leg)));
     p.leg_w = W - 2 * p.margin;
-    p.leg_h = static_cast<float>(rows_in(p.leg_cols)) * p.leg_row + 2 * p.leg_pad + p.bar_h;
+    p.leg_h = static_cast<float>(legend_rows(p, p.leg_cols)) * p.leg_row + 2 * p.leg_pad + p.bar_h;
     p.leg_x0 = p.margin;
     p.leg_y0 = p.vp.bottom + bottom_block;
     H = p.leg_y0 + p.leg_h + p.margin;
   }
   p.height = std::clamp(static_cast<int>(std::ceil(H)), kMinSize, kMaxSize);
-
-  // Markers: kMarkerPt, smaller when robots are many (an eighth of the side of the square each
-  // robot has); their numbers (as large as the radius) only while they stay legible.
-  const float area = arena_w_px * arena_h_px;
-  const float per_robot = std::sqrt(area / static_cast<float>(std::max<std::size_t>(1, n)));
-  // (Presets with large text, the slide, get markers in proportion.)
-  const float marker_pt = std::max(kMarkerPt, 0.6f * static_cast<float>(p.fig.tick_pt));
-  p.marker_r = std::max(1.2f * p.P, std::min(marker_pt * p.P, 0.125f * per_robot));
-  p.numbers = p.marker_r >= kMinNumberPt * p.P;
-  return p;
 }
 
-/// The colour slot's line style for robot i (palette), or the faint style.
-Stroke path_stroke(const Plan& p, std::size_t i) {
-  if (p.slot[i] < 0) return Stroke{kFaint, 1.2f * p.u};
-  const auto s = static_cast<std::size_t>(p.slot[i]);
-  return Stroke{robot_colour(s), p.path_w, robot_dash(s)};
+/// Markers: kMarkerPt, smaller when robots are many (a fraction of the side of the square each
+/// robot has); their numbers (as large as the radius) only while they stay legible.
+void plan_markers(Plan& p, std::size_t robots, float arena_w_px, float arena_h_px) {
+  const float area = arena_w_px * arena_h_px;
+  const float per_robot = std::sqrt(area / static_cast<float>(std::max<std::size_t>(1, robots)));
+  // (Presets with large text, the slide, get markers in proportion.)
+  const float marker_pt =
+      std::max(kMarkerPt, kLayout.marker_of_tick_pt * static_cast<float>(p.fig.tick_pt));
+  p.marker_r = std::max(kLayout.min_marker_pt * p.P,
+                        std::min(marker_pt * p.P, kLayout.marker_of_robot_side * per_robot));
+  p.numbers = p.marker_r >= kMinNumberPt * p.P;
+}
+
+Plan make_plan(const ReportView& report, const PlotOptions& options, const Font& font) {
+  Plan p;
+  plan_sizes(p, options);
+  plan_colours(p, report, options);
+  plan_legend_entries(p, report, font);
+  const float title_h = plan_titles(p, report, font);
+  const ArenaFit fit = plan_arena(p, report, font);
+  const float W = static_cast<float>(p.width);
+  const float arena_w_px = fit.scale * static_cast<float>(report.arena_w);
+  const float arena_h_px = fit.scale * static_cast<float>(report.arena_h);
+  const float arena_top = p.title_top + title_h;
+  p.vp.scale = fit.scale;
+  p.vp.left = fit.left + (W - fit.left - fit.right - arena_w_px) / 2;
+  p.vp.bottom = arena_top + arena_h_px;
+  plan_legend_box(p, arena_top);
+  plan_markers(p, report.robots.size(), arena_w_px, arena_h_px);
+  return p;
 }
 
 Rgba marker_colour(const Plan& p, std::size_t i) {
@@ -446,7 +526,7 @@ void draw_legend(DisplayList& dl, const Plan& p, const Font& font, const Marks& 
         small.closest(dl, mid);
         break;
     }
-    dl.text(e.text, {sw1 + 0.5f * p.fs_leg, baseline(y)}, p.fs_leg, kInk);
+    dl.text(e.text, {sw1 + kLayout.legend_text_gap_leg * p.fs_leg, baseline(y)}, p.fs_leg, kInk);
     if (++col >= p.leg_cols) {
       col = 0;
       y += p.leg_row;
@@ -478,6 +558,120 @@ void draw_legend(DisplayList& dl, const Plan& p, const Font& font, const Marks& 
   dl.end_group();
 }
 
+/// Grid, frame, ticks and their labels, axis titles.
+void draw_axes(DisplayList& dl, const Plan& p, const ReportView& report, const Font& font) {
+  const Viewport& vp = p.vp;
+  const float u = p.u;
+  const float x0 = vp.left, x1 = vp.left + vp.scale * static_cast<float>(report.arena_w);
+  const float y1 = vp.bottom, y0 = vp.bottom - vp.scale * static_cast<float>(report.arena_h);
+  dl.begin_group("grid");
+  const Stroke grid_stroke{kGridGrey, std::max(0.5f, 1.0f * u)};
+  for (int i = 0; i * p.grid <= report.arena_w + 1e-9; ++i) {
+    const float x = vp.to_px({i * p.grid, 0.0}).x;
+    dl.line({x, y0}, {x, y1}, grid_stroke);
+  }
+  for (int i = 0; i * p.grid <= report.arena_h + 1e-9; ++i) {
+    const float y = vp.to_px({0.0, i * p.grid}).y;
+    dl.line({x0, y}, {x1, y}, grid_stroke);
+  }
+  dl.end_group();
+  dl.begin_group("axes");
+  dl.rect(x0, y0, x1, y1, std::nullopt, Stroke{kGrey, 2.0f * u});
+  const Stroke tick_stroke{kGrey, 1.5f * u};
+  const double ls = p.label_step;
+  for (int i = 0; i * ls <= report.arena_w + 1e-9; ++i) {
+    const Point q = vp.to_px({i * ls, 0.0});
+    dl.line({q.x, y1}, {q.x, y1 + p.tick_len}, tick_stroke);
+    dl.text(tick_label(i * ls, ls), {q.x, y1 + p.tick_len + kLayout.tick_baseline_tick * p.fs_tick},
+            p.fs_tick, kInk, Anchor::centre);
+  }
+  for (int i = 0; i * ls <= report.arena_h + 1e-9; ++i) {
+    const Point q = vp.to_px({0.0, i * ls});
+    dl.line({x0 - p.tick_len, q.y}, {x0, q.y}, tick_stroke);
+    dl.text(tick_label(i * ls, ls),
+            {x0 - p.tick_len - kLayout.tick_label_gap_tick * p.fs_tick,
+             q.y + font.cap_height(p.fs_tick) / 2},
+            p.fs_tick, kInk, Anchor::right);
+  }
+  dl.text("x [m]",
+          {(x0 + x1) / 2, y1 + p.tick_len + kLayout.line_pitch * p.fs_tick +
+                              kLayout.x_title_gap_tick * p.fs_tick + font.cap_height(p.fs_label)},
+          p.fs_label, kInk, Anchor::centre);
+  dl.text("y [m]", {p.margin + font.cap_height(p.fs_label), (y0 + y1) / 2}, p.fs_label, kInk,
+          Anchor::centre, true);
+  dl.end_group();
+}
+
+/// Paths, footprints and markers: faint robots first, each robot its own group.
+void draw_robots(DisplayList& dl, const Plan& p, const ReportView& report, const Font& font,
+                 const Marks& marks, float robot_px) {
+  const std::size_t n = report.robots.size();
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.slot[i] < 0) order.push_back(i);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.slot[i] >= 0) order.push_back(i);
+  }
+  dl.begin_group("robots");
+  for (std::size_t i : order) {
+    const RobotReportView& r = report.robots[i];
+    dl.begin_group("robot-" + std::to_string(r.id));
+    draw_rings(dl, p, report, i, robot_px);
+    draw_path(dl, p, r, i);
+    dl.end_group();
+  }
+  dl.end_group();
+  dl.begin_group("markers");
+  const Marks faint(font, 0.6f * p.marker_r, 0.6f * p.u);
+  for (std::size_t i : order) {
+    const RobotReportView& r = report.robots[i];
+    const bool shown = p.slot[i] >= 0;
+    const Marks& m = shown ? marks : faint;
+    const std::string label = shown && p.numbers ? std::to_string(r.id) : std::string();
+    dl.begin_group("robot-" + std::to_string(r.id) + "-markers");
+    m.goal(dl, p.vp.to_px(r.goal), marker_colour(p, i), label);
+    m.start(dl, p.vp.to_px(r.path.front().pos), marker_colour(p, i), label);
+    dl.end_group();
+  }
+  dl.end_group();
+}
+
+/// Where robots yielded (Strategy 2's partial coordination), at the decision's interval start;
+/// contacts; the closest approach.
+void draw_events(DisplayList& dl, const Plan& p, const ReportView& report, const Font& font,
+                 const Marks& marks, float robot_px) {
+  dl.begin_group("events");
+  for (const DecisionView& d : report.decisions) {
+    if (p.rings != Rings::every_dt) break;
+    if (d.role != Role::partial || d.round != 0) continue;
+    const int i = report.index_of(d.robot);
+    if (p.slot[static_cast<std::size_t>(i)] < 0) continue;
+    marks.yielded(dl, p.vp.to_px(sample_at(report.robots[i], d.interval * report.dt_s).pos),
+                  robot_px);
+  }
+  const Marks event_marks(font, std::max(p.marker_r, 3.0f * p.P), p.u);
+  for (const ContactView& ct : report.contacts) event_marks.contact(dl, p.vp.to_px(ct.point), 1.0f);
+  if (report.closest_approach) event_marks.closest(dl, p.vp.to_px(report.closest_approach->point));
+  dl.end_group();
+}
+
+void draw_title(DisplayList& dl, const Plan& p, const Font& font) {
+  const float W = static_cast<float>(p.width);
+  dl.begin_group("title");
+  float ty = p.title_top;
+  const auto lines = [&](const std::vector<std::string>& text, float size, Rgba colour) {
+    for (const std::string& line : text) {
+      ty += kLayout.line_pitch * size;
+      dl.text(line, {W / 2, ty - kLayout.title_baseline_raise * size},
+              fit(font, line, size, W - 2 * p.margin), colour, Anchor::centre);
+    }
+  };
+  lines(p.title_lines, p.fs_title, kInk);
+  lines(p.sub_lines, p.fs_sub, kGrey);
+  dl.end_group();
+}
+
 }  // namespace
 
 Viewport path_plot_viewport(const ReportView& report, const PlotOptions& options,
@@ -506,117 +700,16 @@ DisplayList build_path_plot(const ReportView& report, int size, const Font& font
 DisplayList build_path_plot(const ReportView& report, const PlotOptions& options,
                             const Font& font) {
   const Plan p = make_plan(report, options, font);
-  const Viewport& vp = p.vp;
-  const float u = p.u;
   DisplayList dl;
   dl.width = p.width;
   dl.height = p.height;
-  const float W = static_cast<float>(p.width);
-  const float x0 = vp.left, x1 = vp.left + vp.scale * static_cast<float>(report.arena_w);
-  const float y1 = vp.bottom, y0 = vp.bottom - vp.scale * static_cast<float>(report.arena_h);
-  const Marks marks(font, p.marker_r, u);
-
-  // --- grid, frame, ticks -------------------------------------------------------------------
-  dl.begin_group("grid");
-  const Stroke grid_stroke{kGridGrey, std::max(0.5f, 1.0f * u)};
-  for (int i = 0; i * p.grid <= report.arena_w + 1e-9; ++i) {
-    const float x = vp.to_px({i * p.grid, 0.0}).x;
-    dl.line({x, y0}, {x, y1}, grid_stroke);
-  }
-  for (int i = 0; i * p.grid <= report.arena_h + 1e-9; ++i) {
-    const float y = vp.to_px({0.0, i * p.grid}).y;
-    dl.line({x0, y}, {x1, y}, grid_stroke);
-  }
-  dl.end_group();
-  dl.begin_group("axes");
-  dl.rect(x0, y0, x1, y1, std::nullopt, Stroke{kGrey, 2.0f * u});
-  const Stroke tick_stroke{kGrey, 1.5f * u};
-  const double ls = p.label_step;
-  for (int i = 0; i * ls <= report.arena_w + 1e-9; ++i) {
-    const Point q = vp.to_px({i * ls, 0.0});
-    dl.line({q.x, y1}, {q.x, y1 + p.tick_len}, tick_stroke);
-    dl.text(tick_label(i * ls, ls), {q.x, y1 + p.tick_len + 1.05f * p.fs_tick}, p.fs_tick, kInk,
-            Anchor::centre);
-  }
-  for (int i = 0; i * ls <= report.arena_h + 1e-9; ++i) {
-    const Point q = vp.to_px({0.0, i * ls});
-    dl.line({x0 - p.tick_len, q.y}, {x0, q.y}, tick_stroke);
-    dl.text(tick_label(i * ls, ls),
-            {x0 - p.tick_len - 0.3f * p.fs_tick, q.y + font.cap_height(p.fs_tick) / 2}, p.fs_tick,
-            kInk, Anchor::right);
-  }
-  dl.text("x [m]",
-          {(x0 + x1) / 2,
-           y1 + p.tick_len + 1.25f * p.fs_tick + 0.45f * p.fs_tick + font.cap_height(p.fs_label)},
-          p.fs_label, kInk, Anchor::centre);
-  dl.text("y [m]", {p.margin + font.cap_height(p.fs_label), (y0 + y1) / 2}, p.fs_label, kInk,
-          Anchor::centre, true);
-  dl.end_group();
-
-  // --- paths, footprints, markers: faint robots first, each robot its own group ---------------
-  const float robot_px = static_cast<float>(report.radius_m) * vp.scale;
-  const std::size_t n = report.robots.size();
-  std::vector<std::size_t> order;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.slot[i] < 0) order.push_back(i);
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.slot[i] >= 0) order.push_back(i);
-  }
-  dl.begin_group("robots");
-  for (std::size_t i : order) {
-    const RobotReportView& r = report.robots[i];
-    dl.begin_group("robot-" + std::to_string(r.id));
-    draw_rings(dl, p, report, i, robot_px);
-    draw_path(dl, p, r, i);
-    dl.end_group();
-  }
-  dl.end_group();
-  dl.begin_group("markers");
-  const Marks faint(font, 0.6f * p.marker_r, 0.6f * u);
-  for (std::size_t i : order) {
-    const RobotReportView& r = report.robots[i];
-    const bool shown = p.slot[i] >= 0;
-    const Marks& m = shown ? marks : faint;
-    const std::string label = shown && p.numbers ? std::to_string(r.id) : std::string();
-    dl.begin_group("robot-" + std::to_string(r.id) + "-markers");
-    m.goal(dl, vp.to_px(r.goal), marker_colour(p, i), label);
-    m.start(dl, vp.to_px(r.path.front().pos), marker_colour(p, i), label);
-    dl.end_group();
-  }
-  dl.end_group();
-  // Where robots yielded (Strategy 2's partial coordination), at the decision's interval start.
-  dl.begin_group("events");
-  for (const DecisionView& d : report.decisions) {
-    if (p.rings != Rings::every_dt) break;
-    if (d.role != Role::partial || d.round != 0) continue;
-    const int i = report.index_of(d.robot);
-    if (p.slot[static_cast<std::size_t>(i)] < 0) continue;
-    marks.yielded(dl, vp.to_px(sample_at(report.robots[i], d.interval * report.dt_s).pos),
-                  robot_px);
-  }
-  const Marks event_marks(font, std::max(p.marker_r, 3.0f * p.P), u);
-  for (const ContactView& ct : report.contacts) event_marks.contact(dl, vp.to_px(ct.point), 1.0f);
-  if (report.closest_approach) event_marks.closest(dl, vp.to_px(report.closest_approach->point));
-  dl.end_group();
-
-  // --- title ---------------------------------------------------------------------------------
-  dl.begin_group("title");
-  float ty = p.title_top;
-  for (const std::string& line : p.title_lines) {
-    ty += 1.25f * p.fs_title;
-    dl.text(line, {W / 2, ty - 0.3f * p.fs_title}, fit(font, line, p.fs_title, W - 2 * p.margin),
-            kInk, Anchor::centre);
-  }
-  for (const std::string& line : p.sub_lines) {
-    ty += 1.25f * p.fs_sub;
-    dl.text(line, {W / 2, ty - 0.3f * p.fs_sub}, fit(font, line, p.fs_sub, W - 2 * p.margin), kGrey,
-            Anchor::centre);
-  }
-  dl.end_group();
-
-  // --- legend --------------------------------------------------------------------------------
-  const Marks small(font, std::min(p.leg_row * 0.42f, kMarkerPt * p.P), u);
+  const Marks marks(font, p.marker_r, p.u);
+  const float robot_px = static_cast<float>(report.radius_m) * p.vp.scale;
+  draw_axes(dl, p, report, font);
+  draw_robots(dl, p, report, font, marks, robot_px);
+  draw_events(dl, p, report, font, marks, robot_px);
+  draw_title(dl, p, font);
+  const Marks small(font, std::min(p.leg_row * 0.42f, kMarkerPt * p.P), p.u);
   draw_legend(dl, p, font, small, robot_px);
   return dl;
 }
