@@ -23,4 +23,25 @@ void bind_symbol(F& fn, void* handle, const char* name, const char* what) {
   fn = reinterpret_cast<F>(library_symbol(handle, name, what));
 }
 
+/// A table of a library's functions: `struct Api` with one pointer member per name of the
+/// X-macro list `FUNCTIONS` (each member typed as the function of that name in the headers).
+#define MULTINAV_LIBRARY_API(Api, FUNCTIONS) \
+  struct Api {                               \
+    FUNCTIONS(MULTINAV_LIBRARY_API_MEMBER)   \
+  }
+#define MULTINAV_LIBRARY_API_MEMBER(name) decltype(&::name) name = nullptr;
+
+/// The one `Api` of the process: on the first call (thread-safe) opens the library as
+/// open_library(sonames, what, package) does and fills the table with `bind(api, handle, what)`.
+template <class Api, class Bind>
+const Api& library_api(std::initializer_list<const char*> sonames, const char* what,
+                       const char* package, Bind bind) {
+  static const Api api = [&] {
+    Api a;
+    bind(a, open_library(sonames, what, package), what);
+    return a;
+  }();
+  return api;
+}
+
 }  // namespace multinav::render

@@ -1,9 +1,12 @@
 // Figure options: the presets (physical width, resolution, text sizes in points), resolving and
 // validating sizes once, and parsing the option words and robot lists of the command line.
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 #include "render/drawings.hpp"
 
@@ -81,26 +84,37 @@ FigureSize resolve_figure(const PlotOptions& o) {
   return f;
 }
 
+/// The value named `text` among `choices` (name, value), or a RenderError that lists the names.
+template <class E, std::size_t N>
+E parse_choice(const char* option, const std::string& text,
+               const std::array<std::pair<std::string_view, E>, N>& choices) {
+  std::string names;
+  for (const auto& [name, value] : choices) {
+    if (name == text) return value;
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  }
+  throw RenderError(std::string(option) + " \"" + text + "\" is not one of " + names);
+}
+
 FigurePreset parse_figure_preset(const std::string& t) {
-  if (t == "page") return FigurePreset::page;
-  if (t == "column") return FigurePreset::column;
-  if (t == "slide") return FigurePreset::slide;
-  throw RenderError("--figure \"" + t + "\" is not one of column, page, slide");
+  return parse_choice<FigurePreset, 3>("--figure", t,
+                                       {{{"column", FigurePreset::column},
+                                         {"page", FigurePreset::page},
+                                         {"slide", FigurePreset::slide}}});
 }
 
 Rings parse_rings(const std::string& t) {
-  if (t == "auto") return Rings::automatic;
-  if (t == "none") return Rings::none;
-  if (t == "every-dt") return Rings::every_dt;
-  if (t == "key-moments") return Rings::key_moments;
-  throw RenderError("--rings \"" + t + "\" is not one of none, every-dt, key-moments, auto");
+  return parse_choice<Rings, 4>("--rings", t,
+                                {{{"none", Rings::none},
+                                  {"every-dt", Rings::every_dt},
+                                  {"key-moments", Rings::key_moments},
+                                  {"auto", Rings::automatic}}});
 }
 
 ColourBy parse_colour_by(const std::string& t) {
-  if (t == "robot") return ColourBy::robot;
-  if (t == "speed") return ColourBy::speed;
-  if (t == "time") return ColourBy::time;
-  throw RenderError("--colour-by \"" + t + "\" is not one of robot, speed, time");
+  return parse_choice<ColourBy, 3>(
+      "--colour-by", t,
+      {{{"robot", ColourBy::robot}, {"speed", ColourBy::speed}, {"time", ColourBy::time}}});
 }
 
 std::vector<int> parse_robot_list(const std::string& text) {

@@ -69,27 +69,19 @@ namespace {
   X(cairo_surface_status)                  \
   X(cairo_translate)
 
-struct PdfApi {
-#define MULTINAV_DECLARE(name) decltype(&::name) name = nullptr;
-  MULTINAV_PDFAPI_FUNCTIONS(MULTINAV_DECLARE)
-#undef MULTINAV_DECLARE
-};
+MULTINAV_LIBRARY_API(PdfApi, MULTINAV_PDFAPI_FUNCTIONS);
 
 /// libcairo (PDF surface, FreeType fonts) and libfreetype, opened on the first PDF.
 const PdfApi& pdf_api() {
-  static const PdfApi api = [] {
-    const char* what = "cairo (PDF output)";
-    void* cairo = open_library({"libcairo.so.2", "libcairo.so"}, what, "libcairo2");
-    void* ft = open_library({"libfreetype.so.6", "libfreetype.so"}, "FreeType (PDF fonts)",
-                            "libfreetype6");
-    PdfApi a;
 #define MULTINAV_BIND(name) \
   bind_symbol(a.name, std::string_view(#name).starts_with("FT_") ? ft : cairo, #name, what);
-    MULTINAV_PDFAPI_FUNCTIONS(MULTINAV_BIND)
+  return library_api<PdfApi>({"libcairo.so.2", "libcairo.so"}, "cairo (PDF output)", "libcairo2",
+                             [](PdfApi& a, void* cairo, const char* what) {
+                               void* ft = open_library({"libfreetype.so.6", "libfreetype.so"},
+                                                       "FreeType (PDF fonts)", "libfreetype6");
+                               MULTINAV_PDFAPI_FUNCTIONS(MULTINAV_BIND)
+                             });
 #undef MULTINAV_BIND
-    return a;
-  }();
-  return api;
 }
 
 cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {

@@ -62,24 +62,15 @@ namespace {
   X(glVertexPointer)                \
   X(glViewport)
 
-struct GlApi {
-#define MULTINAV_DECLARE(name) decltype(&::name) name = nullptr;
-  MULTINAV_GLAPI_FUNCTIONS(MULTINAV_DECLARE)
-#undef MULTINAV_DECLARE
-};
+MULTINAV_LIBRARY_API(GlApi, MULTINAV_GLAPI_FUNCTIONS);
 
 /// libOSMesa, opened on the first Rasterizer (it exports the whole GL API itself).
 const GlApi& gl() {
-  static const GlApi api = [] {
-    const char* what = "the OSMesa off-screen renderer";
-    void* h = open_library({"libOSMesa.so.8", "libOSMesa.so"}, what, "libosmesa6");
-    GlApi a;
 #define MULTINAV_BIND(name) bind_symbol(a.name, h, #name, what);
-    MULTINAV_GLAPI_FUNCTIONS(MULTINAV_BIND)
+  return library_api<GlApi>(
+      {"libOSMesa.so.8", "libOSMesa.so"}, "the OSMesa off-screen renderer", "libosmesa6",
+      [](GlApi& a, void* h, const char* what) { MULTINAV_GLAPI_FUNCTIONS(MULTINAV_BIND) });
 #undef MULTINAV_BIND
-    return a;
-  }();
-  return api;
 }
 
 struct Vertex {
@@ -614,6 +605,75 @@ std::size_t Rasterizer::peak_vertex_buffer() const {
   return impl_->peak_vertices;
 }
 
+namespace {
+
+/// GL state for drawing a w x h image into `fbo` with the glyph atlas bound, cleared to `bg`.
+void begin_image(GLuint fbo, GLuint atlas_tex, int w, int h, Rgba bg) {
+  gl().glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl().glViewport(0, 0, w, h);
+  gl().glMatrixMode(GL_PROJECTION);
+  gl().glLoadIdentity();
+  // Display-list y runs down. Mapping y = 0 to GL's first (bottom) row makes glReadPixels return
+  // the rows top first, so the image needs no flip.
+  gl().glOrtho(0.0, w, 0.0, h, -1.0, 1.0);
+  gl().glMatrixMode(GL_MODELVIEW);
+  gl().glLoadIdentity();
+  gl().glDisable(GL_DEPTH_TEST);
+  gl().glDisable(GL_CULL_FACE);
+  gl().glEnable(GL_BLEND);
+  gl().glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl().glEnable(GL_TEXTURE_2D);
+  gl().glBindTexture(GL_TEXTURE_2D, atlas_tex);
+  gl().glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl().glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+  gl().glClear(GL_COLOR_BUFFER_BIT);
+  // The framebuffer's storage is allocated by now: a failure there is reported as itself, not
+  // blamed on the first draw.
+  check_gl("setting up a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
+}
+
+/// The width x height image read back from the framebuffer, each k x k block of its pixels
+/// box-filtered to one (`readback` holds them).
+Image read_image(int width, int height, int k, std::vector<std::uint8_t>& readback) {
+  gl().glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  Image img;
+  img.width = width;
+  img.height = height;
+  img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
+  const int w = width * k, h = height * k;
+  if (k == 1) {
+    gl().glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, img.rgb.data());
+    check_gl("reading the image back");
+    return img;
+  }
+  readback.resize(static_cast<std::size_t>(w) * h * 4);
+  gl().glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
+  check_gl("reading the image back");
+  // Box-filter k x k blocks.
+  const int kk = k * k;
+  for (int y = 0; y < img.height; ++y) {
+    std::uint8_t* dst = img.rgb.data() + static_cast<std::size_t>(y) * img.width * 3;
+    for (int x = 0; x < img.width; ++x) {
+      int sum[3] = {0, 0, 0};
+      for (int dy = 0; dy < k; ++dy) {
+        const int gl_row = y * k + dy;
+        const std::uint8_t* src =
+            readback.data() + (static_cast<std::size_t>(gl_row) * w + x * k) * 4;
+        for (int dx = 0; dx < k; ++dx) {
+          sum[0] += src[dx * 4];
+          sum[1] += src[dx * 4 + 1];
+          sum[2] += src[dx * 4 + 2];
+        }
+      }
+      for (int ch = 0; ch < 3; ++ch)
+        dst[x * 3 + ch] = static_cast<std::uint8_t>((sum[ch] + kk / 2) / kk);
+    }
+  }
+  return img;
+}
+
+}  // namespace
+
 Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersample) {
   Impl& m = *impl_;
   if (list.width <= 0 || list.height <= 0) throw std::invalid_argument("empty image size");
@@ -633,28 +693,7 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   m.ensure_atlas(font, keys);
 
-  gl().glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
-  gl().glViewport(0, 0, w, h);
-  gl().glMatrixMode(GL_PROJECTION);
-  gl().glLoadIdentity();
-  // Display-list y runs down. Mapping y = 0 to GL's first (bottom) row makes glReadPixels return
-  // the rows top first, so the image needs no flip.
-  gl().glOrtho(0.0, w, 0.0, h, -1.0, 1.0);
-  gl().glMatrixMode(GL_MODELVIEW);
-  gl().glLoadIdentity();
-  gl().glDisable(GL_DEPTH_TEST);
-  gl().glDisable(GL_CULL_FACE);
-  gl().glEnable(GL_BLEND);
-  gl().glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  gl().glEnable(GL_TEXTURE_2D);
-  gl().glBindTexture(GL_TEXTURE_2D, m.atlas_tex);
-  gl().glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  const Rgba bg = list.background;
-  gl().glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
-  gl().glClear(GL_COLOR_BUFFER_BIT);
-  // The framebuffer's storage is allocated by now: a failure there is reported as itself, not
-  // blamed on the first draw.
-  check_gl("setting up a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
+  begin_image(m.fbo, m.atlas_tex, w, h, list.background);
 
   const std::size_t batch = whole_triangle_batch(m.batch_vertices);
   std::size_t estimate = 0;
@@ -730,40 +769,7 @@ Image Rasterizer::draw(const DisplayList& list, const Font& font, int supersampl
   }
   stream.finish();
   m.peak_vertices = std::max(m.peak_vertices, m.vertices.capacity());
-  gl().glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  Image img;
-  img.width = list.width;
-  img.height = list.height;
-  img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
-  if (k == 1) {
-    gl().glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, img.rgb.data());
-    check_gl("reading the image back");
-    return img;
-  }
-  m.readback.resize(static_cast<std::size_t>(w) * h * 4);
-  gl().glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
-  check_gl("reading the image back");
-  // Box-filter k x k blocks.
-  const int kk = k * k;
-  for (int y = 0; y < img.height; ++y) {
-    std::uint8_t* dst = img.rgb.data() + static_cast<std::size_t>(y) * img.width * 3;
-    for (int x = 0; x < img.width; ++x) {
-      int sum[3] = {0, 0, 0};
-      for (int dy = 0; dy < k; ++dy) {
-        const int gl_row = y * k + dy;
-        const std::uint8_t* src =
-            m.readback.data() + (static_cast<std::size_t>(gl_row) * w + x * k) * 4;
-        for (int dx = 0; dx < k; ++dx) {
-          sum[0] += src[dx * 4];
-          sum[1] += src[dx * 4 + 1];
-          sum[2] += src[dx * 4 + 2];
-        }
-      }
-      for (int ch = 0; ch < 3; ++ch)
-        dst[x * 3 + ch] = static_cast<std::uint8_t>((sum[ch] + kk / 2) / kk);
-    }
-  }
-  return img;
+  return read_image(list.width, list.height, k, m.readback);
 }
 
 }  // namespace multinav::render

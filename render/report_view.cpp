@@ -67,6 +67,39 @@ Role parse_role(const Checker& c, const std::string& s, const std::string& field
   c.fail(field, not_one_of_problem(s, names));
 }
 
+/// A robot's fields after its id (start, goal, outcome, path), at `w` in the report.
+void parse_robot_fields(const Checker& c, const json& jr, const std::string& w,
+                        RobotReportView& rb) {
+  rb.start = c.position(c.key(jr, w, "start"), w + ".start");
+  rb.goal = c.position(c.key(jr, w, "goal"), w + ".goal");
+  rb.reached = c.boolean(c.key(jr, w, "reached"), w + ".reached");
+  rb.travel_time_s = c.number_or_null(c.key(jr, w, "travel_time_s"), w + ".travel_time_s");
+  if (const auto it = jr.find("straight_line_time_s"); it != jr.end()) {
+    rb.straight_line_time_s = c.number_or_null(*it, w + ".straight_line_time_s");
+  }
+  if (const auto it = jr.find("violations"); it != jr.end()) {
+    rb.violations = c.integer(*it, w + ".violations");
+  }
+  const std::string pw = w + ".path";
+  const json& path = c.array(c.key(jr, w, "path"), pw);
+  if (path.empty()) c.fail(pw, "needs at least one sample");
+  rb.path.reserve(path.size());
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const std::string sw = Checker::idx(pw, k);
+    const json& s = path[k];
+    if (!s.is_array() || s.size() != 4) c.fail(sw, "expected [t_s, x_m, y_m, heading_deg]");
+    PathSampleView ps;
+    ps.t_s = c.number(s[0], sw + "[0]");
+    ps.pos = {c.coordinate(s[1], sw + "[1]"), c.coordinate(s[2], sw + "[2]")};
+    ps.heading_deg = c.number(s[3], sw + "[3]");
+    if (!rb.path.empty() && ps.t_s <= rb.path.back().t_s) {
+      c.fail(sw + "[0]", "sample times must increase (" + std::to_string(ps.t_s) + " after " +
+                             std::to_string(rb.path.back().t_s) + ")");
+    }
+    rb.path.push_back(ps);
+  }
+}
+
 }  // namespace
 
 int ReportView::index_of(int id) const {
@@ -125,34 +158,7 @@ ReportView parse_report(const json& r, const std::string& source) {
     rb.id = c.integer(c.key(jr, w, "id"), w + ".id");
     if (!v.index_by_id.emplace(rb.id, static_cast<int>(i)).second)
       c.fail(w + ".id", "robot id " + std::to_string(rb.id) + " repeats");
-    rb.start = c.position(c.key(jr, w, "start"), w + ".start");
-    rb.goal = c.position(c.key(jr, w, "goal"), w + ".goal");
-    rb.reached = c.boolean(c.key(jr, w, "reached"), w + ".reached");
-    rb.travel_time_s = c.number_or_null(c.key(jr, w, "travel_time_s"), w + ".travel_time_s");
-    if (const auto it = jr.find("straight_line_time_s"); it != jr.end()) {
-      rb.straight_line_time_s = c.number_or_null(*it, w + ".straight_line_time_s");
-    }
-    if (const auto it = jr.find("violations"); it != jr.end()) {
-      rb.violations = c.integer(*it, w + ".violations");
-    }
-    const std::string pw = w + ".path";
-    const json& path = c.array(c.key(jr, w, "path"), pw);
-    if (path.empty()) c.fail(pw, "needs at least one sample");
-    rb.path.reserve(path.size());
-    for (std::size_t k = 0; k < path.size(); ++k) {
-      const std::string sw = Checker::idx(pw, k);
-      const json& s = path[k];
-      if (!s.is_array() || s.size() != 4) c.fail(sw, "expected [t_s, x_m, y_m, heading_deg]");
-      PathSampleView ps;
-      ps.t_s = c.number(s[0], sw + "[0]");
-      ps.pos = {c.coordinate(s[1], sw + "[1]"), c.coordinate(s[2], sw + "[2]")};
-      ps.heading_deg = c.number(s[3], sw + "[3]");
-      if (!rb.path.empty() && ps.t_s <= rb.path.back().t_s) {
-        c.fail(sw + "[0]", "sample times must increase (" + std::to_string(ps.t_s) + " after " +
-                               std::to_string(rb.path.back().t_s) + ")");
-      }
-      rb.path.push_back(ps);
-    }
+    parse_robot_fields(c, jr, w, rb);
     last_sample = std::max(last_sample, rb.path.back().t_s);
     v.robots.push_back(std::move(rb));
   }
@@ -165,34 +171,31 @@ ReportView parse_report(const json& r, const std::string& source) {
     return id;
   };
 
+  // A contact or the closest approach at `w`: time, robot a, b as `read_b` reads it, point.
+  auto read_event = [&](const json& jc, const std::string& w, auto read_b) {
+    ContactView e;
+    e.t_s = c.number(c.key(jc, w, "t"), w + ".t");
+    e.a = robot_ref(c.key(jc, w, "a"), w + ".a");
+    e.b = read_b(c.key(jc, w, "b"), w + ".b");
+    e.point = c.position(c.key(jc, w, "point"), w + ".point");
+    return e;
+  };
+  // A contact's b is a robot or the wall (no robot).
+  const auto robot_or_wall = [&](const json& b, const std::string& w) -> std::optional<int> {
+    if (!b.is_string()) return robot_ref(b, w);
+    if (b.get<std::string>() != "wall") {
+      c.fail(w, "expected a robot id or \"wall\", got \"" + b.get<std::string>() + "\"");
+    }
+    return std::nullopt;
+  };
   const json& contacts = c.array(c.key(r, "", "contacts"), "contacts");
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const std::string w = Checker::idx("contacts", i);
-    const json& jc = c.object(contacts[i], w);
-    ContactView ct;
-    ct.t_s = c.number(c.key(jc, w, "t"), w + ".t");
-    ct.a = robot_ref(c.key(jc, w, "a"), w + ".a");
-    const json& b = c.key(jc, w, "b");
-    if (b.is_string()) {
-      if (b.get<std::string>() != "wall") {
-        c.fail(w + ".b", "expected a robot id or \"wall\", got \"" + b.get<std::string>() + "\"");
-      }
-    } else {
-      ct.b = robot_ref(b, w + ".b");
-    }
-    ct.point = c.position(c.key(jc, w, "point"), w + ".point");
-    v.contacts.push_back(ct);
+    v.contacts.push_back(read_event(c.object(contacts[i], w), w, robot_or_wall));
   }
-
   if (const auto it = r.find("closest_approach"); it != r.end() && !it->is_null()) {
     const std::string w = "closest_approach";
-    const json& jc = c.object(*it, w);
-    ContactView ca;
-    ca.t_s = c.number(c.key(jc, w, "t"), w + ".t");
-    ca.a = robot_ref(c.key(jc, w, "a"), w + ".a");
-    ca.b = robot_ref(c.key(jc, w, "b"), w + ".b");
-    ca.point = c.position(c.key(jc, w, "point"), w + ".point");
-    v.closest_approach = ca;
+    v.closest_approach = read_event(c.object(*it, w), w, robot_ref);
   }
 
   const json& decisions = c.array(c.key(r, "", "decisions"), "decisions");
