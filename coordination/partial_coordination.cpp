@@ -9,6 +9,21 @@
 #include "engine/critical.hpp"
 
 namespace multinav {
+namespace {
+
+// Whether turning from `from` to `to` takes more than the interval's turn `max_turn` (beyond a
+// rounding slack).
+bool turn_exceeds(double from, double to, double max_turn) {
+  return std::abs(wrap_angle(to - from)) > max_turn + 1e-9;
+}
+
+// `to` when the interval's turn reaches it from `from`, else as far towards it as the turn allows.
+double turn_limited(double from, double to, double max_turn) {
+  if (!turn_exceeds(from, to, max_turn)) return to;
+  return from + (wrap_angle(to - from) > 0.0 ? max_turn : -max_turn);
+}
+
+}  // namespace
 
 double plan_length_s(const Params& params) {
   return std::max(params.horizon_s, params.dt_s);
@@ -18,7 +33,6 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
                             const Params& params, const Arena& arena) {
   const RobotState& s = robot.state;
   const double max_turn = params.omega_max_rad_s() * params.dt_s;
-  const double turn = wrap_angle(heading - s.heading);
   CheckedPath out;
   out.accel = accel;
   const bool stop_mode = params.on_violation == OnViolation::stop;
@@ -29,9 +43,9 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
     return out;
   };
   double target = heading;
-  if (std::abs(turn) > max_turn + 1e-9) {
+  if (turn_exceeds(s.heading, heading, max_turn)) {
     if (stop_mode) return stopped(s.heading);
-    target = s.heading + (turn > 0.0 ? max_turn : -max_turn);
+    target = turn_limited(s.heading, heading, max_turn);
     out.violations = 1;
   }
   Trajectory path = make_segment(s, target, accel, plan_length_s(params), params);
@@ -47,7 +61,7 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
   for (int k = 1; k <= 180; ++k) {
     for (double sign : {-1.0, 1.0}) {
       const double candidate = target + sign * k * step;
-      if (std::abs(wrap_angle(candidate - s.heading)) > max_turn + 1e-9) continue;
+      if (turn_exceeds(s.heading, candidate, max_turn)) continue;
       Trajectory p = make_segment(s, candidate, accel, plan_length_s(params), params);
       if (!leaves_arena(p, params, arena, Arena::kPlanGapM)) {
         out.path = p;
@@ -194,11 +208,10 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
       for (double sign : {-1.0, 1.0}) {
         if (k == 0 && sign > 0.0) continue;
         double heading = goal_heading + sign * k * step;
-        const double turn = wrap_angle(heading - robot.state.heading);
-        if (std::abs(turn) > max_turn + 1e-9) {
+        if (turn_exceeds(robot.state.heading, heading, max_turn)) {
           // Escapes turn as far as the interval allows (a robot at rest turns in place).
           if (!escape) continue;
-          heading = robot.state.heading + (turn > 0.0 ? max_turn : -max_turn);
+          heading = turn_limited(robot.state.heading, heading, max_turn);
         }
         const Trajectory path =
             half_speed ? make_segment_to_speed(robot.state, heading, 0.5 * robot.state.v,
@@ -318,6 +331,205 @@ struct Candidate {
   bool approach = false;
 };
 
+// Which side of the goal line a deviation lies on: +1 left, -1 right, 0 within half a grid step.
+double side_of(double deviation_rad, double step_rad) {
+  return std::abs(deviation_rad) > 0.5 * step_rad ? (deviation_rad > 0.0 ? 1.0 : -1.0) : 0.0;
+}
+
+// Scored coordination's candidate motions for one robot, made family by family, and the one
+// scoring loop that tests them for safety best score first [ours]. Ties of score go to the
+// candidate made first (clockwise headings first), so the order in which the families are made
+// is part of the result.
+class ScoredCandidates {
+ public:
+  ScoredCandidates(const RobotView& robot, double accel, const PreviousChoice& previous,
+                   const Params& params, ClearanceTest& test)
+      : robot_(robot),
+        s_(robot.state),
+        accel_(accel),
+        previous_(previous),
+        params_(params),
+        test_(test),
+        goal_heading_(robot.goal_heading()),
+        step_(deg_to_rad(params.sample_step_deg)),
+        steps_(static_cast<int>(std::floor(params.theta_max_rad() / step_ + 1e-9))),
+        max_turn_(params.omega_max_rad_s() * params.dt_s),
+        horizon_(plan_length_s(params)),
+        moving_(s_.v > 1e-3),
+        previous_side_(previous.coordinated ? side_of(previous.deviation_rad, step_) : 0.0),
+        queue_(Worse{&candidates_}) {
+    // The previous heading, when this interval's turn reaches it. Beyond theta_max of this
+    // interval's goal line it is an escape heading: with escapes_compete it waits for the escapes
+    // and competes with them [ours].
+    const bool previous_reachable =
+        previous.coordinated && std::abs(wrap_angle(previous.heading - s_.heading)) <= max_turn_;
+    previous_escape_ =
+        previous_reachable && params.escapes_compete &&
+        std::abs(wrap_angle(previous.heading - goal_heading_)) > params.theta_max_rad() + 1e-9;
+    previous_first_ = previous_reachable && !previous_escape_;
+    // At rest, the arc of rest_turn `arc` sets off along the current heading, which can be the one
+    // way the robot must not go (towards a neighbour it stands next to); its second try at a
+    // heading turns in place all the way first, as rest_turn `in_place` does [ours].
+    if (!moving_ && params.rest_turn == RestTurn::arc) {
+      turn_in_place_ = params;
+      turn_in_place_->rest_turn = RestTurn::in_place;
+    }
+    candidates_.reserve(4 * (2 * steps_ + 2) + 2);
+    headings_.reserve(2 * steps_ + 2);
+  }
+  ScoredCandidates(const ScoredCandidates&) = delete;
+  ScoredCandidates& operator=(const ScoredCandidates&) = delete;
+
+  // The first candidates: the planner's acceleration along every heading on the grid within
+  // theta_max of the goal line that the interval's turn allows, and along the previous heading
+  // (unless it is an escape); stopping; and the final approach when in range.
+  void add_first() {
+    for (int k = -steps_; k <= steps_; ++k) {
+      const double heading = goal_heading_ + k * step_;
+      if (!turn_exceeds(s_.heading, heading, max_turn_)) headings_.push_back(heading);
+    }
+    if (previous_first_) headings_.push_back(previous_.heading);
+    // Nothing on the grid is reachable this interval: turn as far as allowed towards the goal.
+    if (headings_.empty()) headings_.push_back(turn_limited(s_.heading, goal_heading_, max_turn_));
+    for (double heading : headings_) add_at_accel(heading, params_);
+    add(make_stop(s_, goal_heading_, horizon_, params_), goal_heading_, 0.0);
+    if (in_approach_range(robot_.goal_distance(), s_.v, params_)) {
+      // The approach drives to the goal itself, which is not on the aim's line when routed.
+      const Vec2 to_goal = robot_.goal - s_.p;
+      add(make_approach(s_, robot_.goal, params_),
+          to_goal.squaredNorm() > 1e-18 ? heading_of(to_goal) : s_.heading, 0.0, true);
+    }
+  }
+
+  // Boxed in within theta_max of the goal line (a jam in a crowd): back out, on headings beyond
+  // theta_max as far as the interval's turn allows [ours]. Held first, an escape heading stays
+  // safe for as long as the robot runs ahead of one it yields to, which then sweeps it along, away
+  // from its goal, interval after interval; among the other escapes, one that steps aside and lets
+  // that robot pass can win.
+  void add_escapes() {
+    if (previous_escape_) add_escape(previous_.heading);
+    const int escape_steps = static_cast<int>(std::floor(kPi / step_ + 1e-9));
+    for (int k = steps_ + 1; k <= escape_steps; ++k) {
+      for (double sign : {-1.0, 1.0}) {
+        add_escape(turn_limited(s_.heading, goal_heading_ + sign * k * step_, max_turn_));
+      }
+    }
+  }
+
+  // The scoring loop: the untested candidates, best score first, until one is safe. A heading of
+  // the first candidates that proved unsafe at the planner's acceleration gets its slower motions.
+  std::optional<SampledChoice> first_safe() {
+    while (!queue_.empty()) {
+      const int k = queue_.top();
+      queue_.pop();
+      if (test_.clear(candidates_[k].path)) return chosen(candidates_[k], true);
+      if (k < static_cast<int>(headings_.size())) add_slower(headings_[k]);
+    }
+    return std::nullopt;
+  }
+
+  // Nothing keeps every clearance: the candidate with the largest clearance inside the arena
+  // (the first on ties), else stopping.
+  SampledChoice largest_clearance() {
+    double best_ratio = -std::numeric_limits<double>::infinity();
+    int best = -1;
+    for (std::size_t k = 0; k < candidates_.size(); ++k) {
+      const double ratio = test_.ratio(candidates_[k].path);
+      if (ratio > best_ratio) {
+        best_ratio = ratio;
+        best = static_cast<int>(k);
+      }
+    }
+    if (best >= 0 && best_ratio >= 0.0) return chosen(candidates_[best], false);
+    SampledChoice out;
+    out.path = {make_stop(s_, s_.heading, horizon_, params_), wrap_angle(s_.heading), 0.0, 0};
+    return out;
+  }
+
+ private:
+  // Lower is better: predicted arrival plus the costs of passing on the left and of changing
+  // sides from the previous corrected choice.
+  double score(const Trajectory& path, double heading) const {
+    const double side = side_of(wrap_angle(heading - goal_heading_), step_);
+    double extra = side > 0.0 ? params_.keep_right_s : 0.0;
+    if (previous_side_ != 0.0 && side == -previous_side_) extra += params_.hysteresis_s;
+    return predicted_arrival_s(path, robot_, params_) + extra;
+  }
+
+  void add(Trajectory path, double heading, double accel, bool approach = false) {
+    const double path_score = score(path, heading);
+    candidates_.push_back({std::move(path), wrap_angle(heading), accel, path_score, approach});
+    queue_.push(static_cast<int>(candidates_.size()) - 1);
+  }
+
+  // The planner's acceleration along `heading` (with `params`: the robot's, or turning in place).
+  void add_at_accel(double heading, const Params& params) {
+    add(make_segment(s_, heading, accel_, horizon_, params), heading, accel_);
+  }
+  void add_holding_speed(double heading) {
+    add(make_segment(s_, heading, 0.0, horizon_, params_), heading, 0.0);
+  }
+  // Slowing to half speed at b_max; half of a standstill is stopping, which is a candidate of its
+  // own.
+  void add_half_speed(double heading) {
+    if (moving_) {
+      add(make_segment_to_speed(s_, heading, 0.5 * s_.v, params_.b_max, horizon_, params_), heading,
+          0.0);
+    }
+  }
+  // Slower motions along a heading arrive no earlier than the planner's acceleration along it, so
+  // they are made only once that one has proved unsafe. At rest: turning in place first.
+  void add_slower(double heading) {
+    if (moving_) {
+      add_holding_speed(heading);
+      add_half_speed(heading);
+    } else if (turn_in_place_) {
+      add_at_accel(heading, *turn_in_place_);
+    }
+  }
+  void add_escape(double heading) {
+    add_at_accel(heading, params_);
+    add_half_speed(heading);
+  }
+
+  static SampledChoice chosen(const Candidate& c, bool clear) {
+    SampledChoice out;
+    out.path = {c.path, c.heading, c.accel, 0};
+    out.clear = clear;
+    out.approach = c.approach;
+    return out;
+  }
+
+  // Orders the queue: a is worse than b when it scores more, or scores the same and was made
+  // later.
+  struct Worse {
+    const std::vector<Candidate>* candidates;
+    bool operator()(int a, int b) const {
+      const double sa = (*candidates)[a].score, sb = (*candidates)[b].score;
+      return sa != sb ? sa > sb : a > b;
+    }
+  };
+
+  const RobotView& robot_;
+  const RobotState& s_;
+  const double accel_;
+  const PreviousChoice& previous_;
+  const Params& params_;
+  ClearanceTest& test_;
+  const double goal_heading_, step_;
+  const int steps_;
+  const double max_turn_, horizon_;
+  const bool moving_;
+  const double previous_side_;
+  bool previous_escape_ = false, previous_first_ = false;
+  std::optional<Params> turn_in_place_;
+  // The first candidates' headings; candidate k < headings_.size() is the planner's
+  // acceleration along headings_[k].
+  std::vector<double> headings_;
+  std::vector<Candidate> candidates_;
+  std::priority_queue<int, std::vector<int>, Worse> queue_;
+};
+
 }  // namespace
 
 double predicted_arrival_s(const Trajectory& path, const RobotView& robot, const Params& params) {
@@ -356,167 +568,21 @@ SampledChoice scored_motion(const std::vector<RobotView>& robots, int self, doub
                             const PathBook& book, const PreviousChoice& previous,
                             const Params& params, const Arena& arena,
                             std::span<const Vec2> own_samples) {
-  const RobotView& robot = robots[self];
-  const RobotState& s = robot.state;
-  const double goal_heading = robot.goal_heading();
-  const double step = deg_to_rad(params.sample_step_deg);
-  const int steps = static_cast<int>(std::floor(params.theta_max_rad() / step + 1e-9));
-  const double max_turn = params.omega_max_rad_s() * params.dt_s;
-  const double horizon = plan_length_s(params);
   ClearanceTest test(robots, self, neighbors, book, params, arena);
-
-  SampledChoice out;
   // The planner's command wins whenever it is safe: coordination corrects what is unsafe only.
   if (own_samples.empty() ? test.clear(own.path) : test.clear(own_samples, own.path.start().p)) {
+    SampledChoice out;
     out.path = own;
     out.clear = true;
     out.own = true;
     return out;
   }
-
-  const double prev_side = previous.coordinated && std::abs(previous.deviation_rad) > 0.5 * step
-                               ? (previous.deviation_rad > 0.0 ? 1.0 : -1.0)
-                               : 0.0;
-  auto penalty = [&](double heading) {
-    const double dev = wrap_angle(heading - goal_heading);
-    const double side = std::abs(dev) > 0.5 * step ? (dev > 0.0 ? 1.0 : -1.0) : 0.0;
-    double extra = side > 0.0 ? params.keep_right_s : 0.0;
-    if (prev_side != 0.0 && side == -prev_side) extra += params.hysteresis_s;
-    return extra;
-  };
-
-  std::vector<Candidate> candidates;
-  candidates.reserve(4 * (2 * steps + 2) + 2);
-  // Untested candidates, best score first; ties go to the one made first (clockwise headings
-  // first), deterministically.
-  auto worse = [&](int a, int b) {
-    const double sa = candidates[a].score, sb = candidates[b].score;
-    return sa != sb ? sa > sb : a > b;
-  };
-  std::priority_queue<int, std::vector<int>, decltype(worse)> queue(worse);
-  auto add = [&](Trajectory path, double heading, double path_accel, bool approach = false) {
-    const double score = predicted_arrival_s(path, robot, params) + penalty(heading);
-    candidates.push_back({std::move(path), wrap_angle(heading), path_accel, score, approach});
-    queue.push(static_cast<int>(candidates.size()) - 1);
-  };
-  std::vector<double> headings;
-  headings.reserve(2 * steps + 2);
-  for (int k = -steps; k <= steps; ++k) {
-    const double heading = goal_heading + k * step;
-    if (std::abs(wrap_angle(heading - s.heading)) <= max_turn + 1e-9) headings.push_back(heading);
-  }
-  // The previous heading, when this interval's turn reaches it. Beyond theta_max of this
-  // interval's goal line it is an escape heading: with escapes_compete it waits for the escapes
-  // below, and competes with them [ours].
-  const bool previous_reachable =
-      previous.coordinated && std::abs(wrap_angle(previous.heading - s.heading)) <= max_turn;
-  const bool previous_escape =
-      previous_reachable && params.escapes_compete &&
-      std::abs(wrap_angle(previous.heading - goal_heading)) > params.theta_max_rad() + 1e-9;
-  if (previous_reachable && !previous_escape) headings.push_back(previous.heading);
-  if (headings.empty()) {
-    // Nothing on the grid is reachable this interval: turn as far as allowed towards the goal.
-    const double turn = wrap_angle(goal_heading - s.heading);
-    headings.push_back(s.heading + std::clamp(turn, -max_turn, max_turn));
-  }
-  // Slower motions along a heading arrive no earlier than the planner's acceleration along it, so
-  // they are made only once that one has proved unsafe.
-  const int fast_count = static_cast<int>(headings.size());
-  const bool moving = s.v > 1e-3;
-  // At rest, the arc of rest_turn `arc` sets off along the current heading, which can be the one
-  // way the robot must not go (towards a neighbour it stands next to); its second try at a
-  // heading turns in place all the way first, as rest_turn `in_place` does [ours].
-  std::optional<Params> turn_in_place;
-  if (!moving && params.rest_turn == RestTurn::arc) {
-    turn_in_place = params;
-    turn_in_place->rest_turn = RestTurn::in_place;
-  }
-  auto add_slower = [&](int k) {
-    const double heading = headings[k];
-    if (!moving) {
-      if (turn_in_place)
-        add(make_segment(s, heading, accel, horizon, *turn_in_place), heading, accel);
-      return;
-    }
-    add(make_segment(s, heading, 0.0, horizon, params), heading, 0.0);
-    add(make_segment_to_speed(s, heading, 0.5 * s.v, params.b_max, horizon, params), heading, 0.0);
-  };
-  for (double heading : headings)
-    add(make_segment(s, heading, accel, horizon, params), heading, accel);
-  add(make_stop(s, goal_heading, horizon, params), goal_heading, 0.0);
-  if (in_approach_range(robot.goal_distance(), s.v, params)) {
-    // The approach drives to the goal itself, which is not on the aim's line when routed.
-    const Vec2 to_goal = robot.goal - s.p;
-    add(make_approach(s, robot.goal, params),
-        to_goal.squaredNorm() > 1e-18 ? heading_of(to_goal) : s.heading, 0.0, true);
-  }
-  std::vector<char> slower_made(fast_count, moving || turn_in_place ? 0 : 1);
-  auto take_first_safe = [&] {
-    while (!queue.empty()) {
-      const int k = queue.top();
-      queue.pop();
-      if (test.clear(candidates[k].path)) {
-        const Candidate& c = candidates[k];
-        out.path = {c.path, c.heading, c.accel, 0};
-        out.clear = true;
-        out.approach = c.approach;
-        return true;
-      }
-      if (k < fast_count && !slower_made[k]) {
-        slower_made[k] = 1;
-        add_slower(k);
-      }
-    }
-    return false;
-  };
-  if (take_first_safe()) return out;
-  // Boxed in within theta_max of the goal line (a jam in a crowd): back out, on headings beyond
-  // theta_max as far as the interval's turn allows, before giving up [ours].
-  const int escape_steps = static_cast<int>(std::floor(kPi / step + 1e-9));
-  // Held first, an escape heading stays safe for as long as the robot runs ahead of one it
-  // yields to, which then sweeps it along, away from its goal, interval after interval; among
-  // the other escapes, one that steps aside and lets that robot pass can win.
-  if (previous_escape) {
-    add(make_segment(s, previous.heading, accel, horizon, params), previous.heading, accel);
-    if (moving) {
-      add(make_segment_to_speed(s, previous.heading, 0.5 * s.v, params.b_max, horizon, params),
-          previous.heading, 0.0);
-    }
-  }
-  for (int k = steps + 1; k <= escape_steps; ++k) {
-    for (double sign : {-1.0, 1.0}) {
-      double heading = goal_heading + sign * k * step;
-      const double turn = wrap_angle(heading - s.heading);
-      if (std::abs(turn) > max_turn + 1e-9)
-        heading = s.heading + (turn > 0.0 ? max_turn : -max_turn);
-      add(make_segment(s, heading, accel, horizon, params), heading, accel);
-      if (moving) {
-        add(make_segment_to_speed(s, heading, 0.5 * s.v, params.b_max, horizon, params), heading,
-            0.0);
-      }
-    }
-  }
-  if (take_first_safe()) return out;
-  // Nothing keeps every clearance: the largest clearance inside the arena, else stop.
-  double best_ratio = -std::numeric_limits<double>::infinity();
-  int best = -1;
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    const double ratio = test.ratio(candidates[k].path);
-    if (ratio > best_ratio) {
-      best_ratio = ratio;
-      best = static_cast<int>(k);
-    }
-  }
-  if (best < 0 || best_ratio < 0.0) {
-    const Trajectory stop = make_stop(s, s.heading, horizon, params);
-    out.path = {stop, wrap_angle(s.heading), 0.0, 0};
-  } else {
-    const Candidate& c = candidates[best];
-    out.path = {c.path, c.heading, c.accel, 0};
-    out.approach = c.approach;
-  }
-  out.clear = false;
-  return out;
+  ScoredCandidates candidates(robots[self], accel, previous, params, test);
+  candidates.add_first();
+  if (std::optional<SampledChoice> safe = candidates.first_safe()) return std::move(*safe);
+  candidates.add_escapes();
+  if (std::optional<SampledChoice> safe = candidates.first_safe()) return std::move(*safe);
+  return candidates.largest_clearance();
 }
 
 }  // namespace multinav

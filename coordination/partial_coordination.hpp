@@ -112,13 +112,12 @@ struct PreviousChoice {
 /// command, always first: it is kept whenever it is safe), the previous heading (with
 /// escapes_compete, only among the escapes when it lies beyond theta_max), every heading on a
 /// sample_step grid within +-theta_max of the goal line that the interval's turn allows, each at
-/// the planner's acceleration, holding speed, slowing to half speed at b_max, and a step (one
-/// interval along it, then braking to rest), and, for a robot at rest, turning in place all the way
-/// before driving off; stopping, and the final approach when in range; then,
-/// if none of these is safe, headings beyond theta_max (backing out of a jam). Slower motions of a
-/// heading are made only once its faster one proved unsafe. Safe: keeps required_clearance from
-/// every neighbour's path
-/// in `book` and stays in the arena over the whole look-ahead. Of the safe ones, the one with the
+/// the planner's acceleration, holding speed and slowing to half speed at b_max, and, for a robot
+/// at rest, turning in place all the way before driving off; stopping, and the final approach when
+/// in range; then, if none of these is safe, headings beyond theta_max (backing out of a jam), at
+/// the planner's acceleration and at half speed. Slower motions of a heading are made only once its
+/// faster one proved unsafe. Safe: keeps required_clearance from every neighbour's path in `book`
+/// and stays in the arena over the whole look-ahead. Of the safe ones, the one with the
 /// earliest predicted arrival wins, where changing sides from the previous choice costs
 /// hysteresis_s and passing on the left keep_right_s. Nothing safe: the candidate with the largest
 /// clearance (clear = false).
