@@ -7,6 +7,7 @@ add_library(multinav_coordination
   run.cpp
   simulation.cpp
   report.cpp
+  result_fields.cpp
   cost.cpp)
 target_include_directories(multinav_coordination PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_coordination PUBLIC multinav_planners)

@@ -3,16 +3,14 @@
 #include <cmath>
 #include <limits>
 
+#include "coordination/result_fields.hpp"
+
 namespace multinav {
 namespace {
 
 // Path samples are rounded (0.1 mm, 0.01 deg) to keep reports small; results keep full precision.
 double round_to(double value, double unit) {
   return std::round(value / unit) * unit;
-}
-
-nlohmann::json finite_or_null(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
 nlohmann::json point(const Vec2& p) {
@@ -32,13 +30,12 @@ nlohmann::json report_to_json(const Scene& scene, const Params& params, const Re
   report["strategy"] = static_cast<int>(header.strategy);
   report["preset"] = std::string(preset_name(header.preset));
   report["params"] = params_to_json(params, header.planner);
-  report["collision_free"] = result.collision_free;
-  report["all_reached"] = result.all_reached;
-  report["robot_contacts"] = result.robot_contacts;
-  report["wall_contacts"] = result.wall_contacts;
-  report["total_travel_time_s"] = result.total_travel_time_s;
-  report["straight_line_time_sum_s"] = result.straight_line_time_sum_s;
-  report["min_clearance_m"] = finite_or_null(result.min_clearance_m);
+  for (const ResultField& field : result_fields()) {
+    if (field.has(kInReport)) {
+      report[std::string(field.name)] = result_json(field, result, header.timings);
+    }
+  }
+  // Where the closest approach was: not a summary number, and robots named by their ids.
   report["closest_approach"] = result.closest.a >= 0
                                    ? json{{"t", result.closest.t},
                                           {"a", scene.robots[result.closest.a].id},
@@ -46,15 +43,6 @@ nlohmann::json report_to_json(const Scene& scene, const Params& params, const Re
                                           {"distance_m", result.closest.distance},
                                           {"point", point(result.closest.point)}}
                                    : json(nullptr);
-  report["max_tracking_error_m"] = result.max_tracking_error_m;
-  report["end_time_s"] = result.end_time_s;
-  report["intervals_run"] = result.intervals_run;
-  report["planner_calls"] = result.planner_calls;
-  int violations = 0;
-  for (const RobotResult& r : result.robots) violations += r.violations;
-  report["violations"] = violations;
-  report["planning_cpu_s"] = header.timings ? json(result.planning_cpu_s) : json(nullptr);
-  report["physics_cpu_s"] = header.timings ? json(result.physics_cpu_s) : json(nullptr);
 
   json robots = json::array();
   for (std::size_t i = 0; i < result.robots.size(); ++i) {

@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "coordination/result_fields.hpp"
 #include "coordination/run.hpp"
 #include "scenes/foundation/parallel.hpp"
 #include "scenes/foundation/rng.hpp"
@@ -34,13 +35,16 @@ std::string num(double value, int digits) {
   return buf;
 }
 
-std::string strategy_label(Strategy s) {
-  return std::to_string(static_cast<int>(s));
+/// A paper-table cell: yes / no, a count, or a number at the field's scale and decimals.
+std::string result_cell(const ResultField& field, const RunResult& run) {
+  const ResultValue value = result_value(field, run);
+  if (const bool* b = std::get_if<bool>(&value)) return *b ? "yes" : "no";
+  if (const int* n = std::get_if<int>(&value)) return std::to_string(*n);
+  return num(field.table.scale * std::get<double>(value), field.table.digits);
 }
 
-double ratio_of(const JobResult& r) {
-  return r.straight_line_time_sum_s > 0.0 ? r.total_travel_time_s / r.straight_line_time_sum_s
-                                          : std::numeric_limits<double>::quiet_NaN();
+std::string strategy_label(Strategy s) {
+  return std::to_string(static_cast<int>(s));
 }
 
 }  // namespace
@@ -167,29 +171,12 @@ ExperimentRun run_experiment(const ExperimentSpec& spec, int threads,
       // A stop request also ends the runs in progress, at their next interval: one long run
       // must not keep a signalled compare busy.
       options.stop = [&] { return stopped.load() || (stop && stop()); };
-      const RunResult run = run_scene(s.scene, params, *planners[job.planner], options);
+      RunResult run = run_scene(s.scene, params, *planners[job.planner], options);
       if (run.stopped) {
         stopped = true;
         return;
       }
-      JobResult& out = results[i];
-      out.job = job;
-      for (const RobotResult& r : run.robots) {
-        out.travel_time_s.push_back(r.travel_time_s);
-        out.straight_line_time_s.push_back(r.straight_line_time_s);
-        out.reached.push_back(r.reached ? 1 : 0);
-        out.violations += r.violations;
-      }
-      out.collision_free = run.collision_free;
-      out.all_reached = run.all_reached;
-      out.robot_contacts = run.robot_contacts;
-      out.wall_contacts = run.wall_contacts;
-      out.planner_calls = run.planner_calls;
-      out.intervals = run.intervals_run;
-      out.total_travel_time_s = run.total_travel_time_s;
-      out.straight_line_time_sum_s = run.straight_line_time_sum_s;
-      out.min_clearance_m = run.min_clearance_m;
-      out.timings = {run.planning_cpu_s, run.physics_cpu_s};
+      results[i] = {job, std::move(run)};
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex);
       if (i < error_index) {
@@ -244,20 +231,20 @@ ExperimentSummary summarize_experiment(const ExperimentSpec& spec,
         long long robot_contacts = 0, wall_contacts = 0;
         row.min_clearance_m = std::numeric_limits<double>::infinity();
         for (int s = 0; s < ns; ++s) {
-          const JobResult& j = at(s, p, g, r);
+          const RunResult& j = at(s, p, g, r).run;
           row.min_clearance_m = std::min(row.min_clearance_m, j.min_clearance_m);
           free += j.collision_free ? 1 : 0;
           arrived += j.all_reached ? 1 : 0;
           robot_contacts += j.robot_contacts;
           wall_contacts += j.wall_contacts;
-          row.violations += j.violations;
+          row.violations += total_violations(j);
           row.planner_calls += j.planner_calls;
-          row.timings.planning_cpu_s += j.timings.planning_cpu_s;
-          row.timings.physics_cpu_s += j.timings.physics_cpu_s;
-          const double ratio = ratio_of(j);
+          row.timings.planning_cpu_s += j.planning_cpu_s;
+          row.timings.physics_cpu_s += j.physics_cpu_s;
+          const double ratio = travel_time_ratio(j);
           if (std::isfinite(ratio)) ratios.push_back(ratio);
-          for (double t : j.travel_time_s) travel_sum += t;
-          robots += static_cast<long long>(j.travel_time_s.size());
+          for (const RobotResult& robot : j.robots) travel_sum += robot.travel_time_s;
+          robots += static_cast<long long>(j.robots.size());
         }
         row.collision_free_rate = static_cast<double>(free) / ns;
         row.all_reached_rate = static_cast<double>(arrived) / ns;
@@ -290,10 +277,10 @@ ExperimentSummary summarize_experiment(const ExperimentSpec& spec,
       w.eligible.assign(np, std::vector<int>(np, 0));
       for (int s = 0; s < ns; ++s) {
         for (int a = 0; a < np; ++a) {
-          const JobResult& ja = at(s, a, g, r);
+          const RunResult& ja = at(s, a, g, r).run;
           if (!ja.collision_free || !ja.all_reached) continue;
           for (int b = 0; b < np; ++b) {
-            const JobResult& jb = at(s, b, g, r);
+            const RunResult& jb = at(s, b, g, r).run;
             if (a == b || !jb.collision_free || !jb.all_reached) continue;
             ++w.eligible[a][b];
             if (ja.total_travel_time_s < jb.total_travel_time_s) ++w.wins[a][b];
@@ -440,44 +427,27 @@ Table paper_table(const ExperimentSpec& spec, const std::vector<JobResult>& resu
     std::vector<std::string> row = {std::to_string(k + 1)};
     for (int s = 0; s < ns; ++s) {
       for (int p = 0; p < np; ++p) {
-        const JobResult& j = at(s, p);
-        if (k >= j.travel_time_s.size()) {
+        const std::vector<RobotResult>& robots = at(s, p).run.robots;
+        if (k >= robots.size()) {
           row.push_back("");
         } else {
           // A robot that did not arrive shows the time limit, marked.
-          row.push_back(num(j.travel_time_s[k], 2) + (j.reached[k] ? ""
-                                                      : machine    ? ""
-                                                                   : " (not arrived)"));
+          row.push_back(num(robots[k].travel_time_s, 2) + (robots[k].reached ? ""
+                                                           : machine         ? ""
+                                                                             : " (not arrived)"));
         }
       }
     }
     t.push_back(row);
   }
-  auto add_row = [&](const std::string& label, auto cell) {
-    std::vector<std::string> row = {label};
+  for (const ResultField& field : result_fields()) {
+    if (!field.has(kInPaperTable) || (field.has(kTiming) && !timings)) continue;
+    std::vector<std::string> row = {
+        std::string(machine ? field.table.csv_label : field.table.md_label)};
     for (int s = 0; s < ns; ++s) {
-      for (int p = 0; p < np; ++p) row.push_back(cell(at(s, p)));
+      for (int p = 0; p < np; ++p) row.push_back(result_cell(field, at(s, p).run));
     }
     t.push_back(row);
-  };
-  add_row(machine ? "total_T_s" : "total T [s]",
-          [](const JobResult& j) { return num(j.total_travel_time_s, 2); });
-  add_row(machine ? "T_over_straight" : "T / T_line",
-          [](const JobResult& j) { return num(ratio_of(j), 3); });
-  add_row(machine ? "all_arrived" : "all arrived",
-          [](const JobResult& j) { return std::string(j.all_reached ? "yes" : "no"); });
-  add_row(machine ? "robot_contacts" : "contacts robot-robot",
-          [](const JobResult& j) { return std::to_string(j.robot_contacts); });
-  add_row(machine ? "wall_contacts" : "contacts wall",
-          [](const JobResult& j) { return std::to_string(j.wall_contacts); });
-  add_row("violations", [](const JobResult& j) { return std::to_string(j.violations); });
-  add_row(machine ? "planner_calls" : "planner calls",
-          [](const JobResult& j) { return std::to_string(j.planner_calls); });
-  if (timings) {
-    add_row(machine ? "planning_cpu_ms" : "planning CPU per run [ms]",
-            [](const JobResult& j) { return num(1e3 * j.timings.planning_cpu_s, 3); });
-    add_row(machine ? "physics_cpu_ms" : "physics CPU per run [ms]",
-            [](const JobResult& j) { return num(1e3 * j.timings.physics_cpu_s, 3); });
   }
   return t;
 }
@@ -554,22 +524,18 @@ std::string json_output(const ExperimentSpec& spec, const std::vector<JobResult>
     o["planner"] = spec.planners[r.job.planner];
     o["strategy"] = static_cast<int>(spec.strategies[r.job.strategy]);
     o["preset"] = std::string(preset_name(spec.presets[r.job.preset]));
-    o["collision_free"] = r.collision_free;
-    o["all_reached"] = r.all_reached;
-    o["robot_contacts"] = r.robot_contacts;
-    o["wall_contacts"] = r.wall_contacts;
-    o["violations"] = r.violations;
-    o["planner_calls"] = r.planner_calls;
-    o["intervals"] = r.intervals;
-    o["total_travel_time_s"] = r.total_travel_time_s;
-    o["straight_line_time_sum_s"] = r.straight_line_time_sum_s;
-    o["min_clearance_m"] = json_number(r.min_clearance_m);
-    o["travel_time_s"] = r.travel_time_s;
-    json reached = json::array();
-    for (char c : r.reached) reached.push_back(c != 0);
+    for (const ResultField& field : result_fields()) {
+      if (field.has(kInCompareJob)) {
+        o[std::string(job_key(field))] = result_json(field, r.run, timings);
+      }
+    }
+    json travel = json::array(), reached = json::array();
+    for (const RobotResult& robot : r.run.robots) {
+      travel.push_back(robot.travel_time_s);
+      reached.push_back(robot.reached);
+    }
+    o["travel_time_s"] = travel;
     o["reached"] = reached;
-    o["planning_cpu_s"] = timings ? json(r.timings.planning_cpu_s) : json(nullptr);
-    o["physics_cpu_s"] = timings ? json(r.timings.physics_cpu_s) : json(nullptr);
     jobs.push_back(std::move(o));
   }
   j["jobs"] = jobs;

@@ -1,8 +1,8 @@
 // Experiments at scale: run every (scene, planner, strategy, preset) combination on a bounded
 // thread pool and summarise the outcomes (`multinav compare`). Each job is a pure function of its
 // inputs (run_scene is deterministic), and results are stored by job index, so everything but the
-// CPU timings is identical for any thread count. Timings are kept apart (JobTimings) so that
-// callers can leave them out and get byte-identical output.
+// CPU timings is identical for any thread count; the outputs can leave the timings out
+// (CompareOutput::timings) and are then byte-identical.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,7 @@
 
 #include "coordination/cost.hpp"
 #include "coordination/interval_planner.hpp"
+#include "coordination/run.hpp"
 #include "planners/planner.hpp"
 #include "scenes/scene.hpp"
 
@@ -59,32 +60,18 @@ struct ExperimentJob {
 };
 std::vector<ExperimentJob> experiment_jobs(const ExperimentSpec& spec);
 
-/// CPU and wall time of one job: the only numbers that differ between identical runs.
+/// The CPU time of one job's planning and physics [s]: the only numbers that differ between
+/// identical runs.
 struct JobTimings {
   double planning_cpu_s = 0.0;
   double physics_cpu_s = 0.0;
 };
 
-/// The deterministic outcome of one job.
+/// The outcome of one job: its run's result (no paths or decisions are recorded), whose fields
+/// result_fields() lists (coordination/result_fields.hpp).
 struct JobResult {
   ExperimentJob job;
-  /// Per robot, in scene order: travel time [s] (the time limit when not reached), straight-line
-  /// time [s], whether it arrived.
-  std::vector<double> travel_time_s, straight_line_time_s;
-  std::vector<char> reached;
-  bool collision_free = false;
-  bool all_reached = false;
-  int robot_contacts = 0;
-  int wall_contacts = 0;
-  int violations = 0;
-  int planner_calls = 0;
-  int intervals = 0;
-  /// Paper eq. 1: sum of travel times [s], and the sum of straight-line times [s].
-  double total_travel_time_s = 0.0;
-  double straight_line_time_sum_s = 0.0;
-  /// Smallest centre distance seen [m] (+inf when no two robots came within d_min).
-  double min_clearance_m = 0.0;
-  JobTimings timings;
+  RunResult run;
 };
 
 /// The parameters one run uses: the preset, then the planner's declared defaults (when given),

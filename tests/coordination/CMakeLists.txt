@@ -11,4 +11,6 @@ multinav_add_test(simulation_test simulation_test.cpp LIBS multinav_coordination
 multinav_add_test(robot_lifecycle_test robot_lifecycle_test.cpp LIBS multinav_coordination)
 # Routes around parked robots (issue 9).
 multinav_add_test(route_test route_test.cpp LIBS multinav_coordination)
+# The run's summary field table (issue 22): the report, compare and Python walk it.
+multinav_add_test(result_fields_test result_fields_test.cpp LIBS multinav_coordination)
 add_subdirectory(studies)

@@ -156,7 +156,7 @@ TEST(OrcaDefaults, CompareRunsAndListsThem) {
   const nlohmann::json j = nlohmann::json::parse(format_experiment(spec, run.results, js));
   EXPECT_EQ(j.at("planner_param_defaults").at("orca").at("dt_s"), 0.2);
   // orca plans every 0.2 s: far more planner calls than pfm on the same scenes.
-  EXPECT_GT(run.results[1].planner_calls, 5 * run.results[0].planner_calls);
+  EXPECT_GT(run.results[1].run.planner_calls, 5 * run.results[0].run.planner_calls);
   spec.planners = {"pfm"};
   const ExperimentRun alone = run_experiment(spec, 1);
   EXPECT_FALSE(nlohmann::json::parse(format_experiment(spec, alone.results, js))

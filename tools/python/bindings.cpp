@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "coordination/report.hpp"
+#include "coordination/result_fields.hpp"
 #include "coordination/run.hpp"
 #include "coordination/simulation.hpp"
 #include "planners/planner.hpp"
@@ -414,24 +415,17 @@ PYBIND11_MODULE(_multinav, m) {
   py::class_<PyResult>(m, "_Result")
       .def_property_readonly("planner", [](const PyResult& r) { return r.planner; })
       .def_property_readonly("scene", [](const PyResult& r) { return r.scene; })
-      .def_property_readonly("summary",
-                             [](const PyResult& r) {
-                               const RunResult& x = r.result;
-                               py::dict d;
-                               d["collision_free"] = x.collision_free;
-                               d["all_reached"] = x.all_reached;
-                               d["robot_contacts"] = x.robot_contacts;
-                               d["wall_contacts"] = x.wall_contacts;
-                               d["total_travel_time_s"] = x.total_travel_time_s;
-                               d["straight_line_time_sum_s"] = x.straight_line_time_sum_s;
-                               d["min_clearance_m"] = x.min_clearance_m;
-                               d["end_time_s"] = x.end_time_s;
-                               d["intervals_run"] = x.intervals_run;
-                               d["planner_calls"] = x.planner_calls;
-                               d["planning_cpu_s"] = x.planning_cpu_s;
-                               d["physics_cpu_s"] = x.physics_cpu_s;
-                               return d;
-                             })
+      .def_property_readonly(
+          "summary",
+          [](const PyResult& r) {
+            py::dict d;
+            for (const ResultField& field : result_fields()) {
+              if (!field.has(kInReport)) continue;
+              std::visit([&](auto v) { d[py::str(field.name.data(), field.name.size())] = v; },
+                         result_value(field, r.result));
+            }
+            return d;
+          })
       .def_property_readonly("robots",
                              [](const PyResult& r) {
                                py::list out;

@@ -76,18 +76,23 @@ HandSet hand_set() {
                 bool arrived) {
     JobResult r;
     r.job = {scene, planner, 0, 0};
-    r.travel_time_s = {t1, t2};
-    r.straight_line_time_s = {line / 2, line / 2};
-    r.reached = {1, static_cast<char>(arrived ? 1 : 0)};
-    r.total_travel_time_s = t1 + t2;
-    r.straight_line_time_sum_s = line;
-    r.collision_free = free;
-    r.robot_contacts = free ? 0 : 2;
-    r.all_reached = arrived;
-    r.violations = 1;
-    r.min_clearance_m = t1 / 4;
-    r.planner_calls = 10;
-    r.timings.planning_cpu_s = 0.001;
+    for (const double t : {t1, t2}) {
+      RobotResult robot;
+      robot.travel_time_s = t;
+      robot.straight_line_time_s = line / 2;
+      robot.reached = true;
+      r.run.robots.push_back(robot);
+    }
+    r.run.robots[0].violations = 1;
+    r.run.robots[1].reached = arrived;
+    r.run.total_travel_time_s = t1 + t2;
+    r.run.straight_line_time_sum_s = line;
+    r.run.collision_free = free;
+    r.run.robot_contacts = free ? 0 : 2;
+    r.run.all_reached = arrived;
+    r.run.min_clearance_m = t1 / 4;
+    r.run.planner_calls = 10;
+    r.run.planning_cpu_s = 0.001;
     return r;
   };
   // Order: scene-major, then planner.

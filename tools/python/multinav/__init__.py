@@ -79,10 +79,12 @@ class RobotResult:
 class Result:
     """A finished run.
 
-    Summary numbers are attributes (collision_free, all_reached, robot_contacts, wall_contacts,
-    total_travel_time_s, straight_line_time_sum_s, min_clearance_m, end_time_s, intervals_run,
-    planner_calls, planning_cpu_s, physics_cpu_s). ``contacts`` and ``decisions`` are numpy
-    structured arrays (robots as indices into the scene; contact b = -1 is the wall).
+    Summary numbers are attributes, named as in the report (collision_free, all_reached,
+    robot_contacts, wall_contacts, total_travel_time_s, straight_line_time_sum_s, min_clearance_m,
+    max_tracking_error_m, end_time_s, intervals_run, planner_calls, violations, planning_cpu_s,
+    physics_cpu_s: the C++ field table of coordination/result_fields.hpp). ``contacts`` and
+    ``decisions`` are numpy structured arrays (robots as indices into the scene; contact b = -1 is
+    the wall).
     """
 
     def __init__(self, native):
