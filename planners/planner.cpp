@@ -1,7 +1,6 @@
 #include "planners/planner.hpp"
 
 #include <array>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -16,31 +15,24 @@ namespace {
 
 struct PlannerEntry {
   std::string_view name;
-  std::string_view summary;
   std::unique_ptr<Planner> (*make)(const PlannerConfig&);
 };
 
-// The registry, best planner first. Adding a planner = one file pair + one line here.
-// Slot for the GA-tuned neural network (issue 3): {"nn", ...} goes first.
+// For planners that need nothing from the configuration.
+template <class P>
+std::unique_ptr<Planner> make_plain(const PlannerConfig&) {
+  return std::make_unique<P>();
+}
+
+// The registry; the first is the default planner (the best). Adding a planner = one file pair +
+// one line here. What each one is: README and docs/planners.md; its parameter defaults: its own
+// param_defaults().
 const std::array kRegistry = {
-    PlannerEntry{"nn", "GA-tuned neural network (Approach 1; --net FILE, default: the shipped one)",
-                 [](const PlannerConfig& c) { return make_nn_planner(c); }},
-    PlannerEntry{"pfm", "Ge-Cui potential field (Approach 2)",
-                 [](const PlannerConfig&) -> std::unique_ptr<Planner> {
-                   return std::make_unique<PfmPlanner>();
-                 }},
-    PlannerEntry{"orca", "ORCA velocity obstacles, van den Berg et al. 2011 (baseline; dt_s 0.2)",
-                 [](const PlannerConfig&) -> std::unique_ptr<Planner> {
-                   return std::make_unique<OrcaPlanner>();
-                 }},
-    PlannerEntry{"oracle", "grid search teacher of the network (SPEC 5; ignores walls)",
-                 [](const PlannerConfig&) -> std::unique_ptr<Planner> {
-                   return std::make_unique<OraclePlanner>();
-                 }},
-    PlannerEntry{"straight", "heads for the goal at full acceleration (no avoidance)",
-                 [](const PlannerConfig&) -> std::unique_ptr<Planner> {
-                   return std::make_unique<StraightPlanner>();
-                 }},
+    PlannerEntry{"nn", &make_nn_planner},
+    PlannerEntry{"pfm", &make_plain<PfmPlanner>},
+    PlannerEntry{"orca", &make_plain<OrcaPlanner>},
+    PlannerEntry{"oracle", &make_plain<OraclePlanner>},
+    PlannerEntry{"straight", &make_plain<StraightPlanner>},
 };
 
 }  // namespace
