@@ -16,11 +16,14 @@
 
 // Box2D 2.4 times every island solve with b2Timer (gettimeofday, up to six reads per island per
 // step) for b2World::GetProfile(), which multinav never reads. An isolated robot is an island of
-// its own, so with thousands of robots these clock reads were the largest single cost of the
-// physics (about a third of a 1000-robot run). Defining the timer here makes it free: the
-// executable's definition takes precedence over the shared library's, whose own calls go through
-// the PLT. Box2D's behaviour does not depend on the timer; only the profile reads 0. If Box2D is
-// linked so that its calls bind internally, these definitions are simply unused.
+// its own, so with many robots the clock reads are a large part of the physics. These definitions
+// replace Box2D's own, which Debian's libbox2d 2.4.1 has: it exports b2Timer and calls it through
+// its PLT, so the dynamic linker binds those calls to the first definition in its search order,
+// the executable's (in Python, the extension module's). Box2D's behaviour does not depend on the
+// timer; only the profile reads 0, which tests/engine/world_test.cpp checks, so that a Box2D which
+// binds its calls internally (and would leave these unused) is noticed. Measured on a 1000-robot
+// random scene (seed 1), 200 s, one thread, median of 5: physics CPU 1.53 s with these, 3.76 s
+// without; reports (--no-timings) byte-identical.
 b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
 void b2Timer::Reset() {}
 float b2Timer::GetMilliseconds() const {

@@ -1,6 +1,7 @@
 // The Box2D executor: bodies follow plans under physics, and contacts are caught (SPEC 2, 8).
 #include "engine/world.hpp"
 
+#include <box2d/box2d.h>
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -24,13 +25,21 @@ TEST(Box2DExecutor, BodyTracksItsPlan) {
   EXPECT_TRUE(world->contacts().empty());
 }
 
+const std::vector<Vec2> kHeadOnStarts{Vec2(5, 10), Vec2(15, 10)};
+
+// The two robots of kHeadOnStarts driving at each other from 0.3 m/s (accelerating at `accel`)
+// for 20 s, in `world`.
+void run_head_on(Executor& world, double accel, const Params& params) {
+  const std::vector<Trajectory> plans{
+      make_segment({kHeadOnStarts[0], 0.0, 0.3}, 0.0, accel, 20.0, params),
+      make_segment({kHeadOnStarts[1], kPi, 0.3}, kPi, accel, 20.0, params)};
+  world.execute(plans, 0.0, 20.0, 0.0, {});
+}
+
 TEST(Box2DExecutor, HeadOnCollisionIsRecordedAsAContact) {
   const Params params;
-  const std::vector<Vec2> starts{Vec2(5, 10), Vec2(15, 10)};
-  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params);
-  const std::vector<Trajectory> plans{make_segment({starts[0], 0.0, 0.3}, 0.0, 0.05, 20.0, params),
-                                      make_segment({starts[1], kPi, 0.3}, kPi, 0.05, 20.0, params)};
-  world->execute(plans, 0.0, 20.0, 0.0, {});
+  auto world = make_box2d_executor(Arena{19.95, 19.95}, kHeadOnStarts, params);
+  run_head_on(*world, 0.05, params);
   ASSERT_FALSE(world->contacts().empty());
   const ContactEvent& c = world->contacts().front();
   EXPECT_EQ(c.a, 0);
@@ -181,13 +190,33 @@ TEST(Box2DExecutor, SamplesAreTheSameWithAndWithoutAPool) {
   }
 }
 
+// engine/world.cpp defines Box2D's profiling timer as free; Box2D's own would time every island
+// solve of these steps (200 isolated bodies: 200 islands), and the profile would not read 0.
+TEST(Box2DTimer, Box2DCallsTheFreeTimer) {
+  b2World world(b2Vec2(0.0f, 0.0f));
+  b2CircleShape disk;
+  disk.m_radius = 0.5f;
+  for (int i = 0; i < 200; ++i) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(3.0f * static_cast<float>(i % 20), 3.0f * static_cast<float>(i / 20));
+    def.linearVelocity.Set(1.0f, 0.5f);
+    world.CreateBody(&def)->CreateFixture(&disk, 1.0f);
+  }
+  float profiled_ms = 0.0f;
+  for (int k = 0; k < 20; ++k) {
+    world.Step(0.01f, 8, 3);
+    const b2Profile& p = world.GetProfile();
+    profiled_ms += p.step + p.collide + p.solve + p.solveInit + p.solveVelocity + p.solvePosition +
+                   p.broadphase + p.solveTOI;
+  }
+  EXPECT_EQ(profiled_ms, 0.0f);
+}
+
 TEST(AnalyticExecutor, DetectsOverlapAsContact) {
   const Params params;
-  const std::vector<Vec2> starts{Vec2(5, 10), Vec2(15, 10)};
-  auto world = make_analytic_executor(Arena{19.95, 19.95}, starts, params);
-  const std::vector<Trajectory> plans{make_segment({starts[0], 0.0, 0.3}, 0.0, 0.0, 20.0, params),
-                                      make_segment({starts[1], kPi, 0.3}, kPi, 0.0, 20.0, params)};
-  world->execute(plans, 0.0, 20.0, 0.0, {});
+  auto world = make_analytic_executor(Arena{19.95, 19.95}, kHeadOnStarts, params);
+  run_head_on(*world, 0.0, params);
   ASSERT_EQ(world->contacts().size(), 1u);
   EXPECT_NEAR(world->contacts()[0].t, 15.0, params.check_step_s + 1e-9);
 }
