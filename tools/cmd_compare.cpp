@@ -14,7 +14,7 @@
 #include <memory>
 #include <string>
 
-#include "coordination/studies/experiment.hpp"
+#include "coordination/studies/experiment_format.hpp"
 #include "planners/planner.hpp"
 #include "scenes/foundation/file_io.hpp"
 #include "scenes/foundation/parallel.hpp"

@@ -1,12 +1,15 @@
-// Experiments at scale: run every (scene, planner, strategy, preset) combination on a bounded
-// thread pool and summarise the outcomes (`multinav compare`). Each job is a pure function of its
-// inputs (run_scene is deterministic), and results are stored by job index, so everything but the
-// CPU timings is identical for any thread count; the outputs can leave the timings out
-// (CompareOutput::timings) and are then byte-identical.
+// Experiments at scale, the first of three parts: the job list (every (scene, planner, strategy,
+// preset) combination, keyed by index), the job runner and the runner over all jobs on a bounded
+// thread pool (`multinav compare`). Each job is a pure function of the spec and its index
+// (run_scene is deterministic) and results are placed by index, so everything but the CPU timings
+// is identical for any thread count, and jobs could be handed out elsewhere and gathered by index.
+// The summaries are experiment_summary.hpp, the md / csv / json text experiment_format.hpp.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,18 +57,16 @@ struct ExperimentSpec {
 /// derive_seed(seed, k) and the safe preset's geometry, named "random-<k>". Throws SceneError.
 std::vector<ExperimentScene> random_experiment_scenes(int count, int robots, std::uint64_t seed);
 
-/// The jobs in order: scene-major, then planner, strategy, preset (job index = the order below).
+/// One job: indices into the spec's lists.
 struct ExperimentJob {
   int scene = 0, planner = 0, strategy = 0, preset = 0;
 };
+/// The job list: scene-major, then planner, strategy, preset; job_index gives a job's place in it.
 std::vector<ExperimentJob> experiment_jobs(const ExperimentSpec& spec);
-
-/// The CPU time of one job's planning and physics [s]: the only numbers that differ between
-/// identical runs.
-struct JobTimings {
-  double planning_cpu_s = 0.0;
-  double physics_cpu_s = 0.0;
-};
+/// How many jobs the spec has.
+std::size_t job_count(const ExperimentSpec& spec);
+/// A job's index in experiment_jobs(spec): the one place the order is written.
+std::size_t job_index(const ExperimentSpec& spec, const ExperimentJob& job);
 
 /// The outcome of one job: its run's result (no paths or decisions are recorded), whose fields
 /// result_fields() lists (coordination/result_fields.hpp).
@@ -86,6 +87,17 @@ Params params_in_force(const Scene& scene, const std::string& source, Preset pre
 /// planners, overrides) or SceneError (a scene, naming its source).
 void check_experiment(const ExperimentSpec& spec);
 
+/// The spec's planners, one per name in spec.planners order. Planners are stateless and
+/// thread-safe (planners/planner.hpp): one of each serves all jobs. Throws std::invalid_argument
+/// for an unknown name.
+std::vector<std::unique_ptr<Planner>> make_experiment_planners(const ExperimentSpec& spec);
+
+/// Runs one job of a checked spec with `planners` (make_experiment_planners). `stop` is polled
+/// before every interval; a stopped run has run.stopped set and is no result.
+JobResult run_experiment_job(const ExperimentSpec& spec,
+                             std::span<const std::unique_ptr<Planner>> planners,
+                             const ExperimentJob& job, const std::function<bool()>& stop);
+
 /// Progress: called after each job with (jobs done, jobs total), from worker threads but never
 /// concurrently.
 using ExperimentProgress = std::function<void(int done, int total)>;
@@ -95,8 +107,8 @@ using ExperimentProgress = std::function<void(int done, int total)>;
 using ExperimentStop = std::function<bool()>;
 
 struct ExperimentRun {
-  /// One entry per job, in experiment_jobs order. When stopped, only `done` jobs have run and
-  /// `complete` is false; the vector is then empty (a partial set would not be a clean sample).
+  /// One entry per job, at its job index. When stopped, only `done` jobs have run and `complete`
+  /// is false; the vector is then empty (a partial set would not be a clean sample).
   std::vector<JobResult> results;
   bool complete = false;
   int done = 0;
@@ -107,63 +119,5 @@ struct ExperimentRun {
 ExperimentRun run_experiment(const ExperimentSpec& spec, int threads,
                              const ExperimentProgress& progress = {},
                              const ExperimentStop& stop = {});
-
-// ------------------------------------------------------------------------------------------------
-// Summaries
-
-/// One row of the many-scene summary: one (planner, strategy, preset).
-struct SummaryRow {
-  int planner = 0, strategy = 0, preset = 0;
-  int scenes = 0;
-  double collision_free_rate = 0.0;
-  double all_reached_rate = 0.0;
-  double robot_contacts_per_scene = 0.0;
-  double wall_contacts_per_scene = 0.0;
-  /// Mean and median over scenes of T / sum(straight_line_time_s) (scenes with a positive sum).
-  double mean_ratio = 0.0, median_ratio = 0.0, max_ratio = 0.0;
-  /// Smallest min_clearance_m over the scenes [m] (+inf when no pair ever came within range).
-  double min_clearance_m = 0.0;
-  /// Mean travel time of a robot [s] (over every robot of every scene).
-  double mean_travel_time_s = 0.0;
-  /// Violations summed over scenes.
-  long long violations = 0;
-  long long planner_calls = 0;
-  /// Sum of the jobs' timings, and planning CPU per planner call [s].
-  JobTimings timings;
-  double planning_cpu_per_call_s = 0.0;
-};
-
-/// Pairwise wins on T for one (strategy, preset): wins[a][b] = scenes where planner a's total
-/// travel time is strictly below planner b's, counted only on scenes where both runs were
-/// collision-free and all robots arrived (eligible[a][b] of them).
-struct WinMatrix {
-  int strategy = 0, preset = 0;
-  std::vector<std::vector<int>> wins, eligible;
-};
-
-struct ExperimentSummary {
-  std::vector<SummaryRow> rows;  ///< planner-major, then strategy, preset
-  std::vector<WinMatrix> wins;   ///< strategy-major, then preset
-};
-
-ExperimentSummary summarize_experiment(const ExperimentSpec& spec,
-                                       const std::vector<JobResult>& results);
-
-/// Output formats of `multinav compare`.
-enum class CompareFormat { md, csv, json };
-/// Layouts: the paper's Table 1 (robot rows, a column per (scene, planner), one table per
-/// (strategy, preset)) or the many-scene summary.
-enum class CompareLayout { paper_table, summary };
-
-struct CompareOutput {
-  CompareFormat format = CompareFormat::md;
-  CompareLayout layout = CompareLayout::summary;
-  /// Include CPU timings (false: identical runs give byte-identical output).
-  bool timings = true;
-};
-
-/// The text `multinav compare` writes.
-std::string format_experiment(const ExperimentSpec& spec, const std::vector<JobResult>& results,
-                              const CompareOutput& output);
 
 }  // namespace multinav

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "coordination/run.hpp"
-#include "coordination/studies/experiment.hpp"
+#include "coordination/studies/experiment_format.hpp"
 #include "scenes/scene.hpp"
 
 namespace multinav {

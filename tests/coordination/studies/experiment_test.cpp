@@ -4,7 +4,9 @@
 
 #include <stdexcept>
 
-#include "coordination/studies/experiment.hpp"
+#include "coordination/result_fields.hpp"
+#include "coordination/studies/experiment_format.hpp"
+#include "coordination/studies/experiment_summary.hpp"
 
 namespace multinav {
 namespace {
@@ -28,6 +30,36 @@ TEST(Experiment, JobsAreSceneMajor) {
   EXPECT_EQ(jobs[2].strategy, 1);
   EXPECT_EQ(jobs[4].planner, 1);
   EXPECT_EQ(jobs[8].scene, 1);
+}
+
+TEST(Experiment, JobIndexIsTheJobListsOrder) {
+  const ExperimentSpec spec = small_spec(false);
+  const std::vector<ExperimentJob> jobs = experiment_jobs(spec);
+  ASSERT_EQ(job_count(spec), jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(job_index(spec, jobs[i]), i);
+}
+
+// A job run on its own (as a job handed out elsewhere would be) equals its place in the run.
+TEST(Experiment, OneJobAloneEqualsItsPlaceInTheRun) {
+  const ExperimentSpec spec = small_spec(false);
+  const ExperimentRun all = run_experiment(spec, 2);
+  ASSERT_TRUE(all.complete);
+  const auto planners = make_experiment_planners(spec);
+  const std::vector<ExperimentJob> jobs = experiment_jobs(spec);
+  for (const std::size_t i : {std::size_t{0}, jobs.size() / 2, jobs.size() - 1}) {
+    const JobResult alone = run_experiment_job(spec, planners, jobs[i], {});
+    const JobResult& placed = all.results[i];
+    EXPECT_EQ(placed.job.scene, jobs[i].scene);
+    EXPECT_EQ(placed.job.preset, jobs[i].preset);
+    for (const ResultField& f : result_fields()) {
+      EXPECT_EQ(result_json(f, alone.run, false), result_json(f, placed.run, false))
+          << "job " << i << ": " << f.name;
+    }
+    ASSERT_EQ(alone.run.robots.size(), placed.run.robots.size());
+    for (std::size_t k = 0; k < alone.run.robots.size(); ++k) {
+      EXPECT_EQ(alone.run.robots[k].travel_time_s, placed.run.robots[k].travel_time_s);
+    }
+  }
 }
 
 TEST(Experiment, RandomScenesUsePaperDensityAndDerivedSeeds) {
