@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <charconv>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -15,6 +17,17 @@
 namespace multinav::cli {
 
 namespace {
+
+// The one piece of global mutable state: the number of the signal that asked a long command
+// (train, compare) to stop (0: none). Set by the handler, polled by the worker threads before
+// each job, genome and interval of a run; a lock-free atomic is safe in both roles (a volatile
+// sig_atomic_t is not meant for other threads).
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void on_stop_signal(int sig) {
+  g_stop_signal.store(sig);
+}
 
 std::optional<std::uint64_t> bytes_of(const std::string& text) {
   std::uint64_t value = 0;
@@ -46,6 +59,21 @@ std::optional<std::uint64_t> bytes_of(const std::string& text) {
 }
 
 }  // namespace
+
+StopOnSignals::StopOnSignals() {
+  g_stop_signal.store(0);
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+StopOnSignals::~StopOnSignals() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+int StopOnSignals::signal_number() {
+  return g_stop_signal.load();
+}
 
 void add_threads_option(CLI::App* cmd, int& threads, const std::string& who) {
   cmd->add_option("--threads", threads,

@@ -18,6 +18,21 @@ class UsageError : public InputError {
   using InputError::InputError;
 };
 
+/// While one lives, SIGINT and SIGTERM ask the command to stop instead of ending the process (train
+/// and compare poll stop_requested() before every job, genome and interval, and exit 128 + the
+/// signal); the destructor puts the default handlers back. One at a time.
+class StopOnSignals {
+ public:
+  /// The number of the signal that asked to stop; 0 while none has.
+  static int signal_number();
+  static bool stop_requested() { return signal_number() != 0; }
+
+  StopOnSignals();
+  ~StopOnSignals();
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+};
+
 /// Whether stderr is a terminal (progress bars) or a file/pipe (plain lines).
 bool stderr_is_terminal();
 

@@ -7,12 +7,14 @@
 // options or input (nothing written); 130 / 143 stopped by SIGINT / SIGTERM: the runs in progress
 // end at their next interval, no new job starts, and nothing is written (a summary of a partial set
 // would look like a clean sample of fewer scenes).
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
+#include <initializer_list>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "coordination/studies/experiment_format.hpp"
 #include "planners/planner.hpp"
@@ -24,17 +26,6 @@
 
 namespace multinav::cli {
 namespace {
-
-// The one piece of global mutable state: the number of the signal that asked compare to stop
-// (0: none). Set by the handler, polled by the worker threads before each job and each interval
-// of a run; a lock-free atomic
-// is safe in both roles (a volatile sig_atomic_t is not meant for other threads).
-std::atomic<int> g_compare_stop{0};
-static_assert(std::atomic<int>::is_always_lock_free);
-
-extern "C" void on_compare_signal(int sig) {
-  g_compare_stop.store(sig);
-}
 
 struct CompareArgs {
   std::vector<std::string> scenes;
@@ -59,6 +50,18 @@ struct CompareArgs {
 
 /// Scenes at most this many get the paper's Table 1 layout under --table auto.
 constexpr std::size_t kPaperTableMaxScenes = 8;
+
+/// The value `text` names among `choices`, for option `flag`.
+template <typename T>
+T parse_choice(const std::string& flag, const std::string& text,
+               std::initializer_list<std::pair<std::string_view, T>> choices) {
+  std::string allowed;
+  for (const auto& [name, value] : choices) {
+    if (name == text) return value;
+    allowed += (allowed.empty() ? "" : ", ") + std::string(name);
+  }
+  throw UsageError(flag + " " + text + ": allowed values are " + allowed);
+}
 
 class Progress {
  public:
@@ -116,13 +119,8 @@ int compare_command(const CompareArgs& args) {
   if (spec.scenes.empty()) throw UsageError("no scenes: give scene files or names, or --random N");
   spec.planners = args.planners;
   for (const std::string& s : args.strategies) {
-    if (s == "1") {
-      spec.strategies.push_back(Strategy::one);
-    } else if (s == "2") {
-      spec.strategies.push_back(Strategy::two);
-    } else {
-      throw UsageError("--strategies " + s + ": allowed values are 1, 2");
-    }
+    spec.strategies.push_back(
+        parse_choice<Strategy>("--strategies", s, {{"1", Strategy::one}, {"2", Strategy::two}}));
   }
   for (const std::string& p : args.presets) {
     const auto preset = parse_preset(p);
@@ -136,25 +134,18 @@ int compare_command(const CompareArgs& args) {
   spec.budget.max_physics_steps = args.max_steps;
 
   CompareOutput output;
-  if (args.format == "md") {
-    output.format = CompareFormat::md;
-  } else if (args.format == "csv") {
-    output.format = CompareFormat::csv;
-  } else if (args.format == "json") {
-    output.format = CompareFormat::json;
-  } else {
-    throw UsageError("--format " + args.format + ": allowed values are md, csv, json");
-  }
-  if (args.table == "auto") {
-    output.layout = spec.scenes.size() <= kPaperTableMaxScenes ? CompareLayout::paper_table
-                                                               : CompareLayout::summary;
-  } else if (args.table == "paper") {
-    output.layout = CompareLayout::paper_table;
-  } else if (args.table == "summary") {
-    output.layout = CompareLayout::summary;
-  } else {
-    throw UsageError("--table " + args.table + ": allowed values are auto, paper, summary");
-  }
+  output.format = parse_choice<CompareFormat>(
+      "--format", args.format,
+      {{"md", CompareFormat::md}, {"csv", CompareFormat::csv}, {"json", CompareFormat::json}});
+  // auto: the paper's layout for a handful of scenes, the summary for more.
+  const auto layout =
+      parse_choice<std::optional<CompareLayout>>("--table", args.table,
+                                                 {{"auto", std::nullopt},
+                                                  {"paper", CompareLayout::paper_table},
+                                                  {"summary", CompareLayout::summary}});
+  output.layout =
+      layout.value_or(spec.scenes.size() <= kPaperTableMaxScenes ? CompareLayout::paper_table
+                                                                 : CompareLayout::summary);
   output.timings = !args.no_timings;
   check_threads(args.threads);
   const int threads = resolve_threads(args.threads);
@@ -171,24 +162,15 @@ int compare_command(const CompareArgs& args) {
     sweep_temp_files(args.out);
   }
 
-  g_compare_stop.store(0);
-  std::signal(SIGINT, on_compare_signal);
-  std::signal(SIGTERM, on_compare_signal);
-  struct RestoreSignals {
-    ~RestoreSignals() {
-      std::signal(SIGINT, SIG_DFL);
-      std::signal(SIGTERM, SIG_DFL);
-    }
-  } restore;
-
-  const int total = static_cast<int>(experiment_jobs(spec).size());
+  const StopOnSignals signals;
+  const int total = static_cast<int>(job_count(spec));
   Progress progress(!args.quiet, total);
   const ExperimentRun run = run_experiment(
       spec, threads, [&](int done, int) { progress.update(done); },
-      [] { return g_compare_stop.load() != 0; });
+      [] { return StopOnSignals::stop_requested(); });
   if (!run.complete) {
     progress.interrupted();
-    const int sig = g_compare_stop.load();
+    const int sig = StopOnSignals::signal_number();
     std::fprintf(stderr, "multinav: stopped by signal %d after %d of %d runs; nothing written\n",
                  sig, run.done, total);
     return 128 + sig;

@@ -4,9 +4,7 @@
 // Exit status: 0 done; 2 bad options or input (nothing written); 130 / 143 stopped by SIGINT /
 // SIGTERM, within a genome's evaluation or one interval of a training run; the checkpoint of the
 // last complete generation, if any, is the one to resume from.
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -22,17 +20,6 @@
 
 namespace multinav::cli {
 namespace {
-
-// The one piece of global mutable state: the number of the signal that asked training to stop
-// (0: none). Set by the handler; polled between generations and, through the Trainer's stop
-// callback, by the fitness threads before every genome and every interval of a training run (a
-// lock-free atomic is safe in both roles).
-std::atomic<int> g_stop_signal{0};
-static_assert(std::atomic<int>::is_always_lock_free);
-
-extern "C" void on_stop_signal(int sig) {
-  g_stop_signal.store(sig);
-}
 
 struct TrainArgs {
   /// The options that shape the result, one per row of training_option_table() and
@@ -128,37 +115,39 @@ void progress(const GaState& state, const TrainingOptions& o, double elapsed_s, 
   std::fflush(stderr);
 }
 
-int train_command(TrainArgs& args) {
-  check_threads(args.threads);
+/// Where a training starts: its options and, when resuming, the checkpoint's state.
+struct TrainingStart {
   TrainingOptions options;
-  GaState resumed;
-  bool resuming = false;
-  if (!args.resume.empty()) {
-    const Checkpoint cp =
-        parse_checkpoint(read_text_file(args.resume, kMaxCheckpointBytes), args.resume);
-    // Options that shape the result come from the checkpoint; a differing one is a mistake.
-    const TrainingOptions given = options_from_args(args);
-    const TrainingOptions& c = cp.options;
-    for (const auto& [flag, opt] : args.result_options) {
-      if (opt->count() == 0) continue;
-      const std::string name = flag == "--signed-weights" ? "weights" : flag.substr(2);
-      if (!same_option(given, c, name)) {
-        throw UsageError(flag + " differs from the checkpoint " + args.resume +
-                         " (resume takes the training options from the checkpoint)");
-      }
+  std::optional<GaState> resumed;
+};
+
+/// The options of the command line, or those of --resume's checkpoint (whose outputs stand in for
+/// those not given); a result-shaping option that differs from the checkpoint is a mistake.
+TrainingStart training_start(TrainArgs& args) {
+  if (args.resume.empty()) return {options_from_args(args), std::nullopt};
+  const Checkpoint cp =
+      parse_checkpoint(read_text_file(args.resume, kMaxCheckpointBytes), args.resume);
+  TrainingStart start{options_from_args(args), cp.state};
+  for (const auto& [flag, opt] : args.result_options) {
+    if (opt->count() == 0) continue;
+    const std::string name = flag == "--signed-weights" ? "weights" : flag.substr(2);
+    if (!same_option(start.options, cp.options, name)) {
+      throw UsageError(flag + " differs from the checkpoint " + args.resume +
+                       " (resume takes the training options from the checkpoint)");
     }
-    options = c;
-    resumed = cp.state;
-    resuming = true;
-    if (args.out.empty()) args.out = cp.out_path;
-    if (args.curve.empty()) args.curve = cp.curve_path;
-    if (args.checkpoint.empty()) args.checkpoint = args.resume;
-  } else {
-    options = options_from_args(args);
   }
+  if (args.out.empty()) args.out = cp.out_path;
+  if (args.curve.empty()) args.curve = cp.curve_path;
+  if (args.checkpoint.empty()) args.checkpoint = args.resume;
+  start.options = cp.options;
+  return start;
+}
+
+/// Checks every output before the (long) training starts, so that a typo fails now, not in an
+/// hour: the checkpoint may be the resumed file (it is rewritten), the network and curve may not.
+/// Then sweeps what a SIGKILL may have left of them (temporary files).
+void prepare_outputs(TrainArgs& args) {
   if (args.out.empty()) args.out = "net.json";
-  // Every output is checked before the (long) training starts: a typo fails now, not in an hour.
-  // The checkpoint may be the resumed file (it is rewritten), the network and curve may not.
   std::vector<NamedPath> outputs{{"--out", args.out}};
   if (!args.curve.empty()) outputs.push_back({"--curve", args.curve});
   if (!args.checkpoint.empty()) outputs.push_back({"--checkpoint", args.checkpoint});
@@ -167,23 +156,22 @@ int train_command(TrainArgs& args) {
     const auto not_checkpoint = outputs.begin() + (args.curve.empty() ? 1 : 2);
     check_outputs({outputs.begin(), not_checkpoint}, {{"--resume", args.resume}});
   }
-  // A SIGKILL can leave temporary files of the outputs behind; start (or resume) without them.
   for (const NamedPath& out : outputs) sweep_temp_files(out.path);
+}
+
+int train_command(TrainArgs& args) {
+  check_threads(args.threads);
+  TrainingStart start = training_start(args);
+  const TrainingOptions& options = start.options;
+  const bool resuming = start.resumed.has_value();
+  prepare_outputs(args);
 
   const bool terminal = stderr_is_terminal();
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds_since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
-  g_stop_signal = 0;
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
-  struct RestoreSignals {
-    ~RestoreSignals() {
-      std::signal(SIGINT, SIG_DFL);
-      std::signal(SIGTERM, SIG_DFL);
-    }
-  } restore;
+  const StopOnSignals signals;
 
   if (!args.quiet) {
     std::fprintf(stderr, "%s: %s fitness, preset %s, %d scenes, population %d, %d generations\n",
@@ -194,7 +182,7 @@ int train_command(TrainArgs& args) {
   }
   // Stopped by a signal at `generation` (-1: before the first one was complete).
   auto report_stop = [&](int generation) {
-    const int sig = g_stop_signal.load();
+    const int sig = StopOnSignals::signal_number();
     if (terminal && !args.quiet) std::fputc('\n', stderr);
     const std::string at = generation < 0 ? "before the first generation"
                                           : "at generation " + std::to_string(generation);
@@ -210,7 +198,7 @@ int train_command(TrainArgs& args) {
     }
     return 128 + sig;
   };
-  const auto stop_requested = [] { return g_stop_signal.load() != 0; };
+  const auto stop_requested = [] { return StopOnSignals::stop_requested(); };
   std::optional<Trainer> trainer_storage;
   try {
     trainer_storage.emplace(options, args.threads, stop_requested);
@@ -235,7 +223,7 @@ int train_command(TrainArgs& args) {
   int done_here = 0;
   GaState state;
   if (resuming) {
-    state = std::move(resumed);
+    state = std::move(*start.resumed);
   } else {
     try {
       state = trainer.initial();
@@ -248,7 +236,7 @@ int train_command(TrainArgs& args) {
   int complete = state.generation;  // the generation of the last checkpoint
   try {
     while (!trainer.done(state)) {
-      if (g_stop_signal != 0) break;
+      if (StopOnSignals::stop_requested()) break;
       // Stopped inside a step, `state` is half-stepped and is not saved: the last checkpoint is
       // that of the previous generation.
       trainer.step(state);
@@ -259,7 +247,7 @@ int train_command(TrainArgs& args) {
   } catch (const TrainingStopped&) {
     return report_stop(complete);
   }
-  if (g_stop_signal != 0 && !trainer.done(state)) return report_stop(state.generation);
+  if (StopOnSignals::stop_requested() && !trainer.done(state)) return report_stop(state.generation);
   save(state);
   write_file_atomic(args.out, format_network_file(trained_network_file(options, state)));
   if (!args.quiet) {
