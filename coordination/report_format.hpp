@@ -21,6 +21,9 @@ enum class Role {
 
 /// The roles' names in reports, in the enum's order.
 inline constexpr std::array<std::string_view, 3> kRoleNames{"free", "zero", "partial"};
+/// What each role means, in words, in the enum's order (the drawings' legends, the viewer).
+inline constexpr std::array<std::string_view, 3> kRoleMeanings{"not in a conflict",
+                                                               "keeps its plan", "yields"};
 
 /// The role a report names `name`, if any.
 inline std::optional<Role> parse_role_name(std::string_view name) {

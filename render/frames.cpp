@@ -248,6 +248,12 @@ void draw_title_and_clock(DisplayList& dl, const ReportView& report, const Frame
   dl.text(clock, {S * (1 - side), top_y}, fs_top, kInk, Anchor::right);
 }
 
+/// "zero: keeps its plan": a role's name and meaning, as the viewer's legend says it.
+std::string role_label(Role role) {
+  const auto i = static_cast<std::size_t>(role);
+  return std::string(kRoleNames[i]) + ": " + std::string(kRoleMeanings[i]);
+}
+
 /// The legend bar's symbols, in order.
 enum class LegendMark { zero, partial, critical, d_min, contact };
 
@@ -286,8 +292,8 @@ void draw_legend(DisplayList& dl, const ReportView& report, const FrameState& f,
   const float S = f.S;
   const std::string dmin = "d_min ring (" + tick_label(report.d_min_m, 0.01) + " m)";
   const std::array<std::pair<LegendMark, std::string>, 5> items = {{
-      {LegendMark::zero, "zero: keeps its plan"},
-      {LegendMark::partial, "partial: yields"},
+      {LegendMark::zero, role_label(Role::zero)},
+      {LegendMark::partial, role_label(Role::partial)},
       {LegendMark::critical, "critical robot"},
       {LegendMark::d_min, dmin},
       {LegendMark::contact, "contact"},

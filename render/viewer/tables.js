@@ -6,9 +6,6 @@
 
 const fmt = (v, digits) => (v === null || v === undefined ? '–' : v.toFixed(digits));
 
-// What each role means, in words (the legend under the arena says the same).
-const ROLE_MEANING = { free: 'not in a conflict', zero: 'keeps its plan', partial: 'yields' };
-
 function setText(parent, tag, text, className) {
   const node = document.createElement(tag);
   node.textContent = text;
@@ -19,11 +16,11 @@ function setText(parent, tag, text, className) {
 
 /** What robot `index` does in interval k, in words. */
 function describeNow(model, index, k) {
-  const { roles } = model.tables;
+  const { roles, role_meanings: meanings } = model.tables;
   const d = model.decisionsInForce(k)[index];
   if (!d) return `interval ${k}: no decision recorded (no critical robot: heading for its goal, or parked)`;
   const towards = d.critical === null ? 'no critical robot' : `critical robot ${d.critical}`;
-  return `interval ${k}, round ${d.round}: ${roles[d.role]}: ${ROLE_MEANING[roles[d.role]]}; ${towards}`;
+  return `interval ${k}, round ${d.round}: ${roles[d.role]}: ${meanings[d.role]}; ${towards}`;
 }
 
 /** Robot r's facts: reached, travel time against its straight-line time, violations, yields. */
@@ -53,7 +50,7 @@ function factsTable(model, r, own) {
 
 /** A robot's decisions, one row each; a click on a row seeks to its interval. */
 function decisionTable(model, own, seek) {
-  const { roles } = model.tables;
+  const { roles, role_meanings: meanings } = model.tables;
   const table = document.createElement('table');
   table.id = 'decision-table';
   const head = table.createTHead().insertRow();
@@ -61,7 +58,7 @@ function decisionTable(model, own, seek) {
     ['crit', 'its critical robot'], ['dist', 'distance to it [m]'],
     ['angle', 'angle from the goal line to it [°]'], ['dev', 'deviation taken [°]'],
     ['accel', 'acceleration taken [m/s²]'],
-    ['role', roles.map((name) => `${name} (${ROLE_MEANING[name]})`).join(', ')]];
+    ['role', roles.map((name, code) => `${name} (${meanings[code]})`).join(', ')]];
   for (const [name, meaning] of headers) setText(head, 'th', name).title = meaning;
   const body = table.createTBody();
   for (const d of own) {
@@ -131,6 +128,15 @@ function buildHeader(model) {
   });
 }
 
+/** The legend's role entries (data-role="name"): the role's name and meaning. */
+function fillRoleLegend(model) {
+  const { roles, role_meanings: meanings } = model.tables;
+  for (const node of document.querySelectorAll('#legend [data-role]')) {
+    const code = model.tables.role[node.dataset.role];
+    node.appendChild(document.createTextNode(`${roles[code]}: ${meanings[code]}`));
+  }
+}
+
 /** The parts that follow the state: the clock and the selected robot's panel. */
 function createTables(model, state, actions) {
   const el = (id) => document.getElementById(id);
@@ -177,6 +183,9 @@ function createTables(model, state, actions) {
     updateClock,
     showRobotPanel,
     buildEvents: () => buildEvents(model, state, actions),
-    buildHeader: () => buildHeader(model),
+    buildHeader: () => {
+      buildHeader(model);
+      fillRoleLegend(model);
+    },
   };
 }

@@ -240,10 +240,13 @@ std::string viewer_tables_json() {
   for (const std::uint32_t rgb : render::kRobotPaletteHex) palette.push_back(render::css_hex(rgb));
   json roles = json::array();
   for (const std::string_view name : kRoleNames) roles.push_back(name);
+  json meanings = json::array();
+  for (const std::string_view meaning : kRoleMeanings) meanings.push_back(meaning);
   return json{{"palette", std::move(palette)},
               {"line_styles", render::kLineStyleCount},
               {"contact", render::css_hex(render::kContactRedHex)},
-              {"roles", std::move(roles)}}
+              {"roles", std::move(roles)},
+              {"role_meanings", std::move(meanings)}}
       .dump();
 }
 

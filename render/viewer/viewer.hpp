@@ -27,7 +27,7 @@ std::string viewer_data_json(const render::ReportView& report);
 /// as #viewer-tables): "palette", the robots' colours of render/palette.hpp as "#rrggbb";
 /// "line_styles", after how many rounds of the palette the styles repeat; "contact", the contact
 /// colour; "roles", the role names of the report format, whose indices are the role codes of the
-/// data's decisions.
+/// data's decisions, and "role_meanings", what each means in words.
 std::string viewer_tables_json();
 
 /// `text` compressed (zlib format) and base64-encoded: how the page carries its data, which the

@@ -171,6 +171,9 @@ TEST(ViewerPage, RoleCodesIndexTheRoleNamesItCarries) {
   ASSERT_LT(static_cast<std::size_t>(code), tables["roles"].size());
   EXPECT_EQ(tables["roles"][code], "partial");
   EXPECT_EQ(tables["roles"].size(), kRoleNames.size());
+  ASSERT_EQ(tables["role_meanings"].size(), kRoleNames.size());
+  EXPECT_EQ(tables["role_meanings"][code],
+            std::string(kRoleMeanings[static_cast<int>(Role::partial)]));
 }
 
 TEST(ViewerPage, DataKeepsTheDecisionsAndDecimatesThePath) {

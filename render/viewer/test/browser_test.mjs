@@ -104,12 +104,14 @@ const near = (a, b, tolerance) => a.every((v, i) => Math.abs(v - b[i]) <= tolera
 
 /** The robots' colours a page carries (#viewer-tables; viewer_test checks them against the path
  * plot's), as [r, g, b]. */
-function pagePalette(file) {
+function pageTables(file) {
   const html = fs.readFileSync(file, 'utf8');
   const match = html.match(/<script type="application\/json" id="viewer-tables">(.*?)<\/script>/s);
   if (!match) throw new Error(`${file} has no #viewer-tables block`);
-  return JSON.parse(match[1]).palette.map((hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)));
+  return JSON.parse(match[1]);
 }
+const pagePalette = (file) =>
+  pageTables(file).palette.map((hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)));
 
 // --- The report, read here independently of the page. ---
 function positionAt(robot, t) {
@@ -223,6 +225,10 @@ async function testPositionsAndSelection(browser, dir, binary, problems, screens
   await open(page, pageFile, `#t=${t}`);
   check(Math.abs(Number(await page.locator('#clock').getAttribute('data-t')) - t) < 1e-9, `#t=${t} opens at that time`);
   await robotsDrawnAt(page, report, palette, t, 'crossing');
+  const { roles, role_meanings: meanings } = pageTables(pageFile);
+  const legend = await page.locator('#legend').textContent();
+  check(['zero', 'partial'].every((name) => legend.includes(`${name}: ${meanings[roles.indexOf(name)]}`)),
+    `the legend explains the roles from the page's tables (${legend.trim().replace(/\s+/g, ' ')})`);
 
   // The same pixels at the start: robots have moved, so most must now show something else.
   await open(page, pageFile, '#t=0');
