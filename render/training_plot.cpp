@@ -127,26 +127,29 @@ TrainingCurve load_training_csv(const std::string& path) {
   return parse_training_csv(read_text_file(path, kMaxInputBytes), path);
 }
 
-DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font& font) {
-  const float S = static_cast<float>(size);
-  const float u = std::max(0.5f, S / 1600.0f);
-  DisplayList dl;
-  dl.width = dl.height = size;
-  const float px0 = 0.12f * S, px1 = 0.96f * S, py0 = 0.09f * S, py1 = 0.88f * S;
+namespace {
 
+/// The plot's frame and the two axes fitted to the curve; `ystep` is the linear axis' tick step.
+struct TrainingAxes {
+  float px0, px1, py0, py1;
+  Axis x, y;
+  double ystep = 1;
+};
+
+TrainingAxes fit_training_axes(const TrainingCurve& curve, float S) {
+  TrainingAxes a{0.12f * S, 0.96f * S, 0.09f * S, 0.88f * S, {}, {}, 1};
   double lo = curve.rows.front().best_fitness, hi = lo;
   for (const auto& r : curve.rows) {
     lo = std::min({lo, r.best_fitness, r.mean_fitness});
     hi = std::max({hi, r.best_fitness, r.mean_fitness});
   }
-  Axis x{static_cast<double>(curve.rows.front().generation),
-         static_cast<double>(curve.rows.back().generation), false, px0, px1};
-  if (x.hi <= x.lo) x.lo -= 0.5, x.hi += 0.5;
-  Axis y;
-  y.p0 = py1;
-  y.p1 = py0;
+  a.x = Axis{static_cast<double>(curve.rows.front().generation),
+             static_cast<double>(curve.rows.back().generation), false, a.px0, a.px1};
+  if (a.x.hi <= a.x.lo) a.x.lo -= 0.5, a.x.hi += 0.5;
+  Axis& y = a.y;
+  y.p0 = a.py1;
+  y.p1 = a.py0;
   y.log = lo > 0 && hi / lo > 100.0;
-  double ystep = 1;
   if (y.log) {
     y.lo = std::pow(10.0, std::floor(std::log10(lo)));
     y.hi = std::pow(10.0, std::ceil(std::log10(hi)));
@@ -154,38 +157,43 @@ DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font
     // Every quantity in halves: hi - lo overflows to inf for fitness near +-DBL_MAX (-9e307 and
     // 9e307), which made the step 1.0 and the tick loop below never advance.
     const double half_span = hi > lo ? hi / 2 - lo / 2 : std::max(0.5, std::abs(hi) / 2);
-    ystep = nice_step(half_span * 1.1, 4);  // = nice_step(span * 1.1, 8), without overflow
+    a.ystep = nice_step(half_span * 1.1, 4);  // = nice_step(span * 1.1, 8), without overflow
     const double pad = hi > lo ? 0.0 : half_span;
-    y.lo = std::max(-std::numeric_limits<double>::max(), std::floor((lo - pad) / ystep) * ystep);
-    y.hi = std::min(std::numeric_limits<double>::max(), std::ceil((hi + pad) / ystep) * ystep);
-    if (y.hi <= y.lo) y.hi = y.lo + ystep;
+    y.lo =
+        std::max(-std::numeric_limits<double>::max(), std::floor((lo - pad) / a.ystep) * a.ystep);
+    y.hi = std::min(std::numeric_limits<double>::max(), std::ceil((hi + pad) / a.ystep) * a.ystep);
+    if (y.hi <= y.lo) y.hi = y.lo + a.ystep;
   }
+  return a;
+}
 
-  const float fs_tick = 0.0125f * S, fs_axis = 0.0145f * S;
+/// Grid lines and tick labels of both axes.
+void draw_training_grid(DisplayList& dl, const TrainingAxes& a, float S, float u, float fs_tick,
+                        const Font& font) {
   const Stroke grid{kGridGrey, std::max(1.0f, u)};
   // Vertical grid and generation ticks.
-  const double xstep = std::max(1.0, nice_step(x.hi - x.lo, 10));
-  const double g0 = std::ceil(x.lo / xstep) * xstep;
-  const long gn = training_tick_count(g0, x.hi, xstep);
+  const double xstep = std::max(1.0, nice_step(a.x.hi - a.x.lo, 10));
+  const double g0 = std::ceil(a.x.lo / xstep) * xstep;
+  const long gn = training_tick_count(g0, a.x.hi, xstep);
   for (long gi = 0; gi < gn; ++gi) {
     const double g = g0 + static_cast<double>(gi) * xstep;
-    const float p = x.map(g);
-    dl.line({p, py0}, {p, py1}, grid);
-    dl.text(tick_label(g, xstep), {p, py1 + 0.006f * S + 1.15f * fs_tick}, fs_tick, kInk,
+    const float p = a.x.map(g);
+    dl.line({p, a.py0}, {p, a.py1}, grid);
+    dl.text(tick_label(g, xstep), {p, a.py1 + 0.006f * S + 1.15f * fs_tick}, fs_tick, kInk,
             Anchor::centre);
   }
   // Horizontal grid and fitness ticks.
   auto ytick = [&](double v, const std::string& label, bool major) {
-    const float p = y.map(v);
-    dl.line({px0, p}, {px1, p}, major ? grid : Stroke{Rgba{240, 240, 240, 255}, grid.width});
+    const float p = a.y.map(v);
+    dl.line({a.px0, p}, {a.px1, p}, major ? grid : Stroke{Rgba{240, 240, 240, 255}, grid.width});
     if (major) {
-      dl.text(label, {px0 - 0.008f * S, p + font.cap_height(fs_tick) / 2}, fs_tick, kInk,
+      dl.text(label, {a.px0 - 0.008f * S, p + font.cap_height(fs_tick) / 2}, fs_tick, kInk,
               Anchor::right);
     }
   };
-  if (y.log) {
-    const int e0 = static_cast<int>(std::lround(std::log10(y.lo)));
-    const int e1 = static_cast<int>(std::lround(std::log10(y.hi)));
+  if (a.y.log) {
+    const int e0 = static_cast<int>(std::lround(std::log10(a.y.lo)));
+    const int e1 = static_cast<int>(std::lround(std::log10(a.y.hi)));
     const int every = std::max(1, (e1 - e0 + 9) / 10);
     for (int e = e0; e <= e1; ++e) {
       const double v = std::pow(10.0, e);
@@ -199,31 +207,25 @@ DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font
     }
   } else {
     // Counted, not accumulated: the loop ends whatever the magnitudes.
-    const long n = training_tick_count(y.lo, y.hi, ystep);
+    const long n = training_tick_count(a.y.lo, a.y.hi, a.ystep);
     for (long i = 0; i < n; ++i) {
-      const double v = y.lo + static_cast<double>(i) * ystep;
-      ytick(v, tick_label(v, ystep), true);
+      const double v = a.y.lo + static_cast<double>(i) * a.ystep;
+      ytick(v, tick_label(v, a.ystep), true);
     }
   }
-  dl.rect(px0, py0, px1, py1, std::nullopt, Stroke{kGrey, 2.0f * u});
-  dl.text("generation", {(px0 + px1) / 2, py1 + 0.006f * S + 1.15f * fs_tick + 1.7f * fs_axis},
-          fs_axis, kInk, Anchor::centre);
-  dl.text(y.log ? "fitness (log scale)" : "fitness", {0.035f * S, (py0 + py1) / 2}, fs_axis, kInk,
-          Anchor::centre, true);
-  const std::string title = "Training convergence \u00b7 " +
-                            std::filesystem::path(curve.source).filename().string() + " \u00b7 " +
-                            std::to_string(curve.rows.size()) + " generations";
-  dl.text(title, {S / 2, 0.055f * S}, fit(font, title, 0.019f * S, 0.94f * S), kInk,
-          Anchor::centre);
+}
 
-  // Curves (points at non-positive values cannot be drawn on a log axis; there are none, since
-  // log scale is only chosen when every value is positive).
+/// The best and mean curves and their legend, top right inside the plot.
+void draw_training_curves(DisplayList& dl, const TrainingCurve& curve, const TrainingAxes& a,
+                          float S, float u, const Font& font) {
+  // Points at non-positive values cannot be drawn on a log axis; there are none, since log scale
+  // is only chosen when every value is positive.
   const Rgba best_c = robot_colour(0), mean_c = robot_colour(1);
   std::vector<Point> best, mean;
   for (const auto& r : curve.rows) {
-    const float px = x.map(static_cast<double>(r.generation));
-    best.push_back({px, y.map(r.best_fitness)});
-    mean.push_back({px, y.map(r.mean_fitness)});
+    const float px = a.x.map(static_cast<double>(r.generation));
+    best.push_back({px, a.y.map(r.best_fitness)});
+    mean.push_back({px, a.y.map(r.mean_fitness)});
   }
   const Stroke best_s{best_c, 3.0f * u}, mean_s{mean_c, 3.0f * u, Dash::dashed};
   if (best.size() == 1) {
@@ -233,13 +235,12 @@ DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font
     dl.polyline(mean, mean_s);
     dl.polyline(best, best_s);
   }
-  // Legend, top right inside the plot.
   const float fs = 0.013f * S, row = 0.026f * S;
   const float lw =
       0.05f * S +
       std::max(font.text_width("best fitness", fs), font.text_width("mean fitness", fs)) +
       0.03f * S;
-  const float lx1 = px1 - 0.015f * S, lx0 = lx1 - lw, ly0 = py0 + 0.015f * S;
+  const float lx1 = a.px1 - 0.015f * S, lx0 = lx1 - lw, ly0 = a.py0 + 0.015f * S;
   dl.rect(lx0, ly0, lx1, ly0 + 2.6f * row, Rgba{255, 255, 255, 235}, Stroke{kGridGrey, 1.5f * u});
   const float base_off = row / 2 + font.cap_height(fs) / 2;
   for (int k = 0; k < 2; ++k) {
@@ -248,6 +249,30 @@ DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font
             k == 0 ? best_s : mean_s);
     dl.text(k == 0 ? "best fitness" : "mean fitness", {lx0 + 0.062f * S, ry + base_off}, fs, kInk);
   }
+}
+
+}  // namespace
+
+DisplayList build_training_plot(const TrainingCurve& curve, int size, const Font& font) {
+  const float S = static_cast<float>(size);
+  const float u = std::max(0.5f, S / 1600.0f);
+  DisplayList dl;
+  dl.width = dl.height = size;
+  const TrainingAxes a = fit_training_axes(curve, S);
+  const float fs_tick = 0.0125f * S, fs_axis = 0.0145f * S;
+  draw_training_grid(dl, a, S, u, fs_tick, font);
+  dl.rect(a.px0, a.py0, a.px1, a.py1, std::nullopt, Stroke{kGrey, 2.0f * u});
+  dl.text("generation",
+          {(a.px0 + a.px1) / 2, a.py1 + 0.006f * S + 1.15f * fs_tick + 1.7f * fs_axis}, fs_axis,
+          kInk, Anchor::centre);
+  dl.text(a.y.log ? "fitness (log scale)" : "fitness", {0.035f * S, (a.py0 + a.py1) / 2}, fs_axis,
+          kInk, Anchor::centre, true);
+  const std::string title = "Training convergence \u00b7 " +
+                            std::filesystem::path(curve.source).filename().string() + " \u00b7 " +
+                            std::to_string(curve.rows.size()) + " generations";
+  dl.text(title, {S / 2, 0.055f * S}, fit(font, title, 0.019f * S, 0.94f * S), kInk,
+          Anchor::centre);
+  draw_training_curves(dl, curve, a, S, u, font);
   return dl;
 }
 
