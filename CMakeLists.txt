@@ -67,6 +67,25 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 find_package(Threads REQUIRED)
+# MPI (Debian: libopenmpi-dev, openmpi-bin) for `mpirun -n K multinav compare|train`: AUTO uses
+# it when found, ON requires it, OFF builds without (the commands then run in one process).
+set(MULTINAV_MPI AUTO CACHE STRING "Build with MPI: AUTO, ON or OFF")
+set_property(CACHE MULTINAV_MPI PROPERTY STRINGS AUTO ON OFF)
+# The C API only (no deprecated C++ bindings).
+set(MPI_CXX_SKIP_MPICXX ON)
+set(MULTINAV_HAVE_MPI OFF)
+if(MULTINAV_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(MULTINAV_HAVE_MPI ON)
+elseif(MULTINAV_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(MULTINAV_HAVE_MPI ON)
+  endif()
+elseif(NOT MULTINAV_MPI STREQUAL "OFF")
+  message(FATAL_ERROR "MULTINAV_MPI must be AUTO, ON or OFF, not ${MULTINAV_MPI}")
+endif()
+message(STATUS "multinav: MPI ${MULTINAV_HAVE_MPI}")
 
 # Before the subdirectories: tools/python adds its pytest suite to ctest.
 if(MULTINAV_BUILD_TESTS)

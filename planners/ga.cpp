@@ -178,10 +178,19 @@ void GeneticAlgorithm::evaluate(GaState& state) {
       source[i] = it->second;
     }
   }
-  parallel_for(static_cast<int>(todo.size()), threads_, [&](int t) {
-    const int i = todo[t];
-    state.fitness[i] = fitness_(state.population[i]);
-  });
+  if (batch_) {
+    std::vector<BitString> genomes;
+    genomes.reserve(todo.size());
+    for (int i : todo) genomes.push_back(state.population[i]);
+    const std::vector<double> values = batch_(genomes);
+    if (values.size() != todo.size()) throw std::logic_error("GA: the batch fitness lost values");
+    for (std::size_t t = 0; t < todo.size(); ++t) state.fitness[todo[t]] = values[t];
+  } else {
+    parallel_for(static_cast<int>(todo.size()), threads_, [&](int t) {
+      const int i = todo[t];
+      state.fitness[i] = fitness_(state.population[i]);
+    });
+  }
   evaluations_ += static_cast<long long>(todo.size());
   for (int i = 0; i < pop; ++i) {
     if (source[i] >= 0) state.fitness[i] = state.fitness[source[i]];

@@ -65,6 +65,9 @@ struct GaState {
 using FitnessFunction = std::function<double(const BitString&)>;
 /// Optional: a canonical form such that equal forms have equal fitness (evaluations are reused).
 using CanonicalFunction = std::function<BitString(const BitString&)>;
+/// Optional: the fitness of several genomes at once, in their order (e.g. shared among the ranks
+/// of an MPI job); must give what FitnessFunction gives for each.
+using BatchFitnessFunction = std::function<std::vector<double>(const std::vector<BitString>&)>;
 
 // parallel_for and resolve_threads: scenes/foundation/parallel.hpp.
 
@@ -82,6 +85,8 @@ class GeneticAlgorithm {
   const GaParams& params() const { return params_; }
   /// Fitness evaluations actually computed (not reused) so far.
   long long evaluations() const { return evaluations_; }
+  /// Evaluates each generation's new genomes with `batch` instead of the thread pool.
+  void set_batch_fitness(BatchFitnessFunction batch) { batch_ = std::move(batch); }
 
  private:
   void evaluate(GaState& state);
@@ -91,6 +96,7 @@ class GeneticAlgorithm {
   int bits_;
   FitnessFunction fitness_;
   CanonicalFunction canonical_;
+  BatchFitnessFunction batch_;
   int threads_;
   long long evaluations_ = 0;
   // Fitness of the canonical forms of the previous generation: a pure cache, it never changes a

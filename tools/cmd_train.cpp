@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 
+#include "coordination/studies/rank_group.hpp"
 #include "coordination/studies/training.hpp"
 #include "planners/genome.hpp"
 #include "scenes/foundation/file_io.hpp"
@@ -165,6 +166,12 @@ int train_command(TrainArgs& args) {
   const TrainingOptions& options = start.options;
   const bool resuming = start.resumed.has_value();
   prepare_outputs(args);
+  // The ranks of an MPI job share the fitness evaluations; rank 0 alone writes and reports. Made
+  // once the input is checked: bad input ends every rank the same way before any MPI call. (Every
+  // rank swept the outputs' temporary files above: none is written before all ranks have joined
+  // the first generation's hand-out.)
+  const std::unique_ptr<RankGroup> group = make_rank_group();
+  if (!group->leader()) args.quiet = true;
 
   const bool terminal = stderr_is_terminal();
   const auto t0 = std::chrono::steady_clock::now();
@@ -183,6 +190,7 @@ int train_command(TrainArgs& args) {
   // Stopped by a signal at `generation` (-1: before the first one was complete).
   auto report_stop = [&](int generation) {
     const int sig = StopOnSignals::signal_number();
+    if (!group->leader()) return 128 + sig;
     if (terminal && !args.quiet) std::fputc('\n', stderr);
     const std::string at = generation < 0 ? "before the first generation"
                                           : "at generation " + std::to_string(generation);
@@ -201,7 +209,7 @@ int train_command(TrainArgs& args) {
   const auto stop_requested = [] { return StopOnSignals::stop_requested(); };
   std::optional<Trainer> trainer_storage;
   try {
-    trainer_storage.emplace(options, args.threads, stop_requested);
+    trainer_storage.emplace(options, args.threads, stop_requested, group.get());
   } catch (const TrainingStopped&) {
     return report_stop(-1);
   }
@@ -212,11 +220,13 @@ int train_command(TrainArgs& args) {
   }
 
   auto save = [&](const GaState& state) {
-    if (!args.checkpoint.empty()) {
-      write_file_atomic(args.checkpoint,
-                        format_checkpoint(Checkpoint{options, state, args.out, args.curve}));
-    }
-    if (!args.curve.empty()) write_file_atomic(args.curve, format_curve_csv(state));
+    group->leader_does([&] {
+      if (!args.checkpoint.empty()) {
+        write_file_atomic(args.checkpoint,
+                          format_checkpoint(Checkpoint{options, state, args.out, args.curve}));
+      }
+      if (!args.curve.empty()) write_file_atomic(args.curve, format_curve_csv(state));
+    });
   };
 
   const auto loop_start = std::chrono::steady_clock::now();
@@ -249,7 +259,9 @@ int train_command(TrainArgs& args) {
   }
   if (StopOnSignals::stop_requested() && !trainer.done(state)) return report_stop(state.generation);
   save(state);
-  write_file_atomic(args.out, format_network_file(trained_network_file(options, state)));
+  group->leader_does([&] {
+    write_file_atomic(args.out, format_network_file(trained_network_file(options, state)));
+  });
   if (!args.quiet) {
     std::fprintf(stderr,
                  "wrote %s: best fitness %s, %d hidden neurons, %lld evaluations, %s wall\n",

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "coordination/studies/rank_group.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const multinav::PeerRankFailed& e) {
+    // Another rank of the MPI job failed and printed why; this one ends with the same status.
+    return e.exit_status();
   } catch (const std::invalid_argument& e) {
     // multinav::InputError (every input file, the command line, file access) is one; so are the
     // libraries' argument checks the user's input reaches (an unknown planner name, ...).

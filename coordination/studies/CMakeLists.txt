@@ -4,6 +4,15 @@ add_library(multinav_studies
   training.cpp
   experiment.cpp
   experiment_summary.cpp
-  experiment_format.cpp)
+  experiment_format.cpp
+  rank_group.cpp)
 target_include_directories(multinav_studies PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_studies PUBLIC multinav_coordination)
+# The ranks of `mpirun -n K`: the MPI calls are in rank_group_mpi.cpp alone, linked privately, so
+# nothing else includes mpi.h and a build without MPI has the same interface (one process).
+if(MULTINAV_HAVE_MPI)
+  target_sources(multinav_studies PRIVATE rank_group_mpi.cpp)
+  target_link_libraries(multinav_studies PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(multinav_studies PRIVATE rank_group_local_only.cpp)
+endif()

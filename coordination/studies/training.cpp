@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 
@@ -86,30 +87,113 @@ FitnessBreakdown finish(FitnessBreakdown b, const Network& net, const FitnessPen
 
 }  // namespace
 
+namespace {
+
+// Training scene k run once with the oracle; its decisions in the order of the observer's calls.
+std::vector<ImitationDecision> scene_decisions(const TrainingOptions& options, const Params& params,
+                                               int k, const TrainingStop& stop) {
+  const Scene scene = training_scene(options, params, k);
+  OracleOptions oo;
+  oo.arena = scene.arena();
+  const OraclePlanner oracle(oo);
+  std::vector<ImitationDecision> out;
+  std::mutex m;  // the observer's calls are not promised to be on one thread
+  RunOptions ro;
+  ro.box2d = false;
+  ro.path_every_s = 0.0;
+  ro.record_decisions = false;
+  ro.observer = [&](const PlanRequest& req, const PlanCommand& cmd) {
+    if (req.critical < 0) return;
+    std::lock_guard<std::mutex> lock(m);
+    out.push_back(record_decision(req, cmd, scene.arena_w, scene.arena_h));
+  };
+  ro.stop = stop;
+  if (run_scene(scene, params, oracle, ro).stopped) throw TrainingStopped();
+  return out;
+}
+
+// A scene's decisions as bytes, for the ranks of a group (their doubles bit for bit).
+constexpr std::size_t kDecisionDoubles = 16;
+constexpr std::size_t kDecisionBytes = kDecisionDoubles * sizeof(double) + 2;
+
+std::string encode_decisions(const std::vector<ImitationDecision>& decisions) {
+  std::string out;
+  out.reserve(decisions.size() * kDecisionBytes);
+  for (const ImitationDecision& d : decisions) {
+    const std::array<double, kDecisionDoubles> x = {
+        d.closeness,    d.frontness,   d.turn_sign,   d.target_deviation,
+        d.target_accel, d.self.p.x(),  d.self.p.y(),  d.self.heading,
+        d.self.v,       d.goal_line,   d.other_p.x(), d.other_p.y(),
+        d.other_v.x(),  d.other_v.y(), d.arena_w,     d.arena_h};
+    out.append(reinterpret_cast<const char*>(x.data()), sizeof x);
+    out += static_cast<char>(d.may_hit);
+    out += static_cast<char>(d.may_leave);
+  }
+  return out;
+}
+
+std::vector<ImitationDecision> decode_decisions(const std::string& bytes) {
+  if (bytes.size() % kDecisionBytes != 0) {
+    throw std::logic_error("training: a rank sent a truncated set of decisions");
+  }
+  std::vector<ImitationDecision> out(bytes.size() / kDecisionBytes);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    std::array<double, kDecisionDoubles> x;
+    const char* at = bytes.data() + k * kDecisionBytes;
+    std::memcpy(x.data(), at, sizeof x);
+    ImitationDecision& d = out[k];
+    d.closeness = x[0];
+    d.frontness = x[1];
+    d.turn_sign = x[2];
+    d.target_deviation = x[3];
+    d.target_accel = x[4];
+    d.self.p = Vec2(x[5], x[6]);
+    d.self.heading = x[7];
+    d.self.v = x[8];
+    d.goal_line = x[9];
+    d.other_p = Vec2(x[10], x[11]);
+    d.other_v = Vec2(x[12], x[13]);
+    d.arena_w = x[14];
+    d.arena_h = x[15];
+    d.may_hit = at[sizeof x] != 0;
+    d.may_leave = at[sizeof x + 1] != 0;
+  }
+  return out;
+}
+
+// A group's stop poll from a training's: 1 stands for "a signal" (the command knows which).
+SharedStop shared_stop(const TrainingStop& stop) {
+  return [stop] { return stop && stop() ? 1 : 0; };
+}
+
+bool shared(const RankGroup* group) {
+  return group != nullptr && group->size() > 1;
+}
+
+}  // namespace
+
 ImitationSet build_imitation_set(const TrainingOptions& options, int threads,
-                                 const TrainingStop& stop) {
+                                 const TrainingStop& stop, RankGroup* group) {
   ImitationSet set;
   set.params = preset_params(options.preset);
   std::vector<std::vector<ImitationDecision>> per_scene(options.scenes);
-  parallel_for(options.scenes, threads, [&](int k) {
-    const Scene scene = training_scene(options, set.params, k);
-    OracleOptions oo;
-    oo.arena = scene.arena();
-    const OraclePlanner oracle(oo);
-    std::vector<ImitationDecision>& out = per_scene[k];
-    std::mutex m;  // the observer's calls are not promised to be on one thread
-    RunOptions ro;
-    ro.box2d = false;
-    ro.path_every_s = 0.0;
-    ro.record_decisions = false;
-    ro.observer = [&](const PlanRequest& req, const PlanCommand& cmd) {
-      if (req.critical < 0) return;
-      std::lock_guard<std::mutex> lock(m);
-      out.push_back(record_decision(req, cmd, scene.arena_w, scene.arena_h));
-    };
-    ro.stop = stop;
-    if (run_scene(scene, set.params, oracle, ro).stopped) throw TrainingStopped();
-  });
+  if (shared(group)) {
+    const SharedRun run = group->share(
+        options.scenes, threads,
+        [&](int k) -> std::optional<std::string> {
+          try {
+            return encode_decisions(scene_decisions(options, set.params, k, stop));
+          } catch (const TrainingStopped&) {
+            return std::nullopt;
+          }
+        },
+        true, shared_stop(stop));
+    if (run.stopped()) throw TrainingStopped();
+    for (int k = 0; k < options.scenes; ++k) per_scene[k] = decode_decisions(run.payloads[k]);
+  } else {
+    parallel_for(options.scenes, threads,
+                 [&](int k) { per_scene[k] = scene_decisions(options, set.params, k, stop); });
+  }
   set.scene_begin.push_back(0);
   for (const auto& v : per_scene) {
     set.decisions.insert(set.decisions.end(), v.begin(), v.end());
@@ -225,7 +309,7 @@ FitnessBreakdown travel_time_fitness(const Network& net, std::span<const Scene> 
   return finish(b, net, penalties);
 }
 
-Trainer::Trainer(const TrainingOptions& options, int threads, TrainingStop stop)
+Trainer::Trainer(const TrainingOptions& options, int threads, TrainingStop stop, RankGroup* group)
     : options_(options),
       stop_(std::move(stop)),
       params_(preset_params(options.preset)),
@@ -241,11 +325,34 @@ Trainer::Trainer(const TrainingOptions& options, int threads, TrainingStop stop)
           [](const BitString& g) { return canonical_genome(g); }, threads) {
   const int nthreads = resolve_threads(threads);
   if (options_.fitness == FitnessMode::imitation) {
-    set_ = build_imitation_set(options_, nthreads, stop_);
+    set_ = build_imitation_set(options_, nthreads, stop_, group);
   } else {
     scenes_.resize(options_.scenes);
     parallel_for(options_.scenes, nthreads,
                  [&](int k) { scenes_[k] = training_scene(options_, params_, k); });
+  }
+  if (shared(group)) {
+    // Each generation's new genomes are shared among the ranks; the fitness values travel bit
+    // for bit, so every rank's GA takes the same steps.
+    ga_.set_batch_fitness([this, group, nthreads](const std::vector<BitString>& genomes) {
+      const SharedRun run = group->share(
+          static_cast<int>(genomes.size()), nthreads,
+          [&](int i) -> std::optional<std::string> {
+            try {
+              const double fitness = evaluate(genomes[i]).fitness;
+              return std::string(reinterpret_cast<const char*>(&fitness), sizeof fitness);
+            } catch (const TrainingStopped&) {
+              return std::nullopt;
+            }
+          },
+          true, shared_stop(stop_));
+      if (run.stopped()) throw TrainingStopped();
+      std::vector<double> values(genomes.size());
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        std::memcpy(&values[i], run.payloads[i].data(), sizeof(double));
+      }
+      return values;
+    });
   }
 }
 

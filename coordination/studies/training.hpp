@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "coordination/studies/rank_group.hpp"
 #include "planners/ga.hpp"
 #include "planners/nn_file.hpp"
 #include "planners/nn_network.hpp"
@@ -87,7 +88,7 @@ class TrainingStopped : public std::runtime_error {
 /// Runs every training scene once with the oracle (analytic executor, in parallel over scenes)
 /// and records its decisions. Deterministic for any thread count.
 ImitationSet build_imitation_set(const TrainingOptions& options, int threads,
-                                 const TrainingStop& stop = {});
+                                 const TrainingStop& stop = {}, RankGroup* group = nullptr);
 
 /// The penalty checks of one imitation decision for a command.
 struct DecisionPenalty {
@@ -132,7 +133,12 @@ FitnessBreakdown travel_time_fitness(const Network& net, std::span<const Scene> 
 /// The GA over genomes with the chosen fitness. Construction does the precomputation.
 class Trainer {
  public:
-  Trainer(const TrainingOptions& options, int threads, TrainingStop stop = {});
+  /// With a `group` of several ranks (mpirun), the imitation set's scenes and each generation's
+  /// fitness evaluations are shared among them (RankGroup::share); every rank then holds the
+  /// same state, so the genome, curve and checkpoints are those of one process, for any K. The
+  /// group must outlive the Trainer; every rank calls the same steps.
+  Trainer(const TrainingOptions& options, int threads, TrainingStop stop = {},
+          RankGroup* group = nullptr);
   // The GA's fitness function refers to this object.
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
