@@ -1,0 +1,58 @@
+#!/bin/sh
+# `mpirun -n 3 multinav train` (issue 27) against one process: the same network file, curve and
+# checkpoint state; --resume of a stopped MPI training with another K; bad input ends every rank
+# with status 2 and writes nothing. Usage: mpi_test.sh MULTINAV MPIEXEC
+set -eu
+multinav=$1
+mpiexec=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cd "$dir"
+mpi() { n=$1; shift; "$mpiexec" --allow-run-as-root --oversubscribe -n "$n" "$@"; }
+fail() { echo "FAIL: $*" >&2; exit 1; }
+train="--scenes 6 --population 12 --generations 5 --threads 1 --quiet"
+
+"$multinav" train $train --out one.json --curve one.csv --checkpoint one.ckpt
+mpi 3 "$multinav" train $train --out three.json --curve three.csv --checkpoint three.ckpt
+cmp one.json three.json || fail "train: network differs under mpirun -n 3"
+cmp one.csv three.csv || fail "train: curve differs under mpirun -n 3"
+# The checkpoints differ only in the output paths they name.
+sed 's/three\./one./g' three.ckpt | cmp - one.ckpt || fail "train: checkpoint differs"
+
+# Stopped under K = 3 (SIGINT once a generation's checkpoint exists), resumed under K = 2.
+# (mpirun itself in the background, so that $! is its process: a background shell ignores SIGINT.)
+"$mpiexec" --allow-run-as-root --oversubscribe -n 3 "$multinav" train --scenes 6 --population 12 \
+  --generations 400 --threads 1 --quiet --out long.json --checkpoint long.ckpt &
+pid=$!
+i=0
+while [ ! -s long.ckpt ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
+kill -INT $pid
+status=0
+wait $pid || status=$?
+[ "$status" -ne 0 ] || fail "stopped training exited 0"
+[ ! -e long.json ] || fail "a stopped training wrote its network"
+gen=$(sed 's/.*"generation":\([0-9]*\).*/\1/' long.ckpt)
+[ "$gen" -lt 400 ] || fail "the training was not stopped"
+# The checkpoint's own generation count is kept on resume; one process to the same end for
+# comparison.
+"$mpiexec" --allow-run-as-root --oversubscribe -n 2 "$multinav" train --resume long.ckpt \
+  --threads 1 --quiet --generations 400 &
+pid=$!
+sleep 1
+kill -INT $pid
+wait $pid || true
+gen2=$(sed 's/.*"generation":\([0-9]*\).*/\1/' long.ckpt)
+[ "$gen2" -ge "$gen" ] || fail "resume under K = 2 went back from generation $gen to $gen2"
+cp long.ckpt resumed.ckpt
+sed 's/"generations":400/"generations":'"$((gen2 + 2))"'/' resumed.ckpt >short.ckpt
+mpi 2 "$multinav" train --resume short.ckpt --threads 1 --quiet --out resumed.json
+"$multinav" train --scenes 6 --population 12 --generations $((gen2 + 2)) --threads 1 --quiet \
+  --out straight.json
+cmp resumed.json straight.json || fail "stop under K = 3 and resume under K = 2 differ"
+
+# Bad input: every rank ends with status 2 and nothing is written.
+status=0
+mpi 3 "$multinav" train --population 1 --out bad.json 2>err.txt || status=$?
+[ "$status" -eq 2 ] || fail "bad input: status $status, expected 2"
+[ ! -e bad.json ] || fail "bad input wrote output"
+echo "mpi_test: ok"
