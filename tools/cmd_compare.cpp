@@ -17,6 +17,8 @@
 #include <utility>
 
 #include "coordination/studies/experiment_format.hpp"
+#include "coordination/studies/experiment_ranks.hpp"
+#include "coordination/studies/rank_group.hpp"
 #include "planners/planner.hpp"
 #include "scenes/foundation/file_io.hpp"
 #include "scenes/foundation/parallel.hpp"
@@ -159,28 +161,36 @@ int compare_command(const CompareArgs& args) {
     }
     if (!args.net_path.empty()) inputs.push_back({"--net", args.net_path});
     check_outputs({{"--out", args.out}}, inputs);
-    sweep_temp_files(args.out);
   }
+  // The ranks of an MPI job share the jobs; rank 0 alone shows progress and writes. Made once
+  // the input is checked: bad input ends every rank the same way before any MPI call.
+  const std::unique_ptr<RankGroup> group = make_rank_group();
+  if (!args.out.empty() && group->leader()) sweep_temp_files(args.out);
 
   const StopOnSignals signals;
   const int total = static_cast<int>(job_count(spec));
-  Progress progress(!args.quiet, total);
-  const ExperimentRun run = run_experiment(
-      spec, threads, [&](int done, int) { progress.update(done); },
+  Progress progress(!args.quiet && group->leader(), total);
+  const ExperimentRun run = run_experiment_shared(
+      spec, threads, *group, [&](int done, int) { progress.update(done); },
       [] { return StopOnSignals::stop_requested(); });
   if (!run.complete) {
-    progress.interrupted();
     const int sig = StopOnSignals::signal_number();
-    std::fprintf(stderr, "multinav: stopped by signal %d after %d of %d runs; nothing written\n",
-                 sig, run.done, total);
+    if (group->leader()) {
+      progress.interrupted();
+      std::fprintf(stderr, "multinav: stopped by signal %d after %d of %d runs; nothing written\n",
+                   sig, run.done, total);
+    }
     return 128 + sig;
   }
-  const std::string text = format_experiment(spec, run.results, output);
-  if (args.out.empty()) {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-  } else {
-    write_file_atomic(args.out, text);
-  }
+  group->leader_does([&] {
+    const std::string text = format_experiment(spec, run.results, output);
+    if (args.out.empty()) {
+      std::fwrite(text.data(), 1, text.size(), stdout);
+      std::fflush(stdout);
+    } else {
+      write_file_atomic(args.out, text);
+    }
+  });
   return 0;
 }
 

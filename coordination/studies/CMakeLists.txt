@@ -5,6 +5,7 @@ add_library(multinav_studies
   experiment.cpp
   experiment_summary.cpp
   experiment_format.cpp
+  experiment_ranks.cpp
   rank_group.cpp)
 target_include_directories(multinav_studies PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(multinav_studies PUBLIC multinav_coordination)

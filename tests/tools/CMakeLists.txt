@@ -9,9 +9,9 @@ foreach(_test cli_test signals_test reliability_test)
   endif()
   add_dependencies(${_test} multinav)
 endforeach()
-# `mpirun -n 3 multinav train` against one process (issue 27), only when MPI is found.
+# `mpirun -n 3 multinav compare|train` against one process (issue 27), only when MPI is found.
 if(MULTINAV_HAVE_MPI)
-  add_test(NAME mpi_train_test
+  add_test(NAME mpi_test
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:multinav> ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(mpi_train_test PROPERTIES TIMEOUT 300)
+  set_tests_properties(mpi_test PROPERTIES TIMEOUT 300)
 endif()

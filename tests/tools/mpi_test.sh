@@ -1,7 +1,8 @@
 #!/bin/sh
-# `mpirun -n 3 multinav train` (issue 27) against one process: the same network file, curve and
-# checkpoint state; --resume of a stopped MPI training with another K; bad input ends every rank
-# with status 2 and writes nothing. Usage: mpi_test.sh MULTINAV MPIEXEC
+# `mpirun -n 3 multinav compare|train` (issue 27) against one process: compare's output byte for
+# byte, train's network file, curve and checkpoint; a signal ends every rank with nothing written;
+# --resume of a stopped MPI training with another K; bad input ends every rank with status 2 and
+# writes nothing. Usage: mpi_test.sh MULTINAV MPIEXEC
 set -eu
 multinav=$1
 mpiexec=$2
@@ -10,6 +11,32 @@ trap 'rm -rf "$dir"' EXIT
 cd "$dir"
 mpi() { n=$1; shift; "$mpiexec" --allow-run-as-root --oversubscribe -n "$n" "$@"; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
+compare="compare --random 12 --robots 8 --seed 5 --planners nn,pfm,orca --strategies 1,2 --threads 1"
+"$multinav" $compare --format json --no-timings --quiet >one-compare.json
+mpi 3 "$multinav" $compare --format json --no-timings --quiet >three-compare.json
+cmp one-compare.json three-compare.json || fail "compare: json differs under mpirun -n 3"
+mpi 3 "$multinav" $compare --format md --no-timings --quiet --out three-compare.md
+"$multinav" $compare --format md --no-timings --quiet --out one-compare.md
+cmp one-compare.md three-compare.md || fail "compare: md differs under mpirun -n 3"
+# Progress comes from rank 0 alone: one final line.
+mpi 3 "$multinav" $compare --format csv --no-timings --out three.csv 2>progress.txt
+[ "$(grep -c 'compare: 72/72 runs' progress.txt)" -eq 1 ] || fail "compare: progress not from rank 0 alone"
+# A signal: every rank stops, nothing is written.
+"$mpiexec" --allow-run-as-root --oversubscribe -n 3 "$multinav" compare --random 400 --robots 8 \
+  --planners pfm,orca --threads 1 --quiet --out stopped.md &
+pid=$!
+sleep 2
+kill -INT $pid
+status=0
+wait $pid || status=$?
+[ "$status" -ne 0 ] || fail "stopped compare exited 0"
+[ ! -e stopped.md ] || fail "a stopped compare wrote its output"
+ls | grep -q '^stopped\.md' && fail "a stopped compare left a temporary file"
+status=0
+mpi 3 "$multinav" compare --random 2 --planners nn,bogus --out bad.md 2>err.txt || status=$?
+[ "$status" -eq 2 ] || fail "compare, bad input: status $status, expected 2"
+[ ! -e bad.md ] || fail "compare, bad input wrote output"
+
 train="--scenes 6 --population 12 --generations 5 --threads 1 --quiet"
 
 "$multinav" train $train --out one.json --curve one.csv --checkpoint one.ckpt

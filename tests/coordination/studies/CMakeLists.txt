@@ -15,3 +15,10 @@ if(MULTINAV_HAVE_MPI)
                    $<TARGET_FILE:rank_group_test>)
   set_tests_properties(rank_group_mpi_test PROPERTIES TIMEOUT 300)
 endif()
+multinav_add_test(experiment_ranks_test experiment_ranks_test.cpp LIBS multinav_studies)
+if(MULTINAV_HAVE_MPI)
+  add_test(NAME experiment_ranks_mpi_test
+           COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 3
+                   $<TARGET_FILE:experiment_ranks_test>)
+  set_tests_properties(experiment_ranks_mpi_test PROPERTIES TIMEOUT 300)
+endif()
