@@ -23,6 +23,17 @@ function(multinav_add_test name)
   add_dependencies(multinav_tests ${name})
 endfunction()
 
+# multinav_add_mpi_test(NAME TARGET): TARGET's tests again as the 3 ranks of an MPI job (issue 27),
+# when MPI is found.
+function(multinav_add_mpi_test name target)
+  if(MULTINAV_HAVE_MPI)
+    add_test(NAME ${name}
+             COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe
+                     ${MPIEXEC_NUMPROC_FLAG} 3 $<TARGET_FILE:${target}>)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+  endif()
+endfunction()
+
 add_subdirectory(scenes)
 add_subdirectory(engine)
 add_subdirectory(planners)

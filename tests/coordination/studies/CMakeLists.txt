@@ -9,16 +9,6 @@ multinav_add_test(experiment_test experiment_test.cpp LIBS multinav_studies)
 multinav_add_test(input_files_test input_files_test.cpp LIBS multinav_studies)
 # The ranks of an MPI job (issue 27): one process, and under mpirun -n 3 when MPI is found.
 multinav_add_test(rank_group_test rank_group_test.cpp LIBS multinav_studies)
-if(MULTINAV_HAVE_MPI)
-  add_test(NAME rank_group_mpi_test
-           COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 3
-                   $<TARGET_FILE:rank_group_test>)
-  set_tests_properties(rank_group_mpi_test PROPERTIES TIMEOUT 300)
-endif()
+multinav_add_mpi_test(rank_group_mpi_test rank_group_test)
 multinav_add_test(experiment_ranks_test experiment_ranks_test.cpp LIBS multinav_studies)
-if(MULTINAV_HAVE_MPI)
-  add_test(NAME experiment_ranks_mpi_test
-           COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 3
-                   $<TARGET_FILE:experiment_ranks_test>)
-  set_tests_properties(experiment_ranks_mpi_test PROPERTIES TIMEOUT 300)
-endif()
+multinav_add_mpi_test(experiment_ranks_mpi_test experiment_ranks_test)
