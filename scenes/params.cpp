@@ -9,6 +9,7 @@
 
 #include "scenes/foundation/geometry.hpp"
 #include "scenes/foundation/options.hpp"
+#include "scenes/foundation/suggest.hpp"
 
 namespace multinav {
 namespace {
@@ -189,38 +190,11 @@ std::string_view enum_name(const std::array<std::pair<Enum, std::string_view>, N
   return options::choice_name<Enum>(names, value);
 }
 
-/// Levenshtein distance, for "did you mean" suggestions; names are short.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string unknown_name_message(std::string_view name) {
-  std::string message = "unknown parameter \"" + std::string(name) + "\"";
-  std::string_view best;
-  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
-  for (const ParamRow& row : kRows) {
-    const std::size_t d = edit_distance(name, row.info.name);
-    if (d < best_distance) {
-      best_distance = d;
-      best = row.info.name;
-    }
-  }
-  // Only suggest what looks like a typo, not an unrelated name.
-  const bool close = best_distance <= std::max<std::size_t>(2, best.size() / 3);
-  const bool prefix = !name.empty() && best.size() > name.size() && best.starts_with(name);
-  if (close || prefix) message += "; did you mean \"" + std::string(best) + "\"?";
-  return message;
+  std::vector<std::string_view> names;
+  names.reserve(kRows.size());
+  for (const ParamRow& row : kRows) names.push_back(row.info.name);
+  return "unknown parameter \"" + std::string(name) + "\"" + did_you_mean(name, names);
 }
 
 }  // namespace

@@ -2,17 +2,21 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <string_view>
+#include <vector>
 
 #include "render/render.hpp"
 #include "scenes/foundation/file_io.hpp"
 #include "scenes/foundation/options.hpp"
 #include "scenes/foundation/parallel.hpp"
+#include "scenes/foundation/suggest.hpp"
 
 namespace multinav::cli {
 
@@ -58,6 +62,12 @@ std::optional<std::uint64_t> bytes_of(const std::string& text) {
   return value << shift;
 }
 
+std::string joined(const std::vector<std::string_view>& names) {
+  std::string text;
+  for (const std::string_view name : names) text += (text.empty() ? "" : ", ") + std::string(name);
+  return text;
+}
+
 }  // namespace
 
 StopOnSignals::StopOnSignals() {
@@ -73,6 +83,47 @@ StopOnSignals::~StopOnSignals() {
 
 int StopOnSignals::signal_number() {
   return g_stop_signal.load();
+}
+
+std::string unknown_name_message(const CLI::App& app, int argc, const char* const* argv) {
+  const CLI::App* command = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--") break;  // positionals only from here on
+    const std::string where = command == &app ? "" : command->get_name() + ": ";
+    if (arg.starts_with("--")) {
+      const std::string name(arg.substr(0, arg.find('=')));
+      if (command->get_option_no_throw(name) != nullptr) continue;
+      std::vector<std::string> spelled;  // "--" + each long name
+      for (const CLI::Option* option : command->get_options()) {
+        for (const std::string& long_name : option->get_lnames())
+          spelled.push_back("--" + long_name);
+      }
+      const std::vector<std::string_view> options(spelled.begin(), spelled.end());
+      return where + "unknown option " + name + did_you_mean(name, options);
+    }
+    if (arg.starts_with("-")) continue;  // a short option, or a negative number given to one
+    const std::vector<const CLI::App*> subcommands = command->get_subcommands({});
+    const bool takes_positionals =
+        !command
+             ->get_options([](const CLI::Option* option) {
+               return option->get_lnames().empty() && option->get_snames().empty();
+             })
+             .empty();
+    // Otherwise a positional argument or an option's value.
+    if (subcommands.empty() || takes_positionals) continue;
+    const auto found = std::find_if(subcommands.begin(), subcommands.end(),
+                                    [&](const CLI::App* sub) { return sub->check_name(argv[i]); });
+    if (found != subcommands.end()) {
+      command = *found;
+      continue;
+    }
+    std::vector<std::string_view> names;
+    for (const CLI::App* sub : subcommands) names.push_back(sub->get_name());
+    return where + "unknown command \"" + std::string(arg) + "\"" + did_you_mean(arg, names) +
+           " (commands: " + joined(names) + ")";
+  }
+  return {};
 }
 
 void add_threads_option(CLI::App* cmd, int& threads, const std::string& who) {

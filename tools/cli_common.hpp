@@ -33,6 +33,11 @@ class StopOnSignals {
   StopOnSignals& operator=(const StopOnSignals&) = delete;
 };
 
+/// After a parse error: the first word of argv that names no subcommand or no option of the
+/// (sub)command it is given to, as a message with a "did you mean" suggestion ("run: unknown
+/// option --planer; did you mean \"--planner\"?"); empty when every name is known.
+std::string unknown_name_message(const CLI::App& app, int argc, const char* const* argv);
+
 /// Whether stderr is a terminal (progress bars) or a file/pipe (plain lines).
 bool stderr_is_terminal();
 

@@ -2,7 +2,7 @@
 # MULTINAV_EXE is the binary under test; MULTINAV_SANITIZED drops the address-space limits that
 # AddressSanitizer's shadow memory cannot live with.
 foreach(_test cli_test signals_test reliability_test)
-  multinav_add_test(${_test} ${_test}.cpp LIBS nlohmann_json::nlohmann_json)
+  multinav_add_test(${_test} ${_test}.cpp LIBS nlohmann_json::nlohmann_json multinav_foundation)
   target_compile_definitions(${_test} PRIVATE MULTINAV_EXE="$<TARGET_FILE:multinav>")
   if(MULTINAV_SANITIZE)
     target_compile_definitions(${_test} PRIVATE MULTINAV_SANITIZED=1)

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "process_util.hpp"
+#include "scenes/foundation/version.hpp"
 
 namespace multinav::test {
 namespace {
@@ -136,6 +137,32 @@ TEST_F(Cli, CommandLineValues) {
   expect_usage_error({"run", "crossing", "--no-such-option"}, "--no-such-option");
   expect_usage_error({"scene", "random", "--robots", "1e99"}, "--robots");
   expect_usage_error({}, "subcommand");
+}
+
+// Issue 28: --version prints the one version definition; a mistyped command or option is named
+// with the closest known one, exit 2, nothing written.
+TEST_F(Cli, VersionAndSuggestions) {
+  const ProcessResult version = run({"--version"});
+  EXPECT_EQ(version.status, 0) << version.err;
+  EXPECT_EQ(version.out, "multinav " + std::string(multinav::version_text()) + "\n");
+  EXPECT_EQ(version.out.rfind("multinav " + std::string(multinav::version()), 0), 0u);
+  EXPECT_FALSE(multinav::version().empty());
+
+  expect_rejected({"rn", "crossing"},
+                  {"unknown command \"rn\"", "did you mean \"run\"?", "commands: run, scene"});
+  expect_rejected({"scene", "rnadom", "--robots", "4"},
+                  {"scene: unknown command \"rnadom\"", "did you mean \"random\"?"});
+  expect_rejected({"xyzzy"}, {"unknown command \"xyzzy\" (commands: run"});
+  expect_rejected({"run", "crossing", "--planer", "pfm", "--report", work("r.json")},
+                  {"run: unknown option --planer", "did you mean \"--planner\"?"});
+  expect_rejected({"render", in("r.json"), "--plto=p.png"},
+                  {"render: unknown option --plto", "did you mean \"--plot\"?"});
+  expect_rejected({"compare", "--planers", "pfm"}, {"did you mean \"--planners\"?"});
+  // Nothing close: no suggestion, still the option named.
+  const ProcessResult far = run({"run", "crossing", "--completely-different"});
+  EXPECT_EQ(far.status, 2);
+  EXPECT_NE(far.err.find("unknown option --completely-different"), std::string::npos) << far.err;
+  EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;
 }
 
 TEST_F(Cli, MissingFilesAndFolders) {
