@@ -84,8 +84,7 @@ class VideoPipe {
                                      dims,   "-r",           rate,        "-i",    "-",
                                      "-an",  "-pix_fmt",     "yuv420p"};
     // MP4 and QuickTime: the index goes first, so a browser plays the video while it loads.
-    std::string ext = p.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lower_extension(path);
     if (ext == ".mp4" || ext == ".m4v" || ext == ".mov") {
       args.insert(args.end(), {"-movflags", "+faststart"});
     }
@@ -205,20 +204,45 @@ void write_path_plot(const ReportView& report, const PlotOptions& options,
   write_path_plot(report, options, out);
 }
 
-PlotOutputs plot_outputs(const std::string& plot, const std::string& svg) {
-  PlotOutputs out;
-  std::string ext = std::filesystem::path(plot).extension().string();
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".pdf") {
-    out.pdf = plot;
-  } else if (ext == ".svg") {
-    out.svg = plot;
-  } else {
-    out.png = plot;
+  return ext;
+}
+
+void check_extension(std::string_view option, const std::string& path,
+                     std::span<const std::string_view> extensions) {
+  const std::string ext = lower_extension(path);
+  for (const std::string_view allowed : extensions) {
+    if (ext == allowed) return;
+  }
+  std::string supported;
+  for (const std::string_view allowed : extensions) {
+    supported += (supported.empty() ? "" : ", ") + std::string(allowed);
+  }
+  throw RenderError(
+      std::string(option) + " " + path + ": " +
+      (ext.empty() ? std::string("no file extension") : "unsupported format \"" + ext + "\"") +
+      " (supported: " + supported + ")");
+}
+
+PlotOutputs plot_outputs(const std::string& plot, const std::string& svg, const std::string& pdf) {
+  static constexpr std::array<std::string_view, 1> kSvg{".svg"}, kPdf{".pdf"};
+  PlotOutputs out;
+  if (!plot.empty()) {
+    check_extension("--plot", plot, kPlotExtensions);
+    const std::string ext = lower_extension(plot);
+    (ext == ".pdf" ? out.pdf : ext == ".svg" ? out.svg : out.png) = plot;
   }
   if (!svg.empty()) {
+    check_extension("--svg", svg, kSvg);
     if (!out.svg.empty()) throw RenderError("two SVG outputs (--plot " + plot + " and --svg)");
     out.svg = svg;
+  }
+  if (!pdf.empty()) {
+    check_extension("--pdf", pdf, kPdf);
+    if (!out.pdf.empty()) throw RenderError("two PDF outputs (--plot " + plot + " and --pdf)");
+    out.pdf = pdf;
   }
   return out;
 }
@@ -278,6 +302,7 @@ long write_frames(const ReportView& report, const FrameOptions& options,
   if (frames_dir.empty() && video_path.empty()) throw RenderError("frames: no output given");
   std::string ffmpeg;
   if (!video_path.empty()) {
+    check_extension("--video", video_path, kVideoExtensions);
     ffmpeg = find_program(options.ffmpeg);
     if (ffmpeg.empty()) {
       throw RenderError(

@@ -8,8 +8,10 @@
 // before rendering starts: every output path is checked first and every file is written atomically.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -182,6 +184,19 @@ std::vector<int> parse_robot_list(const std::string& text);
 /// Throws RenderError when an id in options.robots is not in the report.
 void check_robot_subset(const ReportView& report, const PlotOptions& options);
 
+/// The extensions (lower case) that choose a path plot's format, and those of the video containers
+/// ffmpeg is asked for. An output whose name ends otherwise (any case) is refused before any work.
+inline constexpr std::array<std::string_view, 3> kPlotExtensions{".png", ".svg", ".pdf"};
+inline constexpr std::array<std::string_view, 6> kVideoExtensions{".mp4", ".m4v",  ".mov",
+                                                                  ".mkv", ".webm", ".avi"};
+
+/// `path`'s extension in lower case (".png"), empty for none.
+std::string lower_extension(const std::string& path);
+/// Throws RenderError naming `option`, `path` and the supported extensions unless `path` ends in
+/// one of `extensions` (any case).
+void check_extension(std::string_view option, const std::string& path,
+                     std::span<const std::string_view> extensions);
+
 /// Where a path plot goes: any of the three may be empty, not all.
 struct PlotOutputs {
   std::string png, svg, pdf;
@@ -219,8 +234,10 @@ void write_path_plot(const ReportView& report, const PlotOptions& options,
 long write_frames(const ReportView& report, const FrameOptions& options,
                   const std::string& frames_dir, const std::string& video_path);
 
-/// Outputs for a `--plot` file (PNG, or SVG / PDF by its extension) and an `--svg` file.
-PlotOutputs plot_outputs(const std::string& plot, const std::string& svg);
+/// Outputs for a `--plot` file (PNG, SVG or PDF by its extension), an `--svg` and a `--pdf` file
+/// (any may be empty). Throws RenderError for another extension or two outputs of one format.
+PlotOutputs plot_outputs(const std::string& plot, const std::string& svg,
+                         const std::string& pdf = {});
 /// Checks a frame folder: an existing writable folder (false), or one that can be created in an
 /// existing writable parent (true). Throws FileError otherwise.
 bool check_frame_folder(const std::string& frames_dir);

@@ -1,10 +1,12 @@
 // `multinav render REPORT.json ...` and `multinav render-training CURVE.csv ...`: thin wrappers
 // over render/render.hpp. Every argument and every output location is checked before anything is
 // drawn, so a bad request exits 2 and leaves no file behind.
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "render/render.hpp"
@@ -53,23 +55,21 @@ void run_render(const RenderArgs& a, bool size_given, bool fps_given) {
   render::check_size(frames.size);
   render::check_fps(a.fps);
   frames.fps = a.fps;
+  if (!a.video.empty()) render::check_extension("--video", a.video, render::kVideoExtensions);
   if (!a.video.empty() && render::find_program(frames.ffmpeg).empty()) {
     throw UsageError(
         "--video needs ffmpeg, which is not installed; install it with "
         "`apt-get install ffmpeg` (or write PNG frames with --frames DIR)");
   }
-  // All outputs checked before the first one is drawn: writable, distinct, not the report.
-  render::PlotOutputs plots = render::plot_outputs(a.plot, a.svg);
-  if (!a.pdf.empty()) {
-    if (!plots.pdf.empty()) throw UsageError("render: two PDF outputs (--plot and --pdf)");
-    plots.pdf = a.pdf;
-  }
+  // All outputs checked before the first one is drawn: writable, distinct, not the report, and
+  // each plot's format known from its extension.
   std::vector<NamedPath> outputs;
   if (!a.plot.empty()) outputs.push_back({"--plot", a.plot});
   if (!a.svg.empty()) outputs.push_back({"--svg", a.svg});
   if (!a.pdf.empty()) outputs.push_back({"--pdf", a.pdf});
   if (!a.video.empty()) outputs.push_back({"--video", a.video});
   check_outputs(outputs, {{"report", a.report}});
+  const render::PlotOutputs plots = render::plot_outputs(a.plot, a.svg, a.pdf);
   const bool create_frames_dir = !a.frames.empty() && render::check_frame_folder(a.frames);
   if (stderr_is_terminal()) {
     frames.progress = [](long done, long total) {
@@ -127,6 +127,9 @@ void run_training(const TrainingArgs& a) {
   if (!a.plot.empty()) outputs.push_back({"--plot", a.plot});
   if (!a.svg.empty()) outputs.push_back({"--svg", a.svg});
   check_outputs(outputs, {{"curve", a.csv}});
+  static constexpr std::array<std::string_view, 1> kPng{".png"}, kSvg{".svg"};
+  if (!a.plot.empty()) render::check_extension("--plot", a.plot, kPng);
+  if (!a.svg.empty()) render::check_extension("--svg", a.svg, kSvg);
   const render::TrainingCurve curve = render::load_training_csv(a.csv);
   render::PlotOptions options;
   options.size = a.size;

@@ -85,9 +85,8 @@ int run_command(const RunArgs& args) {
   const Params params =
       resolve_run_params(loaded, preset, parse_param_overrides(args.params), planner.get());
 
-  // Every output checked before the run: writable, distinct, and none of them an input.
-  // --plot writes PNG, or SVG / PDF by its extension.
-  const render::PlotOutputs plot_out = render::plot_outputs(args.plot_path, args.svg_path);
+  // Every output checked before the run: writable, distinct, none of them an input, and each
+  // plot's format known from its extension (--plot: PNG, SVG or PDF).
   const bool plotting = !args.plot_path.empty() || !args.svg_path.empty();
   const bool drawing = plotting || !args.frames_dir.empty();
   std::vector<NamedPath> outputs, inputs;
@@ -98,6 +97,7 @@ int run_command(const RunArgs& args) {
   if (loaded.source == args.scene) inputs.push_back({"scene", args.scene});
   if (!args.net_path.empty()) inputs.push_back({"--net", args.net_path});
   check_outputs(outputs, inputs);
+  const render::PlotOutputs plot_out = render::plot_outputs(args.plot_path, args.svg_path);
   bool create_frames_dir = false;
   if (!args.frames_dir.empty()) {
     create_frames_dir = render::check_frame_folder(args.frames_dir);

@@ -165,6 +165,37 @@ TEST_F(Cli, VersionAndSuggestions) {
   EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;
 }
 
+// Issue 28: an image's format follows its file's extension (any case); another extension is
+// refused, naming the file and the supported ones, before the report is read or the scene run.
+TEST_F(Cli, ImageFormatsFollowTheExtension) {
+  const std::string report = in("r.json");
+  ASSERT_EQ(run({"run", "crossing", "--analytic", "--quiet", "--report", report}).status, 0);
+  expect_rejected(
+      {"render", report, "--plot", work("x.jpg")},
+      {"--plot", "x.jpg", "unsupported format \".jpg\"", "supported: .png, .svg, .pdf"});
+  expect_rejected({"render", report, "--plot", work("x")}, {"x: no file extension", ".png"});
+  expect_rejected({"render", report, "--svg", work("x.png")},
+                  {"--svg", "x.png", "supported: .svg"});
+  expect_rejected({"render", report, "--pdf", work("x.svg")},
+                  {"--pdf", "x.svg", "supported: .pdf"});
+  expect_rejected({"render", report, "--video", work("x.png")},
+                  {"--video", "x.png", "supported: .mp4"});
+  expect_rejected({"run", "crossing", "--report", work("r.json"), "--plot", work("p.gif")},
+                  {"--plot", "p.gif", "unsupported format"});
+  expect_rejected({"run", "crossing", "--report", work("r.json"), "--svg", work("p.pdf")},
+                  {"--svg", "p.pdf", "supported: .svg"});
+  const std::string curve = input("c.csv", "generation,best_fitness,mean_fitness\n0,1,0.5\n");
+  expect_rejected({"render-training", curve, "--plot", work("c.svg")},
+                  {"--plot", "c.svg", "supported: .png"});
+  // Known extensions in any case give that format.
+  ASSERT_EQ(run({"render", report, "--plot", work("a.PNG"), "--width-px", "200"}).status, 0);
+  EXPECT_EQ(read_all(work_ / "a.PNG").substr(0, 4), "\x89PNG");
+  ASSERT_EQ(run({"render", report, "--plot", work("a.Svg")}).status, 0);
+  EXPECT_NE(read_all(work_ / "a.Svg").find("<svg"), std::string::npos);
+  ASSERT_EQ(run({"render", report, "--plot", work("a.pdf")}).status, 0);
+  EXPECT_EQ(read_all(work_ / "a.pdf").substr(0, 5), "%PDF-");
+}
+
 TEST_F(Cli, MissingFilesAndFolders) {
   expect_rejected({"scene", "check", in("missing.json")}, {"missing.json", "cannot open"});
   expect_rejected({"run", "crossing", "--planner", "nn", "--net", in("missing.json")},
