@@ -104,9 +104,10 @@ if(MULTINAV_RENDER)
 endif()
 
 # The C++ package (issue 12): `cmake --install` puts the headers under include/multinav/, the
-# libraries under lib/, and lib/cmake/multinav/ holds the config with the targets multinav::core
-# (foundation, scenes, engine, planners, coordination, studies) and multinav::render (the renderer; OSMesa and cairo
-# are opened at run time). tests/consumer is a project built against it.
+# libraries under lib/, the `multinav` program under bin/, and lib/cmake/multinav/ holds the
+# config with the targets multinav::core (foundation, scenes, engine, planners, coordination,
+# studies) and multinav::render (the renderer; OSMesa and cairo are opened at run time).
+# tests/consumer is a project built against it.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 add_library(multinav_core INTERFACE)
@@ -125,6 +126,10 @@ if(MULTINAV_RENDER)
 endif()
 install(TARGETS ${MULTINAV_INSTALL_TARGETS} EXPORT multinavTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The `multinav` program goes to bin/ (its own component, so a test can install it alone).
+if(MULTINAV_RENDER)
+  install(TARGETS multinav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT program)
+endif()
 set(_multinav_header_dirs scenes scenes/foundation engine planners coordination coordination/studies)
 if(MULTINAV_RENDER)
   list(APPEND _multinav_header_dirs render)

@@ -9,6 +9,8 @@ foreach(_test cli_test signals_test reliability_test)
   endif()
   add_dependencies(${_test} multinav)
 endforeach()
+# cli_test installs the program (the "program" component) into a temporary prefix and runs it.
+target_compile_definitions(cli_test PRIVATE MULTINAV_CMAKE_COMMAND="${CMAKE_COMMAND}")
 # `mpirun -n 3 multinav compare|train` against one process (issue 27), only when MPI is found.
 if(MULTINAV_HAVE_MPI)
   add_test(NAME mpi_test

@@ -196,6 +196,31 @@ TEST_F(Cli, ImageFormatsFollowTheExtension) {
   EXPECT_EQ(read_all(work_ / "a.pdf").substr(0, 5), "%PDF-");
 }
 
+// Issue 28: `cmake --install` installs the program; it runs from the prefix, outside the build
+// tree, and is the program built here.
+TEST_F(Cli, InstalledProgramRunsFromThePrefix) {
+  const fs::path prefix = tmp_.path() / "prefix";
+  const ProcessResult install =
+      run_process({MULTINAV_CMAKE_COMMAND, "--install", MULTINAV_BINARY_DIR, "--prefix",
+                   prefix.string(), "--component", "program"},
+                  cap_);
+  ASSERT_EQ(install.status, 0) << install.out << install.err;
+  const std::string exe = (prefix / "bin" / "multinav").string();
+  ASSERT_TRUE(fs::exists(exe)) << install.out;
+  ProcessOptions in_prefix;
+  in_prefix.cwd = prefix.string();
+  const ProcessResult version = run_process({exe, "--version"}, cap_, in_prefix);
+  EXPECT_EQ(version.status, 0) << version.err;
+  EXPECT_EQ(version.out, "multinav " + std::string(multinav::version_text()) + "\n");
+  const ProcessResult r =
+      run_process({exe, "run", "crossing", "--quiet", "--report", "r.json", "--plot", "p.svg"},
+                  cap_, in_prefix);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_all(prefix / "r.json").find("\"format\": \"multinav-report/1\""),
+            std::string::npos);
+  EXPECT_NE(read_all(prefix / "p.svg").find("<svg"), std::string::npos);
+}
+
 TEST_F(Cli, MissingFilesAndFolders) {
   expect_rejected({"scene", "check", in("missing.json")}, {"missing.json", "cannot open"});
   expect_rejected({"run", "crossing", "--planner", "nn", "--net", in("missing.json")},
