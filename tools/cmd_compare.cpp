@@ -83,7 +83,8 @@ class Progress {
       std::fprintf(stderr, "\r[%s%s] %d/%d runs, %.1f s, ~%.0f s left ",
                    std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(),
                    done, total_, elapsed, left);
-      if (done == total_) std::fputc('\n', stderr);
+      line_open_ = done != total_;
+      if (!line_open_) std::fputc('\n', stderr);
     } else {
       // Plain lines when not a terminal: about every 10 %, and at the end.
       const int step = std::max(1, total_ / 10);
@@ -92,12 +93,15 @@ class Progress {
       }
     }
   }
-  void interrupted() const {
-    if (enabled_ && terminal_) std::fputc('\n', stderr);
+  /// Ends a line redrawn in place, so that what follows (an error, a stop) starts on its own.
+  void end_line() {
+    if (line_open_) std::fputc('\n', stderr);
+    line_open_ = false;
   }
+  ~Progress() { end_line(); }
 
  private:
-  bool enabled_, terminal_;
+  bool enabled_, terminal_, line_open_ = false;
   int total_;
   std::chrono::steady_clock::time_point start_;
 };
@@ -176,7 +180,7 @@ int compare_command(const CompareArgs& args) {
   if (!run.complete) {
     const int sig = StopOnSignals::signal_number();
     if (group->leader()) {
-      progress.interrupted();
+      progress.end_line();
       std::fprintf(stderr, "multinav: stopped by signal %d after %d of %d runs; nothing written\n",
                    sig, run.done, total);
     }
@@ -186,10 +190,11 @@ int compare_command(const CompareArgs& args) {
     const std::string text = format_experiment(spec, run.results, output);
     if (args.out.empty()) {
       std::fwrite(text.data(), 1, text.size(), stdout);
-      std::fflush(stdout);
     } else {
       write_file_atomic(args.out, text);
+      std::printf("wrote %s (%d runs)\n", args.out.c_str(), total);
     }
+    std::fflush(stdout);
   });
   return 0;
 }

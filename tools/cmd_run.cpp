@@ -1,4 +1,6 @@
 // multinav run: plan and move a scene's robots in Box2D, print what happened, write the report.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -7,6 +9,7 @@
 #include "coordination/cost.hpp"
 #include "coordination/report.hpp"
 #include "coordination/run.hpp"
+#include "coordination/simulation.hpp"
 #include "planners/planner.hpp"
 #include "render/render.hpp"
 #include "render/viewer/viewer.hpp"
@@ -30,6 +33,7 @@ struct RunArgs {
   bool analytic = false;
   bool no_timings = false;
   bool quiet = false;
+  bool progress = false;
   std::string plot_path, svg_path, frames_dir;
   std::string view_path;
   double fps = 10.0;
@@ -39,9 +43,13 @@ struct RunArgs {
   std::uint64_t max_steps = kDefaultMaxPhysicsSteps;
 };
 
-void print_table(const Scene& scene, const Params& params, const RunResult& result,
-                 const std::string& planner, std::span<const ParamDefault> defaults,
-                 const RunArgs& args) {
+/// The per-robot table shows this many rows at most; the report has every robot.
+constexpr std::size_t kTableRobots = 20;
+/// Ids of robots that did not arrive listed below a cut table, at most.
+constexpr std::size_t kListedNotArrived = 20;
+
+void print_header(const Scene& scene, const std::string& planner,
+                  std::span<const ParamDefault> defaults, const RunArgs& args) {
   std::printf("scene %s: %zu robots, planner %s, strategy %d, preset %s\n", scene.name.c_str(),
               scene.robots.size(), planner.c_str(), args.strategy, args.preset.c_str());
   if (!defaults.empty()) {
@@ -52,12 +60,35 @@ void print_table(const Scene& scene, const Params& params, const RunResult& resu
     std::printf("planner defaults over the preset (scene params and --param override them):%s\n",
                 text.c_str());
   }
+}
+
+/// The first kTableRobots robots, then a note naming how many more there are, which of them did
+/// not arrive, and where the full table is.
+void print_robot_table(const RunResult& result, const RunArgs& args) {
   std::printf("%6s %8s %10s %10s %9s %10s\n", "robot", "reached", "travel_s", "straight_s",
               "intervals", "violations");
-  for (const RobotResult& r : result.robots) {
+  const std::size_t shown = std::min(result.robots.size(), kTableRobots);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const RobotResult& r = result.robots[i];
     std::printf("%6d %8s %10.2f %10.2f %9d %10d\n", r.id, r.reached ? "yes" : "NO", r.travel_time_s,
                 r.straight_line_time_s, r.intervals, r.violations);
   }
+  if (shown == result.robots.size()) return;
+  std::string not_arrived;
+  std::size_t count = 0;
+  for (std::size_t i = shown; i < result.robots.size(); ++i) {
+    if (result.robots[i].reached) continue;
+    if (++count <= kListedNotArrived) {
+      not_arrived += (not_arrived.empty() ? "" : ", ") + std::to_string(result.robots[i].id);
+    }
+  }
+  if (count > kListedNotArrived) not_arrived += ", ...";
+  std::printf("... %zu more robots (%zu of them did not arrive%s); every robot is in %s\n",
+              result.robots.size() - shown, count, count > 0 ? (": " + not_arrived).c_str() : "",
+              args.report_path.empty() ? "the report (--report FILE)" : args.report_path.c_str());
+}
+
+void print_summary(const Params& params, const RunResult& result) {
   const double ratio = result.straight_line_time_sum_s > 0.0
                            ? result.total_travel_time_s / result.straight_line_time_sum_s
                            : 0.0;
@@ -70,6 +101,47 @@ void print_table(const Scene& scene, const Params& params, const RunResult& resu
                                             : (">= " + fixed(params.d_min_m, 3)).c_str(),
       result.planning_cpu_s, result.physics_cpu_s);
 }
+
+/// Progress of a run on stderr: simulated time and robots arrived, redrawn in place on a terminal
+/// (after the first half second, so short runs show none), a plain line every 2 s otherwise.
+/// The last line always ends with a newline.
+class RunProgress {
+ public:
+  RunProgress(bool enabled, bool forced, double time_limit_s, std::size_t robots)
+      : enabled_(enabled),
+        forced_(forced),
+        terminal_(stderr_is_terminal()),
+        time_limit_s_(time_limit_s),
+        robots_(robots),
+        start_(std::chrono::steady_clock::now()) {}
+
+  void update(const Simulation& simulation, bool last) {
+    if (!enabled_) return;
+    const double elapsed = seconds_since(start_);
+    const bool due = terminal_ ? elapsed - printed_at_ >= 0.1 : elapsed - printed_at_ >= 2.0;
+    if (!last && (!due || (!forced_ && elapsed < 0.5))) return;
+    if (last && !shown_ && !forced_) return;  // a short run on a terminal: nothing was drawn
+    std::size_t parked = 0;
+    for (const RobotView& robot : simulation.robots()) parked += robot.phase == RobotPhase::parked;
+    std::fprintf(stderr, "%st = %.1f s of %.0f s, %zu/%zu robots arrived, %.1f s%s",
+                 terminal_ ? "\r" : "run: ", simulation.time_s(), time_limit_s_, parked, robots_,
+                 elapsed, terminal_ && !last ? " " : "\n");
+    std::fflush(stderr);
+    printed_at_ = elapsed;
+    shown_ = true;
+  }
+
+ private:
+  static double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  }
+  bool enabled_, forced_, terminal_;
+  double time_limit_s_;
+  std::size_t robots_;
+  std::chrono::steady_clock::time_point start_;
+  double printed_at_ = 0.0;
+  bool shown_ = false;
+};
 
 int run_command(const RunArgs& args) {
   check_strategy_and_path_every(args.strategy, args.path_every_s);
@@ -132,7 +204,15 @@ int run_command(const RunArgs& args) {
   options.box2d = !args.analytic;
   options.path_every_s = args.path_every_s;
   options.threads = args.threads;
-  const RunResult result = run_scene(loaded.scene, params, *planner, options);
+  // run_scene's loop, with progress between intervals.
+  Simulation simulation(loaded.scene, params, *planner, options);
+  RunProgress progress(!args.quiet && (args.progress || stderr_is_terminal()), args.progress,
+                       params.time_limit_s, loaded.scene.robots.size());
+  while (!simulation.done()) {
+    simulation.step();
+    progress.update(simulation, simulation.done());
+  }
+  const RunResult result = simulation.finish();
 
   // All outputs appear together or not at all (a full disk, too many frames: nothing is left).
   StagedOutputs staged;
@@ -167,8 +247,11 @@ int run_command(const RunArgs& args) {
     if (create_frames_dir) std::filesystem::remove(args.frames_dir, ignored);
     throw FileError(staged.translate(e.what()));  // name the file the user asked for
   }
-  if (!args.quiet)
-    print_table(loaded.scene, params, result, planner_name, planner->param_defaults(), args);
+  if (!args.quiet) {
+    print_header(loaded.scene, planner_name, planner->param_defaults(), args);
+    print_robot_table(result, args);
+  }
+  print_summary(params, result);
   return result.collision_free && result.all_reached ? 0 : 1;
 }
 
@@ -204,7 +287,11 @@ void register_run(CLI::App& app, int& exit_code) {
   run->add_flag("--no-timings", args->no_timings,
                 "Write CPU times as null, so identical runs give byte-identical reports");
   add_threads_option(run, args->threads, "Threads for planning and Box2D's sub-steps");
-  run->add_flag("--quiet", args->quiet, "Print nothing (exit status and report only)");
+  run->add_flag("--quiet", args->quiet,
+                "Print only the summary line (no per-robot table, no progress)");
+  run->add_flag("--progress", args->progress,
+                "Show progress on stderr even when it is not a terminal (default: on a terminal, "
+                "for runs longer than half a second)");
   run->add_option("--plot", args->plot_path,
                   "Also draw the path plot here (PNG; SVG or PDF by extension)")
       ->check(file_name());

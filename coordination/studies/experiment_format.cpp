@@ -37,19 +37,49 @@ std::string config_label(const ExperimentSpec& spec, int g, int r) {
 /// A table as rows of cells; the first row is the header.
 using Table = std::vector<std::vector<std::string>>;
 
-std::string markdown(const Table& t) {
+/// The widest markdown line compare writes [characters]: a terminal or a review's width. Wider
+/// tables are split into several, each repeating the first (label) column; csv and json have
+/// every column in one table.
+constexpr std::size_t kMarkdownWidth = 120;
+
+/// The markdown table of columns `columns` of `t` (the first row is the header).
+std::string markdown_columns(const Table& t, const std::vector<std::size_t>& columns) {
   std::string s;
   for (std::size_t i = 0; i < t.size(); ++i) {
     s += "|";
-    for (const std::string& cell : t[i]) s += " " + cell + " |";
+    for (const std::size_t c : columns) s += " " + (c < t[i].size() ? t[i][c] : "") + " |";
     s += "\n";
     if (i == 0) {
       s += "|";
-      for (std::size_t c = 0; c < t[0].size(); ++c) s += c == 0 ? " --- |" : " ---: |";
+      for (const std::size_t c : columns) s += c == 0 ? " --- |" : " ---: |";
       s += "\n";
     }
   }
   return s;
+}
+
+std::string markdown(const Table& t) {
+  if (t.empty()) return {};
+  // A column's width in a line: its widest cell and the " | " around it.
+  std::vector<std::size_t> width(t[0].size(), 0);
+  for (const auto& row : t) {
+    for (std::size_t c = 0; c < row.size() && c < width.size(); ++c) {
+      width[c] = std::max({width[c], row[c].size() + 3, std::size_t{7}});
+    }
+  }
+  std::string s;
+  std::vector<std::size_t> group = {0};
+  std::size_t used = 1 + width[0];
+  for (std::size_t c = 1; c < width.size(); ++c) {
+    if (group.size() > 1 && used + width[c] > kMarkdownWidth) {
+      s += markdown_columns(t, group) + "\n";
+      group = {0};
+      used = 1 + width[0];
+    }
+    group.push_back(c);
+    used += width[c];
+  }
+  return s + markdown_columns(t, group);
 }
 
 std::string csv_cell(const std::string& cell) {
@@ -92,10 +122,13 @@ struct SummaryColumn {
   /// kTiming: a CPU time (md and csv leave it out without timings, json writes null);
   /// kFiniteOrNull: json writes a non-finite value as null (coordination/result_fields.hpp).
   std::uint8_t flags = 0;
+  /// Whether md shows it: md keeps to kMarkdownWidth with the main columns, csv has them all.
+  bool in_md = true;
 };
 
 constexpr std::array<SummaryColumn, 16> kSummaryColumns{{
-    {"scenes", "scenes", "scenes", &SummaryRow::scenes, Shown::count},
+    // md: the scene count is in the table's heading.
+    {"scenes", "scenes", "scenes", &SummaryRow::scenes, Shown::count, 0, 1.0, 0, false},
     {"collision-free", "collision_free_rate", "collision_free_rate",
      &SummaryRow::collision_free_rate, Shown::rate},
     {"all arrived", "all_arrived_rate", "all_reached_rate", &SummaryRow::all_reached_rate,
@@ -103,27 +136,28 @@ constexpr std::array<SummaryColumn, 16> kSummaryColumns{{
     {"contacts/scene", "robot_contacts_per_scene", "robot_contacts_per_scene",
      &SummaryRow::robot_contacts_per_scene, Shown::number, 3},
     {"wall contacts/scene", "wall_contacts_per_scene", "wall_contacts_per_scene",
-     &SummaryRow::wall_contacts_per_scene, Shown::number, 3},
+     &SummaryRow::wall_contacts_per_scene, Shown::number, 3, 1.0, 0, false},
     {"mean T/T_line", "mean_T_over_straight", "mean_T_over_straight", &SummaryRow::mean_ratio,
      Shown::number, 4},
     {"median T/T_line", "median_T_over_straight", "median_T_over_straight",
-     &SummaryRow::median_ratio, Shown::number, 4},
+     &SummaryRow::median_ratio, Shown::number, 4, 1.0, 0, false},
     {"max T/T_line", "max_T_over_straight", "max_T_over_straight", &SummaryRow::max_ratio,
-     Shown::number, 4},
+     Shown::number, 4, 1.0, 0, false},
     {"min clearance [m]", "min_clearance_m", "min_clearance_m", &SummaryRow::min_clearance_m,
      Shown::number, 3, 1.0, kFiniteOrNull},
     {"mean travel time [s]", "mean_travel_time_s", "mean_travel_time_s",
-     &SummaryRow::mean_travel_time_s, Shown::number, 2},
-    {"violations", "violations", "violations", &SummaryRow::violations, Shown::count},
+     &SummaryRow::mean_travel_time_s, Shown::number, 2, 1.0, 0, false},
+    {"violations", "violations", "violations", &SummaryRow::violations, Shown::count, 0, 1.0, 0,
+     false},
     {"", "", "planner_calls", &SummaryRow::planner_calls, Shown::count},
     {"planning CPU/call [us]", "planning_cpu_per_call_us", "", &SummaryRow::planning_cpu_per_call_s,
-     Shown::number, 2, 1e6, kTiming},
+     Shown::number, 2, 1e6, kTiming, false},
     {"", "", "planning_cpu_per_call_s", &SummaryRow::planning_cpu_per_call_s, Shown::number, 0, 1.0,
      kTiming},
     {"planning CPU [s]", "planning_cpu_s", "", &SummaryRow::planning_cpu_s, Shown::number, 4, 1.0,
-     kTiming},
+     kTiming, false},
     {"physics CPU [s]", "physics_cpu_s", "", &SummaryRow::physics_cpu_s, Shown::number, 4, 1.0,
-     kTiming},
+     kTiming, false},
 }};
 
 double column_number(const SummaryColumn& column, const SummaryRow& row) {
@@ -158,7 +192,8 @@ std::vector<std::string> config_cells(const ExperimentSpec& spec, int p, int g, 
 Table summary_table(const ExperimentSpec& spec, const ExperimentSummary& sum,
                     const CompareOutput& output) {
   auto shown = [&](const SummaryColumn& c) {
-    return !c.md_head.empty() && (output.timings || !(c.flags & kTiming));
+    return !c.md_head.empty() && (output.timings || !(c.flags & kTiming)) &&
+           (c.in_md || output.for_scripts());
   };
   std::vector<std::string> head = {"planner", "strategy", "preset"};
   for (const SummaryColumn& c : kSummaryColumns) {
@@ -242,6 +277,38 @@ Table paper_table(const ExperimentSpec& spec, const std::vector<JobResult>& resu
     t.push_back(row);
   }
   return t;
+}
+
+// --- runs that did not complete ---
+
+/// Scenes named per planner at most.
+constexpr std::size_t kListedScenes = 10;
+
+/// For one (strategy, preset): the scenes whose run had a contact or a robot that did not arrive,
+/// per planner (the first kListedScenes, then a count); empty when every run completed.
+std::string incomplete_note(const ExperimentSpec& spec, const std::vector<JobResult>& results,
+                            int g, int r) {
+  std::string note;
+  for (int p = 0; p < static_cast<int>(spec.planners.size()); ++p) {
+    std::string listed;
+    std::size_t count = 0;
+    for (int s = 0; s < static_cast<int>(spec.scenes.size()); ++s) {
+      const RunResult& run = results[job_index(spec, {s, p, g, r})].run;
+      if (run.collision_free && run.all_reached) continue;
+      if (++count > kListedScenes) continue;
+      const std::string why = !run.collision_free && !run.all_reached ? "contact, not all arrived"
+                              : !run.collision_free                   ? "contact"
+                                                                      : "not all arrived";
+      listed += (listed.empty() ? "" : ", ") + spec.scenes[s].scene.name + " (" + why + ")";
+    }
+    if (count == 0) continue;
+    if (count > kListedScenes) listed += " and " + std::to_string(count - kListedScenes) + " more";
+    note += "- " + spec.planners[p] + ": " + std::to_string(count) + " of " +
+            std::to_string(spec.scenes.size()) + ": " + listed + "\n";
+  }
+  if (note.empty()) return note;
+  return "Did not complete (" + config_label(spec, g, r) +
+         "; a contact, or a robot that did not arrive):\n\n" + note + "\n";
 }
 
 // --- planner defaults ---
@@ -378,20 +445,33 @@ std::string paper_tables(const ExperimentSpec& spec, const std::vector<JobResult
         s += "# " + config_label(spec, g, r) + "\n" + csv(t);
       } else {
         s += "### Travel times [s], " + config_label(spec, g, r) + " (" + executor + ")\n\n";
-        s += markdown(t) + "\n" + planner_defaults_note(spec);
+        s +=
+            markdown(t) + "\n" + incomplete_note(spec, results, g, r) + planner_defaults_note(spec);
       }
     }
   }
   return s;
 }
 
-std::string summary_tables(const ExperimentSpec& spec, const ExperimentSummary& sum,
-                           const CompareOutput& output) {
+std::string summary_tables(const ExperimentSpec& spec, const std::vector<JobResult>& results,
+                           const ExperimentSummary& sum, const CompareOutput& output) {
   const Table t = summary_table(spec, sum, output);
   if (output.for_scripts()) return csv(t);
   const char* executor = spec.box2d ? "Box2D" : "analytic model";
   std::string s = "### " + std::to_string(spec.scenes.size()) + " scenes (" + executor + ")\n\n";
   s += markdown(t) + "\n";
+  std::string more;
+  for (const SummaryColumn& c : kSummaryColumns) {
+    if (!c.in_md && !c.md_head.empty() && (output.timings || !(c.flags & kTiming))) {
+      more += (more.empty() ? "" : ", ") + std::string(c.md_head);
+    }
+  }
+  if (!more.empty()) s += "More columns in --format csv or json: " + more + ".\n\n";
+  for (int g = 0; g < static_cast<int>(spec.strategies.size()); ++g) {
+    for (int r = 0; r < static_cast<int>(spec.presets.size()); ++r) {
+      s += incomplete_note(spec, results, g, r);
+    }
+  }
   s += "T/T_line: a scene's total travel time over its sum of straight-line times. Wins count "
        "scenes where the row's planner has the smaller total travel time T than the column's, "
        "out of the comparable scenes: those where both runs were collision-free and all robots "
@@ -411,7 +491,7 @@ std::string format_experiment(const ExperimentSpec& spec, const std::vector<JobR
   const ExperimentSummary sum = summarize_experiment(spec, results);
   if (output.format == CompareFormat::json) return json_output(spec, results, sum, output.timings);
   if (output.layout == CompareLayout::paper_table) return paper_tables(spec, results, output);
-  return summary_tables(spec, sum, output);
+  return summary_tables(spec, results, sum, output);
 }
 
 }  // namespace multinav

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -219,6 +221,67 @@ TEST_F(Cli, InstalledProgramRunsFromThePrefix) {
   EXPECT_NE(read_all(prefix / "r.json").find("\"format\": \"multinav-report/1\""),
             std::string::npos);
   EXPECT_NE(read_all(prefix / "p.svg").find("<svg"), std::string::npos);
+}
+
+// Issue 28: run's per-robot table is bounded (the report has every robot), --quiet keeps the
+// summary line, and --progress shows progress on stderr that is not a terminal.
+TEST_F(Cli, RunOutputIsBounded) {
+  const std::string scene = in("thirty.json");
+  ASSERT_EQ(run({"scene", "random", "--robots", "30", "--seed", "7", "--out", scene}).status, 0);
+  const std::string report = work("r.json");
+  const ProcessResult r = run({"run", scene, "--analytic", "--report", report, "--progress"});
+  ASSERT_LE(r.status, 1) << r.err;
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  const std::vector<std::string> out = lines(r.out);
+  int rows = 0;
+  for (const std::string& line : out) {
+    rows +=
+        line.size() > 6 && line[0] == ' ' && std::isdigit(static_cast<unsigned char>(line[5])) != 0;
+  }
+  EXPECT_EQ(rows, 20) << r.out;
+  ASSERT_GE(out.size(), 2u);
+  EXPECT_EQ(out[out.size() - 2].rfind("... 10 more robots (", 0), 0u) << r.out;
+  EXPECT_NE(out[out.size() - 2].find("every robot is in " + report), std::string::npos) << r.out;
+  EXPECT_EQ(out.back().rfind("collision-free: ", 0), 0u) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(read_all(report))["robots"].size(), 30u);
+  // Progress on a file, because asked: plain lines, the last one complete.
+  EXPECT_EQ(r.err.rfind("run: t = ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("robots arrived"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.back(), '\n') << r.err;
+
+  const ProcessResult quiet = run({"run", scene, "--analytic", "--quiet", "--progress"});
+  ASSERT_LE(quiet.status, 1) << quiet.err;
+  EXPECT_EQ(lines(quiet.out).size(), 1u) << quiet.out;
+  EXPECT_EQ(quiet.out.rfind("collision-free: ", 0), 0u) << quiet.out;
+  EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+  // Not asked and not a terminal: no progress.
+  EXPECT_TRUE(run({"run", "crossing", "--analytic"}).err.empty());
+}
+
+// Issue 28: compare --out says where it wrote; its markdown fits 120 characters and names the
+// scenes that did not complete.
+TEST_F(Cli, CompareSaysWhereItWroteAndWhatFailed) {
+  const std::string out = work("c.md");
+  const ProcessResult r = run({"compare", "head-on", "crossing", "--planners", "straight,pfm",
+                               "--strategies", "1", "--threads", "1", "--quiet", "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote " + out + " (4 runs)\n");
+  const std::string md = read_all(out);
+  std::istringstream lines(md);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("|", 0) == 0) {
+      EXPECT_LE(line.size(), 120u) << line;
+    }
+  }
+  EXPECT_NE(md.find("- straight: 2 of 2: head-on (contact, not all arrived), crossing (contact"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("- pfm:"), std::string::npos) << md;
 }
 
 TEST_F(Cli, MissingFilesAndFolders) {

@@ -2,7 +2,9 @@
 // set, the paper table layout, bad inputs, and stopping.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "coordination/result_fields.hpp"
 #include "coordination/studies/experiment_format.hpp"
@@ -187,6 +189,54 @@ TEST(Experiment, PaperTableLayout) {
   EXPECT_NE(text.find("\nA,2,safe,2,0.5000,1.0000,1.000,0.000,2.0000,2.0000,2.0000,1.000,7.50,2\n"),
             std::string::npos)
       << text;
+}
+
+// Issue 28: every markdown line fits 120 characters (the summary shows its main columns, a wide
+// paper table is split, repeating the label column), and the runs that did not complete are
+// named; csv keeps every column.
+TEST(Experiment, MarkdownFitsAndNamesIncompleteRuns) {
+  HandSet h = hand_set();
+  auto widest = [](const std::string& text) {
+    std::size_t widest = 0, start = 0;
+    for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
+      if (text.compare(start, 1, "|") == 0) widest = std::max(widest, end - start);
+    }
+    return widest;
+  };
+  CompareOutput summary{CompareFormat::md, CompareLayout::summary, true};
+  const std::string md = format_experiment(h.spec, h.results, summary);
+  EXPECT_LE(widest(md), 120u) << md;
+  EXPECT_NE(md.find("| planner | strategy | preset | collision-free | all arrived |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("More columns in --format csv or json: scenes, wall contacts/scene"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Did not complete (strategy 2, preset safe;"), std::string::npos) << md;
+  EXPECT_NE(md.find("- A: 1 of 2: second (contact)\n"), std::string::npos) << md;
+  EXPECT_EQ(md.find("- B:"), std::string::npos) << md;
+  CompareOutput csv{CompareFormat::csv, CompareLayout::summary, true};
+  const std::string text = format_experiment(h.spec, h.results, csv);
+  EXPECT_NE(text.find(",violations,planning_cpu_per_call_us,planning_cpu_s,physics_cpu_s\n"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("Did not complete"), std::string::npos);
+  // Long scene names: the paper table splits into tables that each fit.
+  h.spec.scenes[0].scene.name = std::string(40, 'a');
+  h.spec.scenes[1].scene.name = std::string(40, 'b');
+  CompareOutput paper{CompareFormat::md, CompareLayout::paper_table, false};
+  const std::string split = format_experiment(h.spec, h.results, paper);
+  EXPECT_LE(widest(split), 120u) << split;
+  EXPECT_NE(
+      split.find("| robot | " + std::string(40, 'a') + " A | " + std::string(40, 'a') + " B |\n"),
+      std::string::npos)
+      << split;
+  EXPECT_NE(
+      split.find("| robot | " + std::string(40, 'b') + " A | " + std::string(40, 'b') + " B |\n"),
+      std::string::npos)
+      << split;
+  EXPECT_NE(split.find("- A: 1 of 2: " + std::string(40, 'b') + " (contact)"), std::string::npos)
+      << split;
 }
 
 TEST(Experiment, BadInputIsRejectedBeforeAnythingRuns) {
