@@ -45,6 +45,7 @@ nlohmann::json report_to_json(const Scene& scene, const Params& params, const Re
                                    : json(nullptr);
 
   json robots = json::array();
+  const RobotModel fleet = default_robot_model(params);
   for (std::size_t i = 0; i < result.robots.size(); ++i) {
     const RobotResult& r = result.robots[i];
     json path = json::array();
@@ -62,6 +63,11 @@ nlohmann::json report_to_json(const Scene& scene, const Params& params, const Re
                       {"t_rem_s", r.t_rem_s},
                       {"violations", r.violations},
                       {"path", std::move(path)}});
+    // A robot's model fields where they differ from the fleet's (the report's params): a uniform
+    // fleet's report reads as it always did, and setting a default explicitly changes nothing.
+    for (const RobotModelField& f : kRobotModelFields) {
+      if (r.model.*f.model != fleet.*f.model) robots.back()[std::string(f.name)] = r.model.*f.model;
+    }
   }
   report["robots"] = std::move(robots);
 

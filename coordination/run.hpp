@@ -42,6 +42,8 @@ struct PathSample {
 
 struct RobotResult {
   int id = 0;
+  /// The robot's own body and limits (scenes/robot_model.hpp).
+  RobotModel model;
   bool reached = false;
   /// T_i = U_i dT + T_rem_i [s]; the time limit when not reached.
   double travel_time_s = 0.0;

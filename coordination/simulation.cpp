@@ -27,14 +27,17 @@ struct Simulation::Impl {
     result.robots.resize(n);
     robots.resize(n);
     std::vector<Vec2> starts(n);
+    const std::vector<RobotModel> models = robot_models(scene, params, scene.name);
     for (int i = 0; i < n; ++i) {
       const RobotSpec& spec = scene.robots[i];
       robots[i].id = spec.id;
+      robots[i].model = models[i];
       robots[i].state = {spec.start, wrap_angle(deg_to_rad(spec.heading_deg)), spec.speed};
       robots[i].goal = spec.goal;
       starts[i] = spec.start;
       RobotResult& r = result.robots[i];
       r.id = spec.id;
+      r.model = models[i];
       r.straight_line_time_s =
           straight_line_time((spec.goal - spec.start).norm(), spec.speed, params);
       result.straight_line_time_sum_s += r.straight_line_time_s;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "scenes/foundation/geometry.hpp"
+#include "scenes/robot_model.hpp"
 
 namespace multinav {
 
@@ -29,6 +30,8 @@ enum class RobotPhase {
 struct RobotView {
   int id = 0;
   RobotState state;
+  /// The robot's own body and limits: everything that plans or checks its motion reads them here.
+  RobotModel model;
   Vec2 goal = Vec2::Zero();
   RobotPhase phase = RobotPhase::moving;
   /// Whether parked robots block the straight line to the goal, so that the robot heads for

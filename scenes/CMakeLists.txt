@@ -3,6 +3,7 @@ add_subdirectory(foundation)
 # scenes: the scene format (parse, validate, write), parameters and presets, random and built-in scenes.
 add_library(multinav_scenes
   params.cpp
+  robot_model.cpp
   scene_io.cpp
   scene_validate.cpp
   random_scene.cpp

@@ -12,20 +12,24 @@
 #include "scenes/foundation/geometry.hpp"
 #include "scenes/foundation/input_error.hpp"
 #include "scenes/params.hpp"
+#include "scenes/robot_model.hpp"
 
 namespace multinav {
 
 struct RobotSpec {
   /// Robot number, unique in the scene, in [0, 2^31).
   int id = 0;
-  /// Start position [m], inside the arena and at least 2 radii from every wall.
+  /// Start position [m], inside the arena and at least 2 of its radii from every wall.
   Vec2 start = Vec2::Zero();
   /// Goal position [m], same limits as the start.
   Vec2 goal = Vec2::Zero();
   /// Initial heading [deg], counter-clockwise from +x, any finite value (wrapped).
   double heading_deg = 0.0;
-  /// Initial speed [m/s], in [0, v_max].
+  /// Initial speed [m/s], in [0, its v_max].
   double speed = 0.0;
+  /// The robot's own body and limits where it sets them (scenes/robot_model.hpp); the rest comes
+  /// from the parameters in force.
+  RobotModelOverrides model;
 };
 
 struct Scene {
@@ -59,8 +63,9 @@ Scene parse_scene(const std::string& text, const std::string& source);
 /// Reads and parses a scene file, then validates it with its own params over `preset`.
 Scene load_scene(const std::string& path, Preset preset = Preset::safe);
 
-/// Checks geometry against the parameters in force (radius, clearances); throws SceneError naming
-/// `source`, the robot id and the problem.
+/// Checks every robot's model (robot_models) and the geometry against it: starts and goals 2 of
+/// the robot's radii from the walls, no two starts or goals closer than r_i + r_j, speeds within
+/// each robot's v_max. Throws SceneError naming `source`, the robot id, the field and the problem.
 void validate_scene(const Scene& scene, const Params& params, const std::string& source);
 
 /// Resolves the parameters in force: preset defaults, then the scene's overrides. Throws

@@ -20,13 +20,16 @@ using nlohmann::json;
 /// Deeper documents are rejected: a scene needs 4 levels, and nlohmann's DOM is recursive in
 /// places (dump, comparison), so a hostile 100000-deep file must stop before a DOM is built.
 constexpr int kMaxJsonDepth = 64;
-/// A robot is 10 JSON values; the rest of a valid scene is well under 1000. Counting values in the
-/// first pass bounds the DOM's memory: a 64 MB file of "[{},{},...]" would otherwise become a
-/// 10^7-element DOM (over 1 GB) before the robot count could be checked.
-constexpr std::size_t kMaxJsonValues = 10 * kMaxRobots + 1000;
+/// A robot is at most 15 JSON values (10 without its model's fields); the rest of a valid scene is
+/// well under 1000. Counting values in the first pass bounds the DOM's memory: a 64 MB file of
+/// "[{},{},...]" would otherwise become a 10^7-element DOM (over 1 GB) before the robot count could
+/// be checked.
+constexpr std::size_t kMaxJsonValues = 15 * kMaxRobots + 1000;
 
 constexpr std::array<std::string_view, 4> kTopKeys{"name", "arena", "params", "robots"};
-constexpr std::array<std::string_view, 5> kRobotKeys{"id", "start", "goal", "heading_deg", "speed"};
+/// A robot's keys: its own, then its model's (kRobotModelFields).
+constexpr std::array<std::string_view, 10> kRobotKeys{
+    "id", "start", "goal", "heading_deg", "speed", "radius_m", "v_max", "a_min", "a_max", "b_max"};
 constexpr std::size_t kMaxNameBytes = 256;
 
 /// First pass over the text, without building anything: syntax, nesting depth and repeated keys.
@@ -178,6 +181,12 @@ RobotSpec read_robot(const json& robot, std::size_t index, const JsonReader& in,
   if (const json* speed = in.optional(robot, "speed")) {
     spec.speed = in.number(*speed, where + ": speed");
   }
+  // Limits depend on the parameters in force (a_min <= a_max): robot_models checks them.
+  for (const RobotModelField& f : kRobotModelFields) {
+    if (const json* value = in.optional(robot, f.name)) {
+      spec.model.*f.override = in.number(*value, where + ": " + std::string(f.name));
+    }
+  }
   return spec;
 }
 
@@ -241,11 +250,15 @@ Scene parse_scene_named(const std::string& text, const std::string& source,
 }
 
 json robot_to_json(const RobotSpec& r) {
-  return json{{"id", r.id},
-              {"start", {r.start.x(), r.start.y()}},
-              {"goal", {r.goal.x(), r.goal.y()}},
-              {"heading_deg", r.heading_deg},
-              {"speed", r.speed}};
+  json out{{"id", r.id},
+           {"start", {r.start.x(), r.start.y()}},
+           {"goal", {r.goal.x(), r.goal.y()}},
+           {"heading_deg", r.heading_deg},
+           {"speed", r.speed}};
+  for (const RobotModelField& f : kRobotModelFields) {
+    if (const std::optional<double>& value = r.model.*f.override) out[std::string(f.name)] = *value;
+  }
+  return out;
 }
 
 }  // namespace
@@ -298,11 +311,18 @@ std::string format_scene(const Scene& scene) {
   out += "  \"robots\": [\n";
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const RobotSpec& r = scene.robots[i];
-    // Fixed key order (id, start, goal, heading, speed) reads better than nlohmann's sorted keys.
+    // Fixed key order (id, start, goal, heading, speed, then the model's fields) reads better than
+    // nlohmann's sorted keys.
     out += "    {\"id\": " + std::to_string(r.id) + ", \"start\": [" + number_text(r.start.x()) +
            ", " + number_text(r.start.y()) + "], \"goal\": [" + number_text(r.goal.x()) + ", " +
            number_text(r.goal.y()) + "], \"heading_deg\": " + number_text(r.heading_deg) +
-           ", \"speed\": " + number_text(r.speed) + "}";
+           ", \"speed\": " + number_text(r.speed);
+    for (const RobotModelField& f : kRobotModelFields) {
+      if (const std::optional<double>& value = r.model.*f.override) {
+        out += ", \"" + std::string(f.name) + "\": " + number_text(*value);
+      }
+    }
+    out += "}";
     out += i + 1 < scene.robots.size() ? ",\n" : "\n";
   }
   out += "  ]\n}\n";

@@ -1,4 +1,5 @@
-// Scene geometry against the parameters in force: arena, wall clearance, overlaps, speeds.
+// Scene geometry against each robot's model: arena, wall clearance, overlaps, speeds.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -26,9 +27,10 @@ std::string point_text(const Vec2& p) {
   throw SceneError(source, where, problem);
 }
 
-/// A start or goal must lie in the arena with its centre at least 2 radii from every wall: the disk
-/// then fits with a radius to spare, so no robot begins or parks in contact with a wall.
-void check_position(const Vec2& p, const char* what, const Scene& scene, const Params& params,
+/// A start or goal must lie in the arena with its centre at least 2 of the robot's radii from every
+/// wall: the disk then fits with a radius to spare, so no robot begins or parks in contact with a
+/// wall.
+void check_position(const Vec2& p, const char* what, const Scene& scene, const RobotModel& model,
                     const std::string& source, const std::string& where) {
   const std::string field = where + ": " + what;
   if (!std::isfinite(p.x()) || !std::isfinite(p.y())) fail(source, field, "not a finite point");
@@ -37,7 +39,7 @@ void check_position(const Vec2& p, const char* what, const Scene& scene, const P
   if (p.x() < 0.0 || p.x() > scene.arena_w || p.y() < 0.0 || p.y() > scene.arena_h) {
     fail(source, field, point_text(p) + " is outside the " + arena);
   }
-  const double margin = 2.0 * params.radius_m;
+  const double margin = 2.0 * model.radius_m;
   if (p.x() < margin || p.x() > scene.arena_w - margin || p.y() < margin ||
       p.y() > scene.arena_h - margin) {
     fail(source, field,
@@ -69,6 +71,7 @@ void validate_scene(const Scene& scene, const Params& params, const std::string&
              std::to_string(kMaxRobots));
   }
 
+  const std::vector<RobotModel> models = robot_models(scene, params, source);
   std::unordered_map<int, std::size_t> index_of_id;
   index_of_id.reserve(scene.robots.size());
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
@@ -82,37 +85,52 @@ void validate_scene(const Scene& scene, const Params& params, const std::string&
       fail(source, where + " (index " + std::to_string(i) + ")",
            "duplicate id, also used by the robot at index " + std::to_string(it->second));
     }
-    check_position(r.start, "start", scene, params, source, where);
-    check_position(r.goal, "goal", scene, params, source, where);
+    const RobotModel& model = models[i];
+    check_position(r.start, "start", scene, model, source, where);
+    check_position(r.goal, "goal", scene, model, source, where);
     if (!std::isfinite(r.heading_deg)) fail(source, where + ": heading_deg", "not a finite number");
-    if (!(r.speed >= 0.0 && r.speed <= params.v_max)) {
+    if (!(r.speed >= 0.0 && r.speed <= model.v_max)) {
       fail(source, where + ": speed",
-           number_text(r.speed) + " m/s is out of range [0, v_max = " + number_text(params.v_max) +
+           number_text(r.speed) + " m/s is out of range [0, v_max = " + number_text(model.v_max) +
                "]");
     }
   }
 
   // Overlaps, with a hash grid (never all pairs: scenes reach kMaxRobots). Every robot is checked
-  // against the ones before it, so the message names the later robot of the first bad pair.
-  const double contact = 2.0 * params.radius_m;
-  detail::PointGrid starts(contact, scene.robots.size());
-  detail::PointGrid goals(contact, scene.robots.size());
+  // against the ones before it, so the message names the later robot of the first bad pair. Two
+  // disks touch at r_i + r_j; a cell of twice the largest radius holds every pair that could.
+  double largest_radius = 0.0;
+  for (const RobotModel& m : models) largest_radius = std::max(largest_radius, m.radius_m);
+  detail::PointGrid starts(2.0 * largest_radius, scene.robots.size());
+  detail::PointGrid goals(2.0 * largest_radius, scene.robots.size());
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const RobotSpec& r = scene.robots[i];
     const std::string where = "robot " + std::to_string(r.id);
-    if (const int j = starts.find_closer_than(r.start, contact); j >= 0) {
+    const double r_i = models[i].radius_m;
+    auto contact_text = [&](int j) {
+      const double r_j = models[static_cast<std::size_t>(j)].radius_m;
+      return r_i == r_j ? "2 * radius_m = " + number_text(2.0 * r_i)
+                        : "r_i + r_j = " + number_text(r_i + r_j);
+    };
+    auto closer_than_contact = [&](const Vec2& p) {
+      return [&, p](int j, const Vec2& q) {
+        const double contact = r_i + models[static_cast<std::size_t>(j)].radius_m;
+        return (q - p).squaredNorm() < contact * contact;
+      };
+    };
+    if (const int j = starts.find_first(r.start, closer_than_contact(r.start)); j >= 0) {
       const RobotSpec& other = scene.robots[static_cast<std::size_t>(j)];
       fail(source, where + ": start",
            "overlaps the start of robot " + std::to_string(other.id) + " (centres " +
-               number_text((r.start - other.start).norm()) +
-               " m apart, less than 2 * radius_m = " + number_text(contact) + " m)");
+               number_text((r.start - other.start).norm()) + " m apart, less than " +
+               contact_text(j) + " m)");
     }
-    if (const int j = goals.find_closer_than(r.goal, contact); j >= 0) {
+    if (const int j = goals.find_first(r.goal, closer_than_contact(r.goal)); j >= 0) {
       const RobotSpec& other = scene.robots[static_cast<std::size_t>(j)];
       fail(source, where + ": goal",
            "too close to the goal of robot " + std::to_string(other.id) + " (centres " +
-               number_text((r.goal - other.goal).norm()) + " m apart, less than 2 * radius_m = " +
-               number_text(contact) + " m): both robots could not be parked");
+               number_text((r.goal - other.goal).norm()) + " m apart, less than " +
+               contact_text(j) + " m): both robots could not be parked");
     }
     starts.insert(static_cast<int>(i), r.start);
     goals.insert(static_cast<int>(i), r.goal);

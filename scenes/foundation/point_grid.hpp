@@ -27,6 +27,13 @@ class PointGrid {
   /// fixed order), or -1.
   int find_closer_than(const Vec2& p, double distance) const {
     const double limit2 = distance * distance;
+    return find_first(p, [&](int, const Vec2& q) { return (q - p).squaredNorm() < limit2; });
+  }
+  /// The index of the first inserted point near `p` (in the 3 x 3 cells around it, in the same
+  /// fixed order) for which `match(index, point)` holds, or -1: a per-pair distance (r_i + r_j)
+  /// must not exceed the cell size.
+  template <class Match>
+  int find_first(const Vec2& p, Match match) const {
     const std::int64_t cx = cell_of(p.x());
     const std::int64_t cy = cell_of(p.y());
     for (std::int64_t dx = -1; dx <= 1; ++dx) {
@@ -34,7 +41,7 @@ class PointGrid {
         const auto it = cells_.find(key(cx + dx, cy + dy));
         if (it == cells_.end()) continue;
         for (const auto& [index, q] : it->second) {
-          if ((q - p).squaredNorm() < limit2) return index;
+          if (match(index, q)) return index;
         }
       }
     }

@@ -14,3 +14,5 @@ multinav_add_test(route_test route_test.cpp LIBS multinav_coordination)
 # The run's summary field table (issue 22): the report, compare and Python walk it.
 multinav_add_test(result_fields_test result_fields_test.cpp LIBS multinav_coordination)
 add_subdirectory(studies)
+# Mixed fleets (issue 23): each robot its own size and limits.
+multinav_add_test(fleet_test fleet_test.cpp LIBS multinav_coordination)

@@ -280,7 +280,7 @@ TEST(Run, LoneRobotTakesTheStraightLineTimeUnderSafe) {
   // the braking distance, which is the bound itself; entry is checked every 0.25 s.
   Scene scene;
   scene.name = "lone";
-  scene.robots = {{1, Vec2(2, 10), Vec2(17, 10), 0.0, 0.0}};
+  scene.robots = {{1, Vec2(2, 10), Vec2(17, 10), 0.0, 0.0, {}}};
   const Params params = resolved(scene, Preset::safe);
   const auto planner = make_planner("nn");
   const RunResult b = run_scene(scene, params, *planner, RunOptions{});
@@ -322,7 +322,7 @@ TEST(Run, LoneRobotTravelTimeMatchesTheModel) {
   // d_min (paper preset); the analytic and Box2D runs agree on the arrival time.
   Scene scene;
   scene.name = "lone";
-  scene.robots = {{1, Vec2(2, 10), Vec2(17, 10), 0.0, 0.0}};
+  scene.robots = {{1, Vec2(2, 10), Vec2(17, 10), 0.0, 0.0, {}}};
   const Params params = resolved(scene, Preset::paper);
   const auto planner = make_planner("pfm");
   RunOptions analytic;

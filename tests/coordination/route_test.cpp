@@ -150,9 +150,9 @@ TEST(Route, NoneWhileTheBlockIsFartherThanTheSearchDistance) {
 TEST(RoutePlanner, ARobotInFrontOfAGateOfParkedRobotsGoesRound) {
   Scene scene;
   scene.name = "gate";
-  scene.robots = {{1, Vec2(9.0, 10.0), Vec2(9.0, 10.0), 0.0, 0.0},
-                  {2, Vec2(11.1, 10.0), Vec2(11.1, 10.0), 0.0, 0.0},
-                  {3, Vec2(10.05, 4.0), Vec2(10.05, 16.0), 90.0, 0.0}};
+  scene.robots = {{1, Vec2(9.0, 10.0), Vec2(9.0, 10.0), 0.0, 0.0, {}},
+                  {2, Vec2(11.1, 10.0), Vec2(11.1, 10.0), 0.0, 0.0, {}},
+                  {3, Vec2(10.05, 4.0), Vec2(10.05, 16.0), 90.0, 0.0, {}}};
   Params params = resolve_params(scene, Preset::safe, scene.name);
   params.time_limit_s = 200.0;
   const auto planner = make_planner("nn");
