@@ -85,7 +85,8 @@ RunCost estimate_run_cost(const Scene& scene, const Params& params, const RunCos
     starts.push_back(r.start);
     goals.push_back(r.goal);
   }
-  const double radius = neighbor_radius(params);
+  const double radius =
+      neighbor_radius(params, fleet_bounds(robot_models(scene, params, scene.name)));
   cost.neighbor_entries = std::max(neighbor_bound(starts, radius), neighbor_bound(goals, radius));
 
   cost.memory_bytes = add(kBaseBytes, mul(robots, kBytesPerRobot));

@@ -33,7 +33,7 @@ void for_each_robot(ThreadPool* pool, int n, const std::function<void(int)>& fn)
   }
 }
 
-// A free robot heads for its goal at a_max; when the goal distance falls to the final-approach
+// A free robot heads for its goal at its a_max; when the goal distance falls to the final-approach
 // range inside the interval, the approach begins right there instead of at the next decision, so
 // a long interval (paper: 16 s covers up to 4.8 m) never overshoots the goal [ours].
 // The approach point is looked for on the unchecked segment first: a long interval's segment
@@ -44,29 +44,30 @@ RobotPlan free_plan(const RobotView& robot, const Params& params, const Arena& a
   const int steps = params.check_steps(params.dt_s);
   const double turn = std::abs(wrap_angle(robot.goal_heading() - robot.state.heading));
   if (turn <= params.omega_max_rad_s() * params.dt_s + 1e-9) {
-    const Trajectory raw = make_segment(robot.state, robot.goal_heading(), params.a_max,
-                                        plan_length_s(params), params);
+    const Trajectory raw = make_segment(robot.state, robot.goal_heading(), robot.model.a_max,
+                                        plan_length_s(params), robot.model, params);
     for (int k = 1; k <= steps; ++k) {
       const double t = params.dt_s * k / steps;
       const RobotState s = raw.state_at(t);
-      if (!in_approach_range((robot.goal - s.p).norm(), s.v, params)) continue;
+      if (!in_approach_range((robot.goal - s.p).norm(), s.v, robot.model, params)) continue;
       Trajectory path = raw.truncated(t);
-      path.append_all(make_approach(s, robot.goal, params));
-      if (leaves_arena(path, params, arena, Arena::kPlanGapM)) break;
+      path.append_all(make_approach(s, robot.goal, robot.model, params));
+      if (leaves_arena(path, robot.model, params, arena, Arena::kPlanGapM)) break;
       plan.path = path;
       plan.approach = true;
       return plan;
     }
   }
-  const CheckedPath seg = checked_segment(robot, robot.goal_heading(), params.a_max, params, arena);
+  const CheckedPath seg =
+      checked_segment(robot, robot.goal_heading(), robot.model.a_max, params, arena);
   plan.path = seg.path;
   plan.violations = seg.violations;
   for (int k = 1; k <= steps; ++k) {
     const double t = params.dt_s * k / steps;
     const RobotState s = seg.path.state_at(t);
-    if (in_approach_range((robot.goal - s.p).norm(), s.v, params)) {
+    if (in_approach_range((robot.goal - s.p).norm(), s.v, robot.model, params)) {
       plan.path = seg.path.truncated(t);
-      plan.path.append_all(make_approach(s, robot.goal, params));
+      plan.path.append_all(make_approach(s, robot.goal, robot.model, params));
       plan.approach = true;
       break;
     }
@@ -224,8 +225,8 @@ class IntervalPhases {
           plans_[i].approach = true;
           break;
         case Course::free:
-          if (in_approach_range(robot.goal_distance(), robot.state.v, params_)) {
-            plans_[i].path = make_approach(robot.state, robot.goal, params_);
+          if (in_approach_range(robot.goal_distance(), robot.state.v, robot.model, params_)) {
+            plans_[i].path = make_approach(robot.state, robot.goal, robot.model, params_);
             plans_[i].approach = true;
           } else {
             plans_[i] = free_plan(robot, params_, context_.arena);
@@ -247,8 +248,9 @@ class IntervalPhases {
       if (w.course != Course::planned) continue;
       if (context_.observer) context_.observer(request_of(i), w.command);
       w.command.deviation_rad = std::clamp(w.command.deviation_rad, -theta_max, theta_max);
-      w.command.accel = std::clamp(
-          w.command.accel, traits_.may_brake ? -params_.b_max : params_.a_min, params_.a_max);
+      const RobotModel& own = robots_[i].model;
+      w.command.accel =
+          std::clamp(w.command.accel, traits_.may_brake ? -own.b_max : own.a_min, own.a_max);
     }
   }
 
@@ -291,9 +293,9 @@ class IntervalPhases {
     });
   }
 
-  // The accelerations coordination works with: the planner's, or a_max for a free robot.
+  // The accelerations coordination works with: the planner's, or its a_max for a free robot.
   double planned_accel(int i) const {
-    return work_[i].course == Course::planned ? work_[i].command.accel : params_.a_max;
+    return work_[i].course == Course::planned ? work_[i].command.accel : robots_[i].model.a_max;
   }
 
   // Scored: robot i's best safe motion, and the choice the next interval's hysteresis reads.
@@ -361,9 +363,9 @@ class IntervalPhases {
         const bool planned = w.course == Course::planned;
         const CheckedPath own =
             planned ? CheckedPath{plan.path, w.heading, w.accel, plan.violations}
-                    : CheckedPath{plan.path, robots_[i].goal_heading(), params_.a_max, 0};
+                    : CheckedPath{plan.path, robots_[i].goal_heading(), robots_[i].model.a_max, 0};
         const bool inside =
-            stays_inside(book_.samples(i), own.path.start().p, params_, context_.arena);
+            stays_inside(book_.samples(i), own.path.start().p, robots_[i].model, context_.arena);
         if (w.role != Role::partial && inside) return;
         const int own_violations = plan.violations;
         const SampledChoice choice = scored_repick(i, own);
@@ -529,7 +531,7 @@ class IntervalPhases {
           decisions_->push_back({context_.interval, params_.rounds, i, flags.threat[i], r.norm(),
                                  wrap_angle(heading_of(r) - robot.goal_heading()),
                                  wrap_angle(robot.state.heading - robot.goal_heading()),
-                                 -params_.b_max, Role::partial});
+                                 -robot.model.b_max, Role::partial});
         }
       }
     }
@@ -582,10 +584,11 @@ class IntervalPhases {
     flags.repick[i] = repick_decision(i, j, params_.rounds, choice.path);
   }
 
-  // What a braked robot does: brake to rest at b_max and hold, facing along its goal line.
+  // What a braked robot does: brake to rest at its b_max and hold, facing along its goal line.
   Trajectory stop_path(int i) const {
     const RobotView& robot = robots_[i];
-    return make_stop(robot.state, robot.goal_heading(), plan_length_s(params_), params_);
+    return make_stop(robot.state, robot.goal_heading(), plan_length_s(params_), robot.model,
+                     params_);
   }
 
   // Robot i's positions over the first `count` book times if it braked to rest now.

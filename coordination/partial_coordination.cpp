@@ -37,7 +37,7 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
   out.accel = accel;
   const bool stop_mode = params.on_violation == OnViolation::stop;
   auto stopped = [&](double turn_to) {
-    out.path = make_stop(s, turn_to, plan_length_s(params), params);
+    out.path = make_stop(s, turn_to, plan_length_s(params), robot.model, params);
     out.heading = out.path.end().heading;
     out.violations = 1;
     return out;
@@ -48,8 +48,8 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
     target = turn_limited(s.heading, heading, max_turn);
     out.violations = 1;
   }
-  Trajectory path = make_segment(s, target, accel, plan_length_s(params), params);
-  if (!leaves_arena(path, params, arena, Arena::kPlanGapM)) {
+  Trajectory path = make_segment(s, target, accel, plan_length_s(params), robot.model, params);
+  if (!leaves_arena(path, robot.model, params, arena, Arena::kPlanGapM)) {
     out.path = path;
     out.heading = wrap_angle(target);
     return out;
@@ -62,8 +62,8 @@ CheckedPath checked_segment(const RobotView& robot, double heading, double accel
     for (double sign : {-1.0, 1.0}) {
       const double candidate = target + sign * k * step;
       if (turn_exceeds(s.heading, candidate, max_turn)) continue;
-      Trajectory p = make_segment(s, candidate, accel, plan_length_s(params), params);
-      if (!leaves_arena(p, params, arena, Arena::kPlanGapM)) {
+      Trajectory p = make_segment(s, candidate, accel, plan_length_s(params), robot.model, params);
+      if (!leaves_arena(p, robot.model, params, arena, Arena::kPlanGapM)) {
         out.path = p;
         out.heading = wrap_angle(candidate);
         return out;
@@ -99,22 +99,26 @@ void PathBook::set(int i, const Trajectory& path) {
 
 double required_clearance(const RobotView& self, const RobotView& other, const Params& params) {
   const double now = (other.state.p - self.state.p).norm();
+  // Every clearance is the pair's: a margin over the two radii (scenes/robot_model.hpp) [ours].
+  const ClearanceMargins margins = clearance_margins(params);
+  const double r_self = self.model.radius_m, r_other = other.model.radius_m;
   if (params.partial_coordination == PartialCoordination::scored) {
     // A parked robot does not move: only this robot's own tracking error matters, so the
     // smaller squeeze clearance is kept from it.
-    double wanted = params.path_clearance_m;
+    double wanted = margins.path(r_self, r_other);
     if (other.phase == RobotPhase::parked) {
-      wanted = std::min({wanted, params.squeeze_clearance_m, (self.goal - other.state.p).norm()});
+      wanted =
+          std::min({wanted, margins.squeeze(r_self, r_other), (self.goal - other.state.p).norm()});
     }
     return std::min(wanted, now - 1e-6);
   }
   if (in_end_game(self, params) || in_end_game(other, params)) {
-    // Near goals robots may have to pass closer than parked_clearance_m (a goal can lie next to
-    // another robot's start); they may close in down to squeeze_clearance_m, no further [ours].
-    const double wanted = params.parked_clearance_m;
-    return now >= wanted ? wanted : std::min(now - 1e-6, params.squeeze_clearance_m);
+    // Near goals robots may have to pass closer than the parked clearance (a goal can lie next to
+    // another robot's start); they may close in down to the squeeze clearance, no further [ours].
+    const double wanted = margins.parked(r_self, r_other);
+    return now >= wanted ? wanted : std::min(now - 1e-6, margins.squeeze(r_self, r_other));
   }
-  return std::min(params.path_clearance_m, now - 1e-6);
+  return std::min(margins.path(r_self, r_other), now - 1e-6);
 }
 
 double clearance_ratio(std::span<const Vec2> mine, std::span<const Vec2> theirs, double required) {
@@ -136,7 +140,7 @@ double tangent_heading(const RobotView& self, double accel, const RobotView& oth
   const Vec2 r = other.state.p - self.state.p;
   const double dist = r.norm();
   if (dist <= params.d_min_m) return clip(heading_of(-r));
-  const double speed = std::min(self.state.v + accel * params.dt_s, params.v_max);
+  const double speed = std::min(self.state.v + accel * params.dt_s, self.model.v_max);
   const double half_angle = std::asin(std::min(1.0, params.d_min_m / dist));
   double best = goal_heading;
   double best_dev = std::numeric_limits<double>::infinity();
@@ -178,14 +182,16 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
   };
   // Ratio >= 1: keeps every clearance. The largest-clearance fallback only remembers candidates
   // that ask the full clearance of parked robots.
+  const ClearanceMargins squeeze_margins = clearance_margins(params);
   auto evaluate = [&](const Trajectory& path, double heading, double path_accel, bool squeeze) {
-    if (leaves_arena(path, params, arena, Arena::kPlanGapM)) return false;
+    if (leaves_arena(path, robot.model, params, arena, Arena::kPlanGapM)) return false;
     for (int k = 0; k < book.count(); ++k) samples[k] = path.state_at(k * book.step()).p;
     double ratio = std::numeric_limits<double>::infinity();
     for (int j : neighbors) {
       double req = required_clearance(robot, robots[j], params);
       if (squeeze && robots[j].phase == RobotPhase::parked) {
-        req = std::min(req, params.squeeze_clearance_m);
+        req =
+            std::min(req, squeeze_margins.squeeze(robot.model.radius_m, robots[j].model.radius_m));
       }
       ratio = std::min(ratio, clearance_ratio(samples, book.samples(j), req));
     }
@@ -215,8 +221,9 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
         }
         const Trajectory path =
             half_speed ? make_segment_to_speed(robot.state, heading, 0.5 * robot.state.v,
-                                               params.b_max, plan_length_s(params), params)
-                       : make_segment(robot.state, heading, accel, plan_length_s(params), params);
+                                               robot.model.b_max, plan_length_s(params), params)
+                       : make_segment(robot.state, heading, accel, plan_length_s(params),
+                                      robot.model, params);
         const double path_accel = half_speed ? 0.0 : accel;
         if (evaluate(path, heading, path_accel, squeeze)) {
           take(path, heading, path_accel);
@@ -227,7 +234,7 @@ SampledChoice sampled_heading(const std::vector<RobotView>& robots, int self, do
     }
   }
   const Trajectory stop =
-      make_stop(robot.state, robot.state.heading, plan_length_s(params), params);
+      make_stop(robot.state, robot.state.heading, plan_length_s(params), robot.model, params);
   best.clear = evaluate(stop, robot.state.heading, 0.0, false);
   if (best.clear || best_ratio < 0.0) take(stop, robot.state.heading, 0.0);
   return best;
@@ -239,10 +246,10 @@ namespace {
 // arena than the path's start.
 class WallRule {
  public:
-  WallRule(const Vec2& start, const Params& params, const Arena& arena)
+  WallRule(const Vec2& start, const RobotModel& model, const Arena& arena)
       : arena_(arena),
-        radius_m_(params.radius_m),
-        start_out_m_(arena.outside_m(start, params.radius_m, Arena::kPlanGapM)) {}
+        radius_m_(model.radius_m),
+        start_out_m_(arena.outside_m(start, model.radius_m, Arena::kPlanGapM)) {}
   bool breaks(const Vec2& p) const {
     return arena_.outside_m(p, radius_m_, Arena::kPlanGapM) > start_out_m_ + 1e-9;
   }
@@ -259,7 +266,11 @@ class ClearanceTest {
  public:
   ClearanceTest(const std::vector<RobotView>& robots, int self, std::span<const int> neighbors,
                 const PathBook& book, const Params& params, const Arena& arena)
-      : neighbors_(neighbors), book_(book), params_(params), arena_(arena) {
+      : neighbors_(neighbors),
+        book_(book),
+        params_(params),
+        arena_(arena),
+        model_(robots[self].model) {
     // The required clearances depend on the robots only, not on the candidate: once per call.
     required_.reserve(neighbors.size());
     near2_.reserve(neighbors.size());
@@ -275,7 +286,7 @@ class ClearanceTest {
   // Ratio >= 1 keeps every clearance; -1 when the path leaves the arena over the look-ahead.
   double ratio(const Trajectory& path) {
     samples_.resize(book_.count());
-    const WallRule wall(path.start().p, params_, arena_);
+    const WallRule wall(path.start().p, model_, arena_);
     for (int k = 0; k < book_.count(); ++k) {
       samples_[k] = path.state_at(k * book_.step()).p;
       if (wall.breaks(samples_[k])) return -1.0;
@@ -302,7 +313,7 @@ class ClearanceTest {
  private:
   template <class SampleAt>
   bool clear_at(const Vec2& start, const SampleAt& sample_at) const {
-    const WallRule wall(start, params_, arena_);
+    const WallRule wall(start, model_, arena_);
     const std::size_t m = neighbors_.size();
     for (int k : book_.coarse_to_fine()) {
       const Vec2 p = sample_at(k);
@@ -319,6 +330,8 @@ class ClearanceTest {
   const PathBook& book_;
   const Params& params_;
   const Arena& arena_;
+  /// The deciding robot's model (its disk for the wall rule).
+  RobotModel model_;
   std::vector<double> required_, near2_;
   std::vector<Vec2> samples_;
 };
@@ -392,11 +405,11 @@ class ScoredCandidates {
     // Nothing on the grid is reachable this interval: turn as far as allowed towards the goal.
     if (headings_.empty()) headings_.push_back(turn_limited(s_.heading, goal_heading_, max_turn_));
     for (double heading : headings_) add_at_accel(heading, params_);
-    add(make_stop(s_, goal_heading_, horizon_, params_), goal_heading_, 0.0);
-    if (in_approach_range(robot_.goal_distance(), s_.v, params_)) {
+    add(make_stop(s_, goal_heading_, horizon_, robot_.model, params_), goal_heading_, 0.0);
+    if (in_approach_range(robot_.goal_distance(), s_.v, robot_.model, params_)) {
       // The approach drives to the goal itself, which is not on the aim's line when routed.
       const Vec2 to_goal = robot_.goal - s_.p;
-      add(make_approach(s_, robot_.goal, params_),
+      add(make_approach(s_, robot_.goal, robot_.model, params_),
           to_goal.squaredNorm() > 1e-18 ? heading_of(to_goal) : s_.heading, 0.0, true);
     }
   }
@@ -442,7 +455,8 @@ class ScoredCandidates {
     }
     if (best >= 0 && best_ratio >= 0.0) return chosen(candidates_[best], false);
     SampledChoice out;
-    out.path = {make_stop(s_, s_.heading, horizon_, params_), wrap_angle(s_.heading), 0.0, 0};
+    out.path = {make_stop(s_, s_.heading, horizon_, robot_.model, params_), wrap_angle(s_.heading),
+                0.0, 0};
     return out;
   }
 
@@ -464,17 +478,17 @@ class ScoredCandidates {
 
   // The planner's acceleration along `heading` (with `params`: the robot's, or turning in place).
   void add_at_accel(double heading, const Params& params) {
-    add(make_segment(s_, heading, accel_, horizon_, params), heading, accel_);
+    add(make_segment(s_, heading, accel_, horizon_, robot_.model, params), heading, accel_);
   }
   void add_holding_speed(double heading) {
-    add(make_segment(s_, heading, 0.0, horizon_, params_), heading, 0.0);
+    add(make_segment(s_, heading, 0.0, horizon_, robot_.model, params_), heading, 0.0);
   }
   // Slowing to half speed at b_max; half of a standstill is stopping, which is a candidate of its
   // own.
   void add_half_speed(double heading) {
     if (moving_) {
-      add(make_segment_to_speed(s_, heading, 0.5 * s_.v, params_.b_max, horizon_, params_), heading,
-          0.0);
+      add(make_segment_to_speed(s_, heading, 0.5 * s_.v, robot_.model.b_max, horizon_, params_),
+          heading, 0.0);
     }
   }
   // Slower motions along a heading arrive no earlier than the planner's acceleration along it, so
@@ -539,7 +553,7 @@ double predicted_arrival_s(const Trajectory& path, const RobotView& robot, const
   for (int k = 1; k <= 4; ++k) {
     const double t = horizon * k / 4.0;
     const RobotState s = path.state_at(t);
-    const double straight = t + straight_line_time(robot.distance_to_go_m(s.p), s.v, params);
+    const double straight = t + straight_line_time(robot.distance_to_go_m(s.p), s.v, robot.model);
     // The turn only adds (and rounding is monotone): no arctangent for a time that cannot win.
     if (straight >= best) continue;
     const Vec2 to_aim = robot.aim() - s.p;
@@ -556,9 +570,9 @@ bool keeps_clear(const std::vector<RobotView>& robots, int self, const Trajector
   return ClearanceTest(robots, self, neighbors, book, params, arena).clear(path);
 }
 
-bool stays_inside(std::span<const Vec2> samples, const Vec2& start, const Params& params,
+bool stays_inside(std::span<const Vec2> samples, const Vec2& start, const RobotModel& model,
                   const Arena& arena) {
-  const WallRule wall(start, params, arena);
+  const WallRule wall(start, model, arena);
   return std::none_of(samples.begin(), samples.end(),
                       [&](const Vec2& p) { return wall.breaks(p); });
 }

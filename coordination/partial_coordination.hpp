@@ -137,7 +137,7 @@ bool keeps_clear(const std::vector<RobotView>& robots, int self, const Trajector
 
 /// keeps_clear's wall rule alone, on positions sampled at the book's times along a path that
 /// starts at `start`: no sample further out of the arena than the start.
-bool stays_inside(std::span<const Vec2> samples, const Vec2& start, const Params& params,
+bool stays_inside(std::span<const Vec2> samples, const Vec2& start, const RobotModel& model,
                   const Arena& arena);
 
 }  // namespace multinav

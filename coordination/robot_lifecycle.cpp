@@ -12,7 +12,7 @@ std::optional<Course> settled_course(const RobotView& robot, const Params& param
   if (robot.phase == RobotPhase::approach && (!params.approach_sees_others || scored)) {
     return Course::approach;
   }
-  if (scored && in_approach_range(robot.goal_distance(), robot.state.v, params)) {
+  if (scored && in_approach_range(robot.goal_distance(), robot.state.v, robot.model, params)) {
     return Course::free;
   }
   return std::nullopt;
@@ -22,7 +22,8 @@ Course open_course(const RobotView& robot, bool has_critical, bool plans_every_i
                    const Params& params) {
   if (has_critical) return Course::planned;
   if (robot.phase == RobotPhase::approach) return Course::approach;
-  if (plans_every_interval && !in_approach_range(robot.goal_distance(), robot.state.v, params)) {
+  if (plans_every_interval &&
+      !in_approach_range(robot.goal_distance(), robot.state.v, robot.model, params)) {
     return Course::planned;  // e.g. ORCA: its constraints hold only if applied every decision
   }
   return Course::free;

@@ -41,7 +41,7 @@ bool segment_clear(const Vec2& a, const Vec2& b, std::span<const RouteObstacle> 
 }
 
 std::optional<Route> find_route(const Vec2& from, const Vec2& goal,
-                                std::span<const RouteObstacle> obstacles, const Params& params,
+                                std::span<const RouteObstacle> obstacles, const RobotModel& model,
                                 const Arena& arena, RouteBuffers& buf) {
   const double distance = (goal - from).norm();
   if (distance > kRouteRangeM) return std::nullopt;
@@ -66,7 +66,7 @@ std::optional<Route> find_route(const Vec2& from, const Vec2& goal,
   buf.blocked.assign(static_cast<std::size_t>(cells), 0);
   if (arena.known()) {
     for (int c = 0; c < cells; ++c) {
-      if (arena.past_walls_m(win.centre(c), params.radius_m, Arena::kPlanGapM) > 0.0)
+      if (arena.past_walls_m(win.centre(c), model.radius_m, Arena::kPlanGapM) > 0.0)
         buf.blocked[c] = 1;
     }
   }
@@ -162,29 +162,37 @@ void RoutePlanner::update(Snapshot& robots, const Params& params, const Arena& a
     r.has_waypoint = false;
     r.route_rest_m = 0.0;
   }
-  const double clearance = params.route_clearance_m;
-  if (clearance <= 0.0) return;
+  const ClearanceMargins margins = clearance_margins(params);
+  if (!margins.routing) return;
   parked_points_.clear();
+  parked_radii_.clear();
+  double largest_parked = 0.0;
   for (const RobotView& r : robots) {
-    if (r.phase == RobotPhase::parked) parked_points_.push_back(r.state.p);
+    if (r.phase != RobotPhase::parked) continue;
+    parked_points_.push_back(r.state.p);
+    parked_radii_.push_back(r.model.radius_m);
+    largest_parked = std::max(largest_parked, r.model.radius_m);
   }
   if (parked_points_.empty()) return;
-  parked_grid_.build(parked_points_, 2.0 * clearance);
+  parked_grid_.build(parked_points_, 2.0 * margins.route(largest_parked, largest_parked));
   for (RobotView& robot : robots) {
     if (robot.phase != RobotPhase::moving) continue;
     const Vec2 p = robot.state.p, goal = robot.goal;
     const double distance = (goal - p).norm();
     if (distance > kRouteRangeM) continue;
-    // Every parked robot that can reach into the search window (find_route's padding).
+    // Every parked robot that can reach into the search window (find_route's padding), with the
+    // largest clearance this robot keeps from one.
+    const double clearance = margins.route(robot.model.radius_m, largest_parked);
     const double reach = 0.5 * distance + 1.5 * (2.0 * clearance + kRouteCellM) + clearance;
     obstacles_.clear();
     parked_grid_.for_each_within(0.5 * (p + goal), reach, [&](int k) {
       const Vec2& c = parked_points_[k];
-      const double keep = std::min({clearance, (c - p).norm() - 1e-6, (c - goal).norm() - 1e-6});
+      const double pair = margins.route(robot.model.radius_m, parked_radii_[k]);
+      const double keep = std::min({pair, (c - p).norm() - 1e-6, (c - goal).norm() - 1e-6});
       if (keep > 0.0) obstacles_.push_back({c, keep});
     });
     if (const std::optional<Route> route =
-            find_route(p, goal, obstacles_, params, arena, buffers_)) {
+            find_route(p, goal, obstacles_, robot.model, arena, buffers_)) {
       robot.has_waypoint = true;
       robot.waypoint = route->waypoint;
       robot.route_rest_m = route->rest_m;

@@ -56,26 +56,30 @@ struct RouteBuffers {
 };
 
 /// The shortest route from `from` to `goal` on a kRouteCellM grid that keeps every obstacle's
-/// clearance and a disk of radius_m (plus Arena::kPlanGapM) inside the arena, searched in the
+/// clearance and the robot's disk (`model`'s radius_m plus Arena::kPlanGapM) inside the arena,
+/// searched in the
 /// straight line's bounding box grown by twice the largest clearance plus a cell, within the
 /// arena. nullopt when the straight
 /// line is clear within kRouteBlockedWithinM, the goal is beyond kRouteRangeM, or no route exists
 /// in the window.
 std::optional<Route> find_route(const Vec2& from, const Vec2& goal,
-                                std::span<const RouteObstacle> obstacles, const Params& params,
+                                std::span<const RouteObstacle> obstacles, const RobotModel& model,
                                 const Arena& arena, RouteBuffers& buffers);
 
 /// Sets the waypoint and route_rest_m of every moving robot in `robots` whose straight line to its
-/// goal passes a parked robot closer than params.route_clearance_m, from that snapshot's parked
-/// robots; clears them for every other robot. From a parked robot the clearance is never more than
-/// it is from the robot now or from the robot's goal (as in scored coordination's clearances).
-/// Does nothing when route_clearance_m is 0 (paper). The result depends on the snapshot only.
+/// goal passes a parked robot closer than the pair's route clearance (a margin over r_i + r_j:
+/// route_clearance_m for two robots of the fleet's default size, scenes/robot_model.hpp), from
+/// that snapshot's parked robots; clears them for every other robot. From a parked robot the
+/// clearance is never more than it is from the robot now or from the robot's goal (as in scored
+/// coordination's clearances). Does nothing when route_clearance_m is 0 (paper). The result depends
+/// on the snapshot only.
 class RoutePlanner {
  public:
   void update(Snapshot& robots, const Params& params, const Arena& arena);
 
  private:
   std::vector<Vec2> parked_points_;
+  std::vector<double> parked_radii_;
   SpatialGrid parked_grid_;
   std::vector<RouteObstacle> obstacles_;
   RouteBuffers buffers_;

@@ -39,7 +39,7 @@ struct Simulation::Impl {
       r.id = spec.id;
       r.model = models[i];
       r.straight_line_time_s =
-          straight_line_time((spec.goal - spec.start).norm(), spec.speed, params);
+          straight_line_time((spec.goal - spec.start).norm(), spec.speed, models[i]);
       result.straight_line_time_sum_s += r.straight_line_time_s;
       if (options.path_every_s > 0.0) {
         r.path.push_back(
@@ -51,8 +51,9 @@ struct Simulation::Impl {
     result.threads = std::min(resolve_threads(options.threads), std::max(1, n));
     if (result.threads > 1) pool = std::make_unique<ThreadPool>(result.threads);
     context.pool = pool.get();
-    executor = options.box2d ? make_box2d_executor(scene.arena(), starts, params, pool.get())
-                             : make_analytic_executor(scene.arena(), starts, params);
+    executor = options.box2d
+                   ? make_box2d_executor(scene.arena(), starts, models, params, pool.get())
+                   : make_analytic_executor(scene.arena(), starts, models, params);
     memory.resize(n);
     arrival.assign(n, -1.0);
     paths.resize(n);

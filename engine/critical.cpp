@@ -15,11 +15,31 @@ ClosestApproach closest_approach(const Vec2& r, const Vec2& w, double horizon) {
   return {t, (r + w * t).norm()};
 }
 
-double neighbor_radius(const Params& params) {
-  const double reach = std::max({params.d_min_m, params.pfm_rho0_m, params.parked_clearance_m});
+namespace {
+void widen(FleetBounds& bounds, const RobotModel& m) {
+  bounds.radius_m = std::max(bounds.radius_m, m.radius_m);
+  bounds.v_max = std::max(bounds.v_max, m.v_max);
+}
+}  // namespace
+
+FleetBounds fleet_bounds(const Snapshot& robots) {
+  FleetBounds out;
+  for (const RobotView& r : robots) widen(out, r.model);
+  return out;
+}
+
+FleetBounds fleet_bounds(std::span<const RobotModel> models) {
+  FleetBounds out;
+  for (const RobotModel& m : models) widen(out, m);
+  return out;
+}
+
+double neighbor_radius(const Params& params, const FleetBounds& fleet) {
+  const double parked = clearance_margins(params).parked(fleet.radius_m, fleet.radius_m);
+  const double reach = std::max({params.d_min_m, params.pfm_rho0_m, parked});
   // ORCA's neighbour distance (default 6 m, below the potential field's 6.4) only widens the
   // search when set beyond the other reaches.
-  return std::max(reach + 2.0 * params.v_max * params.horizon_s, params.orca_neighbor_dist_m);
+  return std::max(reach + 2.0 * fleet.v_max * params.horizon_s, params.orca_neighbor_dist_m);
 }
 
 void find_neighbors(const Snapshot& robots, const Params& params, SpatialGrid& grid,
@@ -27,7 +47,7 @@ void find_neighbors(const Snapshot& robots, const Params& params, SpatialGrid& g
   const int n = static_cast<int>(robots.size());
   std::vector<Vec2> positions(n);
   for (int i = 0; i < n; ++i) positions[i] = robots[i].state.p;
-  const double radius = neighbor_radius(params);
+  const double radius = neighbor_radius(params, fleet_bounds(robots));
   grid.build(positions, radius);
   // Each robot's list on its own (in parallel with a pool), then joined in robot order: at 1000
   // robots the searches were a tenth of an interval's planning, on one thread.
@@ -58,15 +78,19 @@ void find_neighbors(const Snapshot& robots, const Params& params, SpatialGrid& g
 
 bool in_end_game(const RobotView& robot, const Params& params) {
   return robot.phase != RobotPhase::moving ||
-         in_approach_range(robot.goal_distance(), robot.state.v, params);
+         in_approach_range(robot.goal_distance(), robot.state.v, robot.model, params);
 }
 
-double pair_clearance(bool either_in_end_game, const Params& params) {
-  return either_in_end_game ? params.parked_clearance_m : params.d_min_m;
+double pair_clearance(bool either_in_end_game, const RobotView& self, const RobotView& other,
+                      const Params& params) {
+  return either_in_end_game
+             ? clearance_margins(params).parked(self.model.radius_m, other.model.radius_m)
+             : params.d_min_m;
 }
 
 double pair_clearance(const RobotView& self, const RobotView& other, const Params& params) {
-  return pair_clearance(in_end_game(other, params) || in_end_game(self, params), params);
+  return pair_clearance(in_end_game(other, params) || in_end_game(self, params), self, other,
+                        params);
 }
 
 namespace {
@@ -91,7 +115,8 @@ bool is_critical(const SelfTerms& terms, const RobotView& self, const RobotView&
   const Vec2 w = other.velocity() - terms.velocity;
   const ClosestApproach cpa = closest_approach(r, w, params.horizon_s);
   if (approach) *approach = cpa;
-  return cpa.distance < pair_clearance(terms.end_game || in_end_game(other, params), params);
+  return cpa.distance <
+         pair_clearance(terms.end_game || in_end_game(other, params), self, other, params);
 }
 
 }  // namespace

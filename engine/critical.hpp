@@ -49,25 +49,37 @@ struct NeighborLists {
   }
 };
 
+/// The largest radius and top speed of a fleet: what bounds the reach of any pair.
+struct FleetBounds {
+  double radius_m = 0.0;
+  double v_max = 0.0;
+};
+FleetBounds fleet_bounds(const Snapshot& robots);
+FleetBounds fleet_bounds(std::span<const RobotModel> models);
+
 /// The distance within which another robot can matter to a decision: it can reach d_min (or the
-/// potential field's range, or the parked clearance) within the look-ahead at top speed.
-double neighbor_radius(const Params& params);
+/// potential field's range, or the parked clearance of the two largest robots) within the
+/// look-ahead, both at the fleet's top speed.
+double neighbor_radius(const Params& params, const FleetBounds& fleet);
 
 /// Builds `grid` over the snapshot's positions and fills the neighbour lists, searching on
 /// `pool` when given (the lists are the same either way).
 void find_neighbors(const Snapshot& robots, const Params& params, SpatialGrid& grid,
                     NeighborLists& out, ThreadPool* pool = nullptr);
 
-/// Whether a robot is in its end game: parked, in final approach, or within final-approach range.
+/// Whether a robot is in its end game: parked, in final approach, or within final-approach range
+/// (of its own limits).
 bool in_end_game(const RobotView& robot, const Params& params);
 
-/// The centre distance robot `self` keeps from `other` (SPEC 3, 7): d_min between moving robots;
-/// parked_clearance_m when the other is parked, or when either robot is in its end game. Goals may
-/// be as close as parked_clearance_m, so two robots arriving at neighbouring goals must not demand
-/// d_min of each other, or neither could ever park [ours].
+/// The centre distance robot `self` keeps from `other` (SPEC 3, 7): d_min between moving robots
+/// (a reaction distance, the same for every pair); the pair's parked clearance (a margin over
+/// r_i + r_j, scenes/robot_model.hpp) when the other is parked, or when either robot is in its end
+/// game. Goals may be as close as that, so two robots arriving at neighbouring goals must not
+/// demand d_min of each other, or neither could ever park [ours].
 double pair_clearance(const RobotView& self, const RobotView& other, const Params& params);
 /// The same, given whether either robot is in its end game.
-double pair_clearance(bool either_in_end_game, const Params& params);
+double pair_clearance(bool either_in_end_game, const RobotView& self, const RobotView& other,
+                      const Params& params);
 
 /// Whether robot j is critical for robot i (SPEC 3), and the closest approach.
 bool is_critical(const RobotView& self, const RobotView& other, const Params& params,

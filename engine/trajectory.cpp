@@ -120,7 +120,7 @@ void Trajectory::append_all(const Trajectory& next) {
 }
 
 Trajectory make_segment(const RobotState& s, double target_heading, double accel, double duration_s,
-                        const Params& params) {
+                        const RobotModel& model, const Params& params) {
   const double omega = params.omega_max_rad_s();
   const double turn = wrap_angle(target_heading - s.heading);
   const double t_arc = std::min(duration_s, std::abs(turn) / omega);
@@ -137,10 +137,10 @@ Trajectory make_segment(const RobotState& s, double target_heading, double accel
     t_still =
         params.rest_turn == RestTurn::in_place ? t_arc : std::min(t_arc, beyond_quarter / omega);
   }
-  traj.append_capped(t_still, signed_omega, 0.0, params.v_max);
-  traj.append_capped(t_arc - t_still, signed_omega, accel, params.v_max);
+  traj.append_capped(t_still, signed_omega, 0.0, model.v_max);
+  traj.append_capped(t_arc - t_still, signed_omega, accel, model.v_max);
   // Then straight on the heading the arc ended on (the target, unless the interval ran out).
-  traj.append_capped(duration_s - t_arc, 0.0, accel, params.v_max);
+  traj.append_capped(duration_s - t_arc, 0.0, accel, model.v_max);
   return traj;
 }
 
@@ -167,10 +167,10 @@ Trajectory make_segment_to_speed(const RobotState& s, double target_heading, dou
 }
 
 Trajectory make_stop(const RobotState& s, double target_heading, double duration_s,
-                     const Params& params) {
+                     const RobotModel& model, const Params& params) {
   Trajectory traj(s);
-  const double t_brake = std::min(duration_s, s.v / params.b_max);
-  traj.append({t_brake, 0.0, -params.b_max});
+  const double t_brake = std::min(duration_s, s.v / model.b_max);
+  traj.append({t_brake, 0.0, -model.b_max});
   const double omega = params.omega_max_rad_s();
   const double turn = wrap_angle(target_heading - traj.end().heading);
   const double t_turn = std::min(duration_s - t_brake, std::abs(turn) / omega);
@@ -187,9 +187,9 @@ struct StraightProfile {
   double t_accel, t_cruise, t_brake, v_peak;
 };
 
-StraightProfile fastest_profile(double distance, double v0, const Params& p) {
-  const double a = p.a_max, b = p.b_max;
-  v0 = std::min(v0, p.v_max);
+StraightProfile fastest_profile(double distance, double v0, const RobotModel& m) {
+  const double a = m.a_max, b = m.b_max;
+  v0 = std::min(v0, m.v_max);
   // Braking at b_max from v0 would overshoot: brake harder, at v0^2 / (2 d), to stop on the goal
   // (only reachable with odd parameters).
   if (v0 * v0 / (2.0 * b) >= distance) {
@@ -199,8 +199,8 @@ StraightProfile fastest_profile(double distance, double v0, const Params& p) {
   // Peak speed of the accelerate-then-brake triangle: (vp^2 - v0^2)/(2a) + vp^2/(2b) = d.
   double vp = std::sqrt((2.0 * distance + v0 * v0 / a) / (1.0 / a + 1.0 / b));
   double t_cruise = 0.0;
-  if (vp > p.v_max) {
-    vp = p.v_max;
+  if (vp > m.v_max) {
+    vp = m.v_max;
     const double d_acc = (vp * vp - v0 * v0) / (2.0 * a);
     const double d_brk = vp * vp / (2.0 * b);
     t_cruise = (distance - d_acc - d_brk) / vp;
@@ -210,13 +210,14 @@ StraightProfile fastest_profile(double distance, double v0, const Params& p) {
 
 }  // namespace
 
-double straight_line_time(double distance, double v0, const Params& params) {
+double straight_line_time(double distance, double v0, const RobotModel& model) {
   if (distance <= 0.0) return 0.0;
-  const StraightProfile prof = fastest_profile(distance, v0, params);
+  const StraightProfile prof = fastest_profile(distance, v0, model);
   return prof.t_accel + prof.t_cruise + prof.t_brake;
 }
 
-Trajectory make_approach(const RobotState& s, const Vec2& goal, const Params& params) {
+Trajectory make_approach(const RobotState& s, const Vec2& goal, const RobotModel& model,
+                         const Params& params) {
   const Vec2 to_goal = goal - s.p;
   const double d = to_goal.norm();
   RobotState start = s;
@@ -229,28 +230,30 @@ Trajectory make_approach(const RobotState& s, const Vec2& goal, const Params& pa
     const double t = 2.0 * d / s.v;
     traj.append({t, 0.0, -s.v / t});
   } else {
-    const StraightProfile prof = fastest_profile(d, s.v, params);
-    traj.append({prof.t_accel, 0.0, params.a_max});
+    const StraightProfile prof = fastest_profile(d, s.v, model);
+    traj.append({prof.t_accel, 0.0, model.a_max});
     traj.append({prof.t_cruise, 0.0, 0.0});
     traj.append({prof.t_brake, 0.0, -prof.v_peak / std::max(prof.t_brake, 1e-300)});
   }
   return traj;
 }
 
-bool in_approach_range(double goal_distance, double speed, const Params& params) {
-  const double braking = speed * speed / (2.0 * params.b_max);
+bool in_approach_range(double goal_distance, double speed, const RobotModel& model,
+                       const Params& params) {
+  const double braking = speed * speed / (2.0 * model.b_max);
   if (params.approach_profile == ApproachProfile::fastest) {
     // The braking distance, plus what one check step covers, so that a free robot sampled every
     // check_step_s never passes the point where it must brake; and a slow robot within a robot's
     // diameter of its goal commits to it rather than being held off it by a neighbour.
-    const double range = std::max(braking + speed * params.check_step_s, 2.0 * params.radius_m);
+    const double range = std::max(braking + speed * params.check_step_s, 2.0 * model.radius_m);
     return goal_distance <= range + 1e-9;
   }
   return goal_distance <= std::max(params.d_min_m, braking);
 }
 
-bool leaves_arena(const Trajectory& path, const Params& params, const Arena& arena, double gap_m) {
-  const double r = params.radius_m;
+bool leaves_arena(const Trajectory& path, const RobotModel& model, const Params& params,
+                  const Arena& arena, double gap_m) {
+  const double r = model.radius_m;
   const double start_out = arena.outside_m(path.start().p, r, gap_m);
   const int steps = params.check_steps(params.dt_s);
   for (int k = 1; k <= steps; ++k) {

@@ -11,6 +11,7 @@
 #include "engine/robot_state.hpp"
 #include "scenes/arena.hpp"
 #include "scenes/params.hpp"
+#include "scenes/robot_model.hpp"
 
 namespace multinav {
 
@@ -84,13 +85,17 @@ class Trajectory {
 /// Integrates one piece from `s` for time `t` (0 <= t <= piece.duration_s) in closed form.
 RobotState advance(const RobotState& s, const MotionPiece& piece, double t);
 
+// Every motion below is the robot's own: its model gives v_max, a_max, b_max and radius_m; the
+// parameters give what belongs to the algorithm (omega_max, profiles, check steps).
+
 /// The normal segment (SPEC 2): an arc turning at up to omega_max from the current heading to
-/// `target_heading`, then a straight line; speed v0 + a t capped at v_max; lasting `duration_s`.
+/// `target_heading`, then a straight line; speed v0 + a t capped at the robot's v_max; lasting
+/// `duration_s`.
 /// A robot at rest (v0 = 0) turns in place first: all the way (rest_turn in_place), or until the
 /// target is within 90 deg (arc) [ours].
 /// The turn is not limited here: callers decide what a too-large turn means (a violation).
 Trajectory make_segment(const RobotState& s, double target_heading, double accel, double duration_s,
-                        const Params& params);
+                        const RobotModel& model, const Params& params);
 
 /// Like make_segment, but with the speed changing towards `target_speed` at rate `speed_rate`
 /// (> 0) and then held there (used for half-speed and stopping alternatives).
@@ -99,26 +104,29 @@ Trajectory make_segment_to_speed(const RobotState& s, double target_heading, dou
 
 /// Brakes at b_max to rest and holds, turning in place towards `target_heading` once stopped.
 Trajectory make_stop(const RobotState& s, double target_heading, double duration_s,
-                     const Params& params);
+                     const RobotModel& model, const Params& params);
 
 /// Final approach (SPEC 2): turn to the goal and stop on it. `uniform` (paper): brake uniformly
 /// (T = 2 d / v); a robot slower than approach_min_speed instead accelerates at a_max (capped at
 /// v_max) and brakes at b_max, which is the from-rest rule of SPEC extended to slow robots [ours].
 /// `fastest` (safe): always that time-optimal profile [ours]. The trajectory ends exactly on
 /// `goal` at rest; its duration is the time to arrive.
-Trajectory make_approach(const RobotState& s, const Vec2& goal, const Params& params);
+Trajectory make_approach(const RobotState& s, const Vec2& goal, const RobotModel& model,
+                         const Params& params);
 
 /// Fastest time from rest-or-`v0` to stop on a goal `distance` away along a straight line under the
 /// robot's limits (accelerate at a_max to v_max, brake at b_max): the straight-line lower bound.
-double straight_line_time(double distance, double v0, const Params& params);
+double straight_line_time(double distance, double v0, const RobotModel& model);
 
 /// Whether the interval part [0, dT] of `path` takes the disk (radius_m + gap_m) further out of
 /// the arena than it starts, sampled at dT k / check_steps(dT), k = 1..: the wall rule of plans
 /// (Arena::kPlanGapM says which caller keeps which gap).
-bool leaves_arena(const Trajectory& path, const Params& params, const Arena& arena, double gap_m);
+bool leaves_arena(const Trajectory& path, const RobotModel& model, const Params& params,
+                  const Arena& arena, double gap_m);
 
 /// Whether the final approach starts: `uniform`: d_goal <= max(d_min, v^2 / (2 b_max)) (SPEC 2);
 /// `fastest`: d_goal <= max(v^2 / (2 b_max) + v check_step_s, 2 radius_m) [ours].
-bool in_approach_range(double goal_distance, double speed, const Params& params);
+bool in_approach_range(double goal_distance, double speed, const RobotModel& model,
+                       const Params& params);
 
 }  // namespace multinav

@@ -158,11 +158,6 @@ double timed_sample(const SampleCallback& cb, double ts, std::span<const Vec2> p
 // ---------------------------------------------------------------------------------------------
 // Box2D
 
-/// Tracking speed limit [m/s]: the plan's top speed plus room to correct a push-off.
-double tracking_speed_cap_mps(const Params& params) {
-  return 2.0 * params.v_max + 0.05;
-}
-
 constexpr uintptr_t kWallTag = 0;  // body user data: 0 = wall, i + 1 = robot i
 
 class ContactRecorder : public b2ContactListener {
@@ -190,11 +185,11 @@ class ContactRecorder : public b2ContactListener {
 
 class Box2DExecutor final : public Executor {
  public:
-  Box2DExecutor(const Arena& arena, std::span<const Vec2> starts, const Params& params,
-                ThreadPool* pool)
+  Box2DExecutor(const Arena& arena, std::span<const Vec2> starts,
+                std::span<const RobotModel> models, const Params& params, ThreadPool* pool)
       : params_(params), pool_(pool), world_(b2Vec2(0.0f, 0.0f)), probe_(params.d_min_m) {
     world_.SetContactListener(&recorder_);
-    configure_box2d_world(world_, params);
+    configure_box2d_world(world_, models, params);
 
     b2BodyDef wall_def;
     wall_def.type = b2_staticBody;
@@ -213,10 +208,13 @@ class Box2DExecutor final : public Executor {
       walls->CreateFixture(&fd);
     }
 
-    b2CircleShape disk;
-    disk.m_radius = static_cast<float>(params.radius_m);
     bodies_.reserve(starts.size());
+    v_caps_.reserve(starts.size());
     for (std::size_t i = 0; i < starts.size(); ++i) {
+      // Each body its own disk: Box2D copies the shape into the fixture.
+      b2CircleShape disk;
+      disk.m_radius = static_cast<float>(models[i].radius_m);
+      v_caps_.push_back(tracking_speed_cap_mps(models[i]));
       b2BodyDef def;
       def.type = b2_dynamicBody;
       def.position.Set(static_cast<float>(starts[i].x()), static_cast<float>(starts[i].y()));
@@ -299,7 +297,6 @@ class Box2DExecutor final : public Executor {
                 double sample_every_s, const SampleCallback& on_sample, TargetsAhead* ahead,
                 SampleHandOver* samples) {
     const double h = duration_s / steps;
-    const double v_cap = tracking_speed_cap_mps(params_);
     Sampler sampler(t0, t0 + duration_s, sample_every_s);
     for (int k = 0; k < steps; ++k) {
       std::span<const Vec2> targets;
@@ -312,7 +309,7 @@ class Box2DExecutor final : public Executor {
       for (std::size_t i = 0; i < bodies_.size(); ++i) {
         Vec2 v = (targets[i] - positions_[i]) / h;
         const double speed = v.norm();
-        if (speed > v_cap) v *= v_cap / speed;
+        if (speed > v_caps_[i]) v *= v_caps_[i] / speed;
         bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
       }
       recorder_.time = t0 + k * h;
@@ -354,6 +351,8 @@ class Box2DExecutor final : public Executor {
   TargetsAhead targets_ahead_;
   SampleHandOver samples_;
   std::vector<b2Body*> bodies_;
+  /// Each robot's tracking speed limit (tracking_speed_cap_mps).
+  std::vector<double> v_caps_;
   std::vector<Vec2> positions_;
   /// Where each robot's plan puts it at the end of the current sub-step (without a pool; with
   /// one, targets_ahead_ holds them).
@@ -368,18 +367,21 @@ class Box2DExecutor final : public Executor {
 
 class AnalyticExecutor final : public Executor {
  public:
-  AnalyticExecutor(const Arena& arena, std::span<const Vec2> starts, const Params& params)
+  AnalyticExecutor(const Arena& arena, std::span<const Vec2> starts,
+                   std::span<const RobotModel> models, const Params& params)
       : params_(params),
         arena_(arena),
         positions_(starts.begin(), starts.end()),
-        probe_(params.d_min_m) {}
+        probe_(params.d_min_m) {
+    radii_.reserve(models.size());
+    for (const RobotModel& m : models) radii_.push_back(m.radius_m);
+  }
 
   void execute(std::span<const Trajectory> plans, double t0, double duration_s,
                double sample_every_s, const SampleCallback& on_sample) override {
     const double cpu0 = thread_cpu_seconds();
     const int steps = params_.check_steps(duration_s, 1e-9);
     const double h = duration_s / steps;
-    const double r = params_.radius_m;
     Sampler sampler(t0, t0 + duration_s, sample_every_s);
     // Path samples need positions often enough: step at least as finely as the sample spacing
     // (samples then fall on the first step at or after each grid time).
@@ -399,7 +401,7 @@ class AnalyticExecutor final : public Executor {
       const double t = t0 + (k + 1) * h;
       std::set<std::pair<int, int>> overlapping;
       probe_.probe(t, positions_, [&](int i, int j, double d) {
-        if (d >= 2.0 * r) return;
+        if (d >= radii_[i] + radii_[j]) return;
         overlapping.insert({i, j});
         if (!overlapping_.count({i, j})) {
           contacts_.push_back({t, i, j, 0.5 * (positions_[i] + positions_[j])});
@@ -409,7 +411,7 @@ class AnalyticExecutor final : public Executor {
       for (std::size_t i = 0; i < positions_.size(); ++i) {
         const Vec2& p = positions_[i];
         // Real overlaps: no gap (Arena::kPlanGapM is for plans).
-        const bool touching = arena_.past_walls_m(p, r, 0.0) > 0.0;
+        const bool touching = arena_.past_walls_m(p, radii_[i], 0.0) > 0.0;
         const bool was = wall_touching_.count(static_cast<int>(i)) > 0;
         if (touching && !was) {
           contacts_.push_back(
@@ -436,6 +438,7 @@ class AnalyticExecutor final : public Executor {
   Params params_;
   Arena arena_;
   std::vector<Vec2> positions_;
+  std::vector<double> radii_;
   ClearanceProbe probe_;
   std::vector<ContactEvent> contacts_;
   std::set<std::pair<int, int>> overlapping_;
@@ -445,7 +448,12 @@ class AnalyticExecutor final : public Executor {
 
 }  // namespace
 
-void configure_box2d_world(b2World& world, const Params& params) {
+double tracking_speed_cap_mps(const RobotModel& model) {
+  return 2.0 * model.v_max + 0.05;
+}
+
+void configure_box2d_world(b2World& world, std::span<const RobotModel> models,
+                           const Params& params) {
   // Robots may rest: a parked robot's body sleeps until something touches it.
   world.SetAllowSleeping(true);
   // No forces are ever applied (bodies are driven by their velocities), so there is nothing
@@ -457,19 +465,27 @@ void configure_box2d_world(b2World& world, const Params& params) {
   // wall contact came a sub-step later without it from 1.7 cm per step on, never at 1.5 cm or
   // less. Below that (and below a tenth of the radius: no tunnelling) the pass over all bodies
   // at every step is wasted; with the defaults a robot moves at most 1.1 cm per sub-step. Faster
-  // robots keep it, so their runs are as before.
-  const double step_m = tracking_speed_cap_mps(params) / params.physics_hz;
-  world.SetContinuousPhysics(step_m >= std::min(0.1 * params.radius_m, 3.0 * b2_linearSlop));
+  // robots keep it, so their runs are as before. In a mixed fleet the fastest robot and the
+  // smallest decide.
+  double fastest_cap = 0.0, smallest_radius = std::numeric_limits<double>::infinity();
+  for (const RobotModel& m : models) {
+    fastest_cap = std::max(fastest_cap, tracking_speed_cap_mps(m));
+    smallest_radius = std::min(smallest_radius, m.radius_m);
+  }
+  const double step_m = fastest_cap / params.physics_hz;
+  world.SetContinuousPhysics(step_m >= std::min(0.1 * smallest_radius, 3.0 * b2_linearSlop));
 }
 
 std::unique_ptr<Executor> make_box2d_executor(const Arena& arena, std::span<const Vec2> starts,
+                                              std::span<const RobotModel> models,
                                               const Params& params, ThreadPool* pool) {
-  return std::make_unique<Box2DExecutor>(arena, starts, params, pool);
+  return std::make_unique<Box2DExecutor>(arena, starts, models, params, pool);
 }
 
 std::unique_ptr<Executor> make_analytic_executor(const Arena& arena, std::span<const Vec2> starts,
+                                                 std::span<const RobotModel> models,
                                                  const Params& params) {
-  return std::make_unique<AnalyticExecutor>(arena, starts, params);
+  return std::make_unique<AnalyticExecutor>(arena, starts, models, params);
 }
 
 }  // namespace multinav

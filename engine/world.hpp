@@ -70,22 +70,31 @@ class Executor {
   virtual double max_tracking_error_m() const = 0;
 };
 
-/// The settings of the Box2D world that verifies motion with these parameters (sleeping, force
-/// clearing, continuous collision); the benchmarks' bare-Box2D floor uses them too.
-void configure_box2d_world(b2World& world, const Params& params);
+/// The settings of the Box2D world that verifies motion of these robots with these parameters
+/// (sleeping, force clearing, continuous collision); the benchmarks' bare-Box2D floor uses them
+/// too.
+void configure_box2d_world(b2World& world, std::span<const RobotModel> models,
+                           const Params& params);
+
+/// A robot's Box2D speed limit [m/s]: its plan's top speed plus room to correct a push-off.
+double tracking_speed_cap_mps(const RobotModel& model);
 
 /// Box2D verification (SPEC 2, 8): 60 Hz sub-steps, 8 velocity / 3 position iterations by default.
+/// Robot i is a disk of models[i].radius_m starting at starts[i] (the two spans have one entry per
+/// robot), so two robots touch at r_i + r_j.
 /// With a pool of two or more threads (optional; it must outlive the executor and be idle during
 /// execute()), a second thread computes the plans' targets for the next sub-steps while Box2D
 /// steps, then runs the sample callback on the positions Box2D hands over (SampleHandOver); the
 /// results are the same as without one. Box2D steps on whichever of the pool's threads takes
 /// that role (the caller's thread waits).
 std::unique_ptr<Executor> make_box2d_executor(const Arena& arena, std::span<const Vec2> starts,
+                                              std::span<const RobotModel> models,
                                               const Params& params, ThreadPool* pool = nullptr);
 
 /// Planner-level executor: robots land exactly on their plans; "contacts" are overlaps
-/// (centre distance < 2 r) beginning at a check step (params.check_step_s).
+/// (centre distance < r_i + r_j) beginning at a check step (params.check_step_s).
 std::unique_ptr<Executor> make_analytic_executor(const Arena& arena, std::span<const Vec2> starts,
+                                                 std::span<const RobotModel> models,
                                                  const Params& params);
 
 }  // namespace multinav

@@ -46,32 +46,33 @@ std::array<double, 2> Network::forward(double x1, double x2) const {
   return {std::tanh(c[2] * s1), std::tanh(c[2] * s2)};
 }
 
-double closeness_range_m(const Params& params) {
-  return params.d_min_m + 2.0 * params.v_max * params.horizon_s;
+double closeness_range_m(const RobotModel& model, const Params& params) {
+  return params.d_min_m + 2.0 * model.v_max * params.horizon_s;
 }
 
-NnInputs encode_inputs(double distance_m, double angle_rad, const Params& params) {
+NnInputs encode_inputs(double distance_m, double angle_rad, const RobotModel& model,
+                       const Params& params) {
   NnInputs in;
-  in.closeness = std::clamp(1.0 - distance_m / closeness_range_m(params), 0.0, 1.0);
+  in.closeness = std::clamp(1.0 - distance_m / closeness_range_m(model, params), 0.0, 1.0);
   in.frontness = std::clamp(1.0 - std::abs(angle_rad) / (0.5 * kPi), 0.0, 1.0);
   in.turn_sign = angle_rad >= 0.0 ? -1.0 : 1.0;
   return in;
 }
 
 PlanCommand decode_outputs(const std::array<double, 2>& outputs, double turn_sign,
-                           const Params& params) {
+                           const RobotModel& model, const Params& params) {
   const double theta_max = params.theta_max_rad();
   PlanCommand cmd;
   cmd.deviation_rad =
       std::clamp(turn_sign * theta_max * std::clamp(outputs[0], -1.0, 1.0), -theta_max, theta_max);
-  cmd.accel = params.a_max - (params.a_max - params.a_min) * std::clamp(outputs[1], 0.0, 1.0);
+  cmd.accel = model.a_max - (model.a_max - model.a_min) * std::clamp(outputs[1], 0.0, 1.0);
   return cmd;
 }
 
 PlanCommand network_decision(const Network& net, double distance_m, double angle_rad,
-                             const Params& params) {
-  const NnInputs in = encode_inputs(distance_m, angle_rad, params);
-  return decode_outputs(net.forward(in.closeness, in.frontness), in.turn_sign, params);
+                             const RobotModel& model, const Params& params) {
+  const NnInputs in = encode_inputs(distance_m, angle_rad, model, params);
+  return decode_outputs(net.forward(in.closeness, in.frontness), in.turn_sign, model, params);
 }
 
 }  // namespace multinav

@@ -16,6 +16,7 @@
 
 #include "planners/planner.hpp"
 #include "scenes/params.hpp"
+#include "scenes/robot_model.hpp"
 
 namespace multinav {
 
@@ -62,7 +63,7 @@ struct Network {
 
 /// The network's view of a decision: encoded inputs and the side the obstacle is on.
 struct NnInputs {
-  /// 1 - distance / D, clamped to [0, 1]; D = closeness_range_m(params).
+  /// 1 - distance / D, clamped to [0, 1]; D = closeness_range_m(model, params).
   double closeness = 0.0;
   /// 1 - |angle| / 90 deg, clamped to [0, 1] (critical robots lie within 90 deg of the goal line).
   double frontness = 0.0;
@@ -72,21 +73,26 @@ struct NnInputs {
   double turn_sign = -1.0;
 };
 
-/// D of the closeness input: d_min + 2 v_max horizon, the farthest a critical robot can be (two
-/// robots closing at top speed over the look-ahead and ending d_min apart), so closeness spans
-/// [0, 1] over every critical situation.
-double closeness_range_m(const Params& params);
+// The network is trained and run in the deciding robot's own units: closeness scales with its
+// own top speed, the acceleration output with its own [a_min, a_max] (docs/training.md). A
+// uniform fleet sees exactly the inputs and outputs it always did.
 
-NnInputs encode_inputs(double distance_m, double angle_rad, const Params& params);
+/// D of the closeness input: d_min + 2 v_max horizon with the deciding robot's v_max, the farthest
+/// a critical robot of its own speed can be (two robots closing at top speed over the look-ahead
+/// and ending d_min apart), so closeness spans [0, 1] over every critical situation.
+double closeness_range_m(const RobotModel& model, const Params& params);
 
-/// Maps raw outputs to a command:
+NnInputs encode_inputs(double distance_m, double angle_rad, const RobotModel& model,
+                       const Params& params);
+
+/// Maps raw outputs to a command, with the deciding robot's own limits:
 ///   deviation = turn_sign * theta_max * clamp(o1, -1, 1)   (then clamped to +-theta_max)
 ///   accel     = a_max - (a_max - a_min) * clamp(o2, 0, 1)  (a larger output brakes more)
 PlanCommand decode_outputs(const std::array<double, 2>& outputs, double turn_sign,
-                           const Params& params);
+                           const RobotModel& model, const Params& params);
 
 /// Inputs -> forward pass -> command: what the `nn` planner answers.
 PlanCommand network_decision(const Network& net, double distance_m, double angle_rad,
-                             const Params& params);
+                             const RobotModel& model, const Params& params);
 
 }  // namespace multinav

@@ -5,7 +5,8 @@
 namespace multinav {
 
 PlanCommand NnPlanner::plan(const PlanRequest& request) const {
-  return network_decision(net_, request.distance_m, request.angle_rad, request.params);
+  return network_decision(net_, request.distance_m, request.angle_rad,
+                          request.robots[request.self].model, request.params);
 }
 
 std::unique_ptr<Planner> make_nn_planner(const PlannerConfig& config) {

@@ -77,11 +77,12 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
   const double need = std::min(params.d_min_m, d0);
 
   auto accel_of = [&](int m) {
-    return msteps == 1 ? params.a_max
-                       : params.a_min + (params.a_max - params.a_min) * m / (msteps - 1.0);
+    const RobotModel& own = self.model;
+    return msteps == 1 ? own.a_max : own.a_min + (own.a_max - own.a_min) * m / (msteps - 1.0);
   };
   auto path_of = [&](const Candidate& c) {
-    return make_segment(self.state, goal_line + c.k * step, accel_of(c.m), length, params);
+    return make_segment(self.state, goal_line + c.k * step, accel_of(c.m), length, self.model,
+                        params);
   };
 
   std::vector<Candidate> cands;
@@ -101,7 +102,7 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
       paths.push_back(path_of(c));
       const RobotState end = paths.back().state_at(dt);
       // Along the route around parked robots when the robot has one [ours].
-      c.bound = dt + straight_line_time(self.distance_to_go_m(end.p), end.v, params);
+      c.bound = dt + straight_line_time(self.distance_to_go_m(end.p), end.v, self.model);
       if (turn_violation || !walls) c.violates = turn_violation ? 1 : 0;
       cands.push_back(c);
     }
@@ -109,7 +110,8 @@ OracleResult oracle_decision(const RobotView& self, const RobotView& other, cons
   std::sort(cands.begin(), cands.end(), before);
 
   auto violates = [&](Candidate& c, const Trajectory& path) {
-    if (c.violates < 0) c.violates = leaves_arena(path, params, arena, kOracleWallGapM) ? 1 : 0;
+    if (c.violates < 0)
+      c.violates = leaves_arena(path, self.model, params, arena, kOracleWallGapM) ? 1 : 0;
     return c.violates == 1;
   };
   // Smallest distance over the samples, or some value <= stop_at as soon as one is reached.

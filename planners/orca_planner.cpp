@@ -64,14 +64,14 @@ HalfPlane wall_half_plane(const Vec2& position, const Vec2& normal, double offse
   return {normal * least_speed_in, normal};
 }
 
-Vec2 orca_preferred_velocity(const RobotView& robot, const Params& params) {
+Vec2 orca_preferred_velocity(const RobotView& robot) {
   // Towards the aim (the route's waypoint around parked robots, else the goal), at the speed
   // that can still stop at the end of the route [ours].
   const Vec2 to_aim = robot.aim() - robot.state.p;
   const double d = to_aim.norm();
   if (d < 1e-9) return Vec2::Zero();
   const double to_go = robot.distance_to_go_m(robot.state.p);
-  const double speed = std::min(params.v_max, std::sqrt(2.0 * params.b_max * to_go));
+  const double speed = std::min(robot.model.v_max, std::sqrt(2.0 * robot.model.b_max * to_go));
   return to_aim / d * speed;
 }
 
@@ -98,7 +98,8 @@ PlanCommand orca_command(const RobotView& robot, const Vec2& target, const Param
   // Of the target velocity, only the part along the new heading can be followed [ours].
   const double left = wrap_angle(desired - (goal + deviation));
   const double target_speed = speed * std::max(0.0, std::cos(left));
-  const double accel = std::clamp((target_speed - robot.state.v) / dt, -params.b_max, params.a_max);
+  const double accel =
+      std::clamp((target_speed - robot.state.v) / dt, -robot.model.b_max, robot.model.a_max);
   return {deviation, accel};
 }
 
@@ -115,7 +116,7 @@ OrcaLpResult OrcaPlanner::velocity(const PlanRequest& request) const {
   // The walls first: they are the hard constraints of the fallback program.
   if (request.arena.known()) {
     // Coordination's gap, so that its checks do not clip ORCA's choices at the walls.
-    const double r = p.radius_m + Arena::kPlanGapM;
+    const double r = self.model.radius_m + Arena::kPlanGapM;
     const double tau = p.orca_obstacle_time_horizon_s;
     const std::array<std::pair<Vec2, double>, 4> walls{{{Vec2(1.0, 0.0), 0.0},
                                                         {Vec2(-1.0, 0.0), -request.arena.w_m},
@@ -124,7 +125,7 @@ OrcaLpResult OrcaPlanner::velocity(const PlanRequest& request) const {
     for (const auto& [normal, offset] : walls) {
       const HalfPlane h = wall_half_plane(position, normal, offset, r, tau, dt);
       // A wall that could not be reached at top speed within tau constrains nothing.
-      if (h.normal.dot(h.point) > -p.v_max) planes.push_back(h);
+      if (h.normal.dot(h.point) > -self.model.v_max) planes.push_back(h);
     }
   }
   const int hard = static_cast<int>(planes.size());
@@ -140,9 +141,10 @@ OrcaLpResult OrcaPlanner::velocity(const PlanRequest& request) const {
   const std::size_t keep =
       std::min(near.size(), static_cast<std::size_t>(std::max(0, p.orca_max_neighbors)));
   std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(keep), near.end());
-  const double combined = 2.0 * p.radius_m + p.orca_radius_margin_m;
   for (std::size_t k = 0; k < keep; ++k) {
     const RobotView& other = request.robots[near[k].second];
+    // The velocity obstacle of the pair: the sum of the two radii (RVO2's rule).
+    const double combined = self.model.radius_m + other.model.radius_m + p.orca_radius_margin_m;
     // A robot parked, or braking along its committed final approach, does not react to us:
     // we take the whole avoidance [ours; the paper's agents all react].
     const double share = in_end_game(other, p) ? 1.0 : 0.5;
@@ -152,14 +154,14 @@ OrcaLpResult OrcaPlanner::velocity(const PlanRequest& request) const {
 
   const std::uint64_t seed = derive_seed(static_cast<std::uint64_t>(self.id),
                                          static_cast<std::uint64_t>(request.interval));
-  Vec2 preferred = orca_preferred_velocity(self, p);
+  Vec2 preferred = orca_preferred_velocity(self);
   if (p.orca_perturbation_speed > 0.0) {
     Rng rng(derive_seed(seed, 1));
     const double angle = rng.uniform(-kPi, kPi);
     preferred += rng.uniform01() * p.orca_perturbation_speed * unit_vector(angle);
   }
   OrcaLpScratch scratch;
-  return solve_orca_lp(planes, hard, p.v_max, preferred, seed, scratch);
+  return solve_orca_lp(planes, hard, self.model.v_max, preferred, seed, scratch);
 }
 
 PlanCommand OrcaPlanner::plan(const PlanRequest& request) const {

@@ -35,7 +35,7 @@ HalfPlane wall_half_plane(const Vec2& position, const Vec2& normal, double offse
                           double tau, double dt);
 
 /// The preferred velocity: towards the goal at v_max, slowing so that braking at b_max stops on it.
-Vec2 orca_preferred_velocity(const RobotView& robot, const Params& params);
+Vec2 orca_preferred_velocity(const RobotView& robot);
 
 /// The command a non-holonomic robot can follow towards velocity `target` within one decision
 /// period: the heading turns by at most omega_max dt and stays within theta_max of the goal line;

@@ -75,7 +75,7 @@ PlanCommand PfmPlanner::plan(const PlanRequest& request) const {
   const double deviation =
       total.squaredNorm() > 0.0 ? wrap_angle(heading_of(total) - goal_heading) : 0.0;
   return {std::clamp(deviation, -theta_max, theta_max),
-          std::clamp(p.pfm_k * total.norm(), p.a_min, p.a_max)};
+          std::clamp(p.pfm_k * total.norm(), self.model.a_min, self.model.a_max)};
 }
 
 }  // namespace multinav

@@ -3,7 +3,7 @@
 namespace multinav {
 
 PlanCommand StraightPlanner::plan(const PlanRequest& request) const {
-  return {0.0, request.params.a_max};
+  return {0.0, request.robots[request.self].model.a_max};
 }
 
 }  // namespace multinav

@@ -99,7 +99,9 @@ Scene random_scene(const RandomSceneDef& def, const Params& params) {
                        arena_side_allowed());
     }
   }
-  const double lo = 2.0 * params.radius_m;
+  // Every robot of a generated scene has the fleet's default model.
+  const double radius_m = default_robot_model(params).radius_m;
+  const double lo = 2.0 * radius_m;
   const double hi_x = scene.arena_w - lo;
   const double hi_y = scene.arena_h - lo;
   if (hi_x < lo || hi_y < lo) {
@@ -111,7 +113,7 @@ Scene random_scene(const RandomSceneDef& def, const Params& params) {
   Rng rng(def.seed);
   const std::vector<Vec2> starts =
       place_points(rng, def.robots, lo, hi_x, hi_y, params.d_min_m, "start", scene);
-  const double goal_spacing = std::max(params.parked_clearance_m, 2.0 * params.radius_m);
+  const double goal_spacing = std::max(params.parked_clearance_m, 2.0 * radius_m);
   const std::vector<Vec2> goals =
       place_points(rng, def.robots, lo, hi_x, hi_y, goal_spacing, "goal", scene);
 
@@ -145,7 +147,8 @@ Scene circle_scene(int robots, double circle_radius_m, const Params& params, dou
   }
   double side = arena_side_m;
   if (!(side > 0.0)) {
-    side = std::ceil(2.0 * (radius + 2.0 * params.radius_m + 1.0) * 100.0) / 100.0;
+    side = std::ceil(2.0 * (radius + 2.0 * default_robot_model(params).radius_m + 1.0) * 100.0) /
+           100.0;
   }
   scene.arena_w = scene.arena_h = side;
   const Vec2 centre(side / 2.0, side / 2.0);

@@ -39,10 +39,10 @@ Scene training_scene(const TrainingOptions& options, const Params& params, int k
 
 namespace {
 
-// Farthest the robot can travel in time t from speed v0 (at a_max, capped at v_max): an upper
-// bound for every action the network may choose.
-double reach_bound(double v0, double t, const Params& p) {
-  return t * std::min(std::max(v0, 0.0) + p.a_max * t, std::max(p.v_max, v0));
+// Farthest the robot can travel in time t from speed v0 (at its a_max, capped at its v_max): an
+// upper bound for every action the network may choose.
+double reach_bound(double v0, double t, const RobotModel& m) {
+  return t * std::min(std::max(v0, 0.0) + m.a_max * t, std::max(m.v_max, v0));
 }
 
 ImitationDecision record_decision(const PlanRequest& req, const PlanCommand& cmd, double arena_w,
@@ -51,29 +51,31 @@ ImitationDecision record_decision(const PlanRequest& req, const PlanCommand& cmd
   const RobotView& self = req.robots[req.self];
   const RobotView& other = req.robots[req.critical];
   ImitationDecision d;
-  const NnInputs in = encode_inputs(req.distance_m, req.angle_rad, p);
+  const NnInputs in = encode_inputs(req.distance_m, req.angle_rad, self.model, p);
   d.closeness = in.closeness;
   d.frontness = in.frontness;
   d.turn_sign = in.turn_sign;
   d.target_deviation = cmd.deviation_rad;
   d.target_accel = cmd.accel;
   d.self = self.state;
+  d.self_model = self.model;
+  d.other_radius_m = other.model.radius_m;
   d.goal_line = self.goal_heading();
   d.other_p = other.state.p;
   d.other_v = other.velocity();
   d.arena_w = arena_w;
   d.arena_h = arena_h;
-  const double contact = 2.0 * p.radius_m;
+  const double contact = self.model.radius_m + other.model.radius_m;
   d.may_hit = false;
   const int steps = p.check_steps(p.dt_s);
   for (int k = 1; k <= steps && !d.may_hit; ++k) {
     const double t = p.dt_s * k / steps;
     const Vec2 o = d.other_p + d.other_v * t;
-    d.may_hit = (o - d.self.p).norm() - reach_bound(d.self.v, t, p) < contact + 1e-9;
+    d.may_hit = (o - d.self.p).norm() - reach_bound(d.self.v, t, self.model) < contact + 1e-9;
   }
   const double wall = Arena{arena_w, arena_h}.wall_distance_m(d.self.p);
   // Within reach of a wall, or already touching one (then any outward motion counts).
-  d.may_leave = wall - reach_bound(d.self.v, p.dt_s, p) < p.radius_m + 1e-6;
+  d.may_leave = wall - reach_bound(d.self.v, p.dt_s, self.model) < self.model.radius_m + 1e-6;
   return d;
 }
 
@@ -211,9 +213,9 @@ DecisionPenalty decision_penalty(const ImitationDecision& d, const PlanCommand& 
       std::abs(wrap_angle(heading - d.self.heading)) > p.omega_max_rad_s() * p.dt_s + 1e-9;
   bool check_hit = d.may_hit, check_leave = d.may_leave && !out.violation;
   if (!check_hit && !check_leave) return out;
-  const Trajectory path = make_segment(d.self, heading, cmd.accel, p.dt_s, p);
-  const double r = p.radius_m;
-  const double contact = 2.0 * r;
+  const Trajectory path = make_segment(d.self, heading, cmd.accel, p.dt_s, d.self_model, p);
+  const double r = d.self_model.radius_m;
+  const double contact = r + d.other_radius_m;
   const Arena arena{d.arena_w, d.arena_h};
   // NOTE: the start is measured with coordination's gap (Arena::kPlanGapM) but the samples below
   // without one, unlike both leaves_arena (gap at both ends) and the oracle (none at either); kept
@@ -258,8 +260,11 @@ FitnessBreakdown imitation_fitness(const Network& net, const ImitationSet& set,
                                    const FitnessPenalties& penalties) {
   const Params& p = set.params;
   const double dev_scale = 1.0 / (0.5 * kPi);
-  const double acc_range = p.a_max - p.a_min;
-  const double acc_scale = acc_range > 0.0 ? 1.0 / acc_range : 0.0;
+  // The acceleration error in units of each deciding robot's own [a_min, a_max].
+  auto acc_scale_of = [](const RobotModel& m) {
+    const double range = m.a_max - m.a_min;
+    return range > 0.0 ? 1.0 / range : 0.0;
+  };
 
   FitnessBreakdown b;
   double sum_of_means = 0.0;
@@ -271,9 +276,10 @@ FitnessBreakdown imitation_fitness(const Network& net, const ImitationSet& set,
     double err = 0.0;
     for (int i = first; i < last; ++i) {
       const ImitationDecision& d = set.decisions[i];
-      const PlanCommand cmd = decode_outputs(net.forward(d.closeness, d.frontness), d.turn_sign, p);
+      const PlanCommand cmd =
+          decode_outputs(net.forward(d.closeness, d.frontness), d.turn_sign, d.self_model, p);
       err += std::abs(d.target_deviation - cmd.deviation_rad) * dev_scale +
-             std::abs(d.target_accel - cmd.accel) * acc_scale;
+             std::abs(d.target_accel - cmd.accel) * acc_scale_of(d.self_model);
       const DecisionPenalty pen = decision_penalty(d, cmd, p);
       b.hits += pen.hit ? 1 : 0;
       b.violations += pen.violation ? 1 : 0;

@@ -59,11 +59,15 @@ struct ImitationDecision {
   /// The oracle's answer.
   double target_deviation = 0.0, target_accel = 0.0;
   RobotState self;
+  /// The deciding robot's own body and limits, and the critical robot's radius [m].
+  RobotModel self_model;
+  double other_radius_m = 0.5;
   double goal_line = 0.0;
   Vec2 other_p = Vec2::Zero(), other_v = Vec2::Zero();
   double arena_w = 0.0, arena_h = 0.0;
-  /// Genome-independent prefilters: whether any action could come within 2 r of the critical
-  /// robot, or take the disk out of the arena, during the interval (reach bound at a_max).
+  /// Genome-independent prefilters: whether any action could come within r_i + r_j of the
+  /// critical robot, or take the disk out of the arena, during the interval (reach bound at the
+  /// robot's a_max).
   bool may_hit = true, may_leave = true;
 };
 

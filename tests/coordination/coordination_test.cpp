@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../fleet_defaults.hpp"
 #include "coordination/interval_planner.hpp"
 #include "coordination/partial_coordination.hpp"
 #include "coordination/report.hpp"

@@ -1,5 +1,6 @@
 // The robot life cycle: which course a phase settles, and how an executed interval moves it on.
 #include "coordination/robot_lifecycle.hpp"
+#include "../fleet_defaults.hpp"
 
 #include <gtest/gtest.h>
 

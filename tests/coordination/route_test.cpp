@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../fleet_defaults.hpp"
 #include "coordination/route.hpp"
 #include "coordination/run.hpp"
 #include "planners/planner.hpp"

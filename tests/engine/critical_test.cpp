@@ -1,5 +1,6 @@
 // Closest approach, the spatial grid and the critical-robot test against brute force (SPEC 3).
 #include "engine/critical.hpp"
+#include "../fleet_defaults.hpp"
 
 #include <gtest/gtest.h>
 

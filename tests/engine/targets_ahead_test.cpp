@@ -1,5 +1,6 @@
 // The hand-over of plan targets between the Box2D executor's two threads.
 #include "engine/targets_ahead.hpp"
+#include "../fleet_defaults.hpp"
 
 #include <gtest/gtest.h>
 

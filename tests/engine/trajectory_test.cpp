@@ -1,5 +1,6 @@
 // Segment kinematics against closed-form distances and times (SPEC section 2).
 #include "engine/trajectory.hpp"
+#include "../fleet_defaults.hpp"
 
 #include <gtest/gtest.h>
 

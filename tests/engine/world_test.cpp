@@ -1,5 +1,6 @@
 // The Box2D executor: bodies follow plans under physics, and contacts are caught (SPEC 2, 8).
 #include "engine/world.hpp"
+#include "../fleet_defaults.hpp"
 
 #include <box2d/box2d.h>
 #include <gtest/gtest.h>
@@ -11,10 +12,15 @@
 namespace multinav {
 namespace {
 
+/// One fleet robot's model per start.
+std::vector<RobotModel> fleet(std::span<const Vec2> starts, const Params& params) {
+  return std::vector<RobotModel>(starts.size(), default_robot_model(params));
+}
+
 TEST(Box2DExecutor, BodyTracksItsPlan) {
   const Params params;
   const std::vector<Vec2> starts{Vec2(2, 2)};
-  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params);
+  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, fleet(starts, params), params);
   const Trajectory plan = make_segment({Vec2(2, 2), 0.0, 0.0}, 0.7, 0.05, 16.0, params);
   int samples = 0;
   world->execute(std::vector<Trajectory>{plan}, 0.0, 16.0, 0.5,
@@ -38,7 +44,8 @@ void run_head_on(Executor& world, double accel, const Params& params) {
 
 TEST(Box2DExecutor, HeadOnCollisionIsRecordedAsAContact) {
   const Params params;
-  auto world = make_box2d_executor(Arena{19.95, 19.95}, kHeadOnStarts, params);
+  auto world =
+      make_box2d_executor(Arena{19.95, 19.95}, kHeadOnStarts, fleet(kHeadOnStarts, params), params);
   run_head_on(*world, 0.05, params);
   ASSERT_FALSE(world->contacts().empty());
   const ContactEvent& c = world->contacts().front();
@@ -58,7 +65,7 @@ TEST(Box2DExecutor, HeadOnCollisionIsRecordedAsAContact) {
 TEST(Box2DExecutor, WallContactIsRecorded) {
   const Params params;
   const std::vector<Vec2> starts{Vec2(2, 10)};
-  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params);
+  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, fleet(starts, params), params);
   const std::vector<Trajectory> plans{make_segment({starts[0], kPi, 0.3}, kPi, 0.0, 10.0, params)};
   world->execute(plans, 0.0, 10.0, 0.0, {});
   ASSERT_EQ(world->contacts().size(), 1u);
@@ -87,7 +94,8 @@ CrowdRun run_crowd(ThreadPool* pool) {
     const double heading = a + kPi + 0.1 * (i % 3);
     plans.push_back(make_segment({starts.back(), heading, 0.2}, heading + 0.3, 0.05, 2.0, params));
   }
-  auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params, pool);
+  auto world =
+      make_box2d_executor(Arena{19.95, 19.95}, starts, fleet(starts, params), params, pool);
   CrowdRun run;
   for (int interval = 0; interval < 20; ++interval) {
     world->execute(plans, 2.0 * interval, 2.0, 0.25, [&](double, std::span<const Vec2> positions) {
@@ -136,7 +144,8 @@ TEST(Box2DExecutor, AThrowingSampleCallbackEndsTheIntervalOnBothThreads) {
   std::vector<Vec2> starts;
   for (int i = 0; i < 4000; ++i) starts.push_back(Vec2(1.0 + 1.5 * (i % 64), 1.0 + 1.5 * (i / 64)));
   ThreadPool pool(2);
-  auto world = make_box2d_executor(Arena{100.0, 100.0}, starts, params, &pool);
+  auto world =
+      make_box2d_executor(Arena{100.0, 100.0}, starts, fleet(starts, params), params, &pool);
   std::vector<Trajectory> plans;
   for (const Vec2& p : starts) plans.push_back(make_segment({p, 0.0, 0.2}, 0.0, 0.0, 10.0, params));
   int samples = 0;
@@ -161,7 +170,8 @@ TEST(Box2DExecutor, SamplesAreTheSameWithAndWithoutAPool) {
   const Params params;
   const std::vector<Vec2> starts{Vec2(3, 3), Vec2(8, 4), Vec2(12, 15)};
   auto record = [&](ThreadPool* pool, double every, double t0, double duration) {
-    auto world = make_box2d_executor(Arena{19.95, 19.95}, starts, params, pool);
+    auto world =
+        make_box2d_executor(Arena{19.95, 19.95}, starts, fleet(starts, params), params, pool);
     std::vector<Trajectory> plans;
     for (const Vec2& p : starts)
       plans.push_back(make_segment({p, 0.3, 0.2}, 0.8, 0.05, 8.0, params));
@@ -213,9 +223,58 @@ TEST(Box2DTimer, Box2DCallsTheFreeTimer) {
   EXPECT_EQ(profiled_ms, 0.0f);
 }
 
+// A small disk (0.3 m) and a big one (0.8 m) of kHeadOnStarts driving at each other at 0.3 m/s.
+struct UnequalPair {
+  std::vector<RobotModel> models;
+  std::vector<Trajectory> plans;
+  explicit UnequalPair(const Params& params) : models(fleet(kHeadOnStarts, params)) {
+    models[0].radius_m = 0.3;
+    models[1].radius_m = 0.8;
+    plans = {make_segment({kHeadOnStarts[0], 0.0, 0.3}, 0.0, 0.0, 20.0, models[0], params),
+             make_segment({kHeadOnStarts[1], kPi, 0.3}, kPi, 0.0, 20.0, models[1], params)};
+  }
+};
+
+// They touch exactly when their centres are r_i + r_j = 1.1 m apart, and Box2D keeps them there.
+TEST(Box2DExecutor, UnequalDisksTouchAtTheSumOfTheirRadii) {
+  const Params params;
+  const UnequalPair pair(params);
+  auto world = make_box2d_executor(Arena{19.95, 19.95}, kHeadOnStarts, pair.models, params);
+  double first_contact_gap = -1.0;
+  world->execute(pair.plans, 0.0, 20.0, 1.0 / 60.0, [&](double, std::span<const Vec2> p) {
+    if (first_contact_gap < 0.0 && !world->contacts().empty()) {
+      first_contact_gap = (p[1] - p[0]).norm();
+    }
+  });
+  ASSERT_FALSE(world->contacts().empty());
+  const ContactEvent& c = world->contacts().front();
+  EXPECT_EQ(c.a, 0);
+  EXPECT_EQ(c.b, 1);
+  // 10 m between centres close at 0.6 m/s until 1.1 m remain: t = 8.9 / 0.6 s. One sub-step of
+  // closing (1 cm) and Box2D's skin are the tolerance.
+  EXPECT_NEAR(c.t, 8.9 / 0.6, 0.05);
+  // The contact point is on the small disk's rim: 0.3 m ahead of its centre.
+  EXPECT_NEAR(c.point.x(), 5.0 + 0.3 * c.t + 0.3, 0.05);
+  EXPECT_NEAR(world->closest_pair().distance, 1.1, 0.02);
+  ASSERT_GE(first_contact_gap, 0.0);
+  EXPECT_NEAR(first_contact_gap, 1.1, 0.02);
+  // Not at two of either radius: the small disk alone would have touched at 0.6, the big at 1.6.
+  EXPECT_GT(world->closest_pair().distance, 1.05);
+}
+
+TEST(AnalyticExecutor, UnequalDisksOverlapAtTheSumOfTheirRadii) {
+  const Params params;
+  const UnequalPair pair(params);
+  auto world = make_analytic_executor(Arena{19.95, 19.95}, kHeadOnStarts, pair.models, params);
+  world->execute(pair.plans, 0.0, 20.0, 0.0, {});
+  ASSERT_EQ(world->contacts().size(), 1u);
+  EXPECT_NEAR(world->contacts()[0].t, 8.9 / 0.6, params.check_step_s + 1e-9);
+}
+
 TEST(AnalyticExecutor, DetectsOverlapAsContact) {
   const Params params;
-  auto world = make_analytic_executor(Arena{19.95, 19.95}, kHeadOnStarts, params);
+  auto world = make_analytic_executor(Arena{19.95, 19.95}, kHeadOnStarts,
+                                      fleet(kHeadOnStarts, params), params);
   run_head_on(*world, 0.0, params);
   ASSERT_EQ(world->contacts().size(), 1u);
   EXPECT_NEAR(world->contacts()[0].t, 15.0, params.check_step_s + 1e-9);

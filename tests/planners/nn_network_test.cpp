@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../fleet_defaults.hpp"
 #include "planners/genome.hpp"
 #include "planners/nn_file.hpp"
 #include "planners/nn_network.hpp"

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../fleet_defaults.hpp"
 #include "engine/trajectory.hpp"
 #include "planners/oracle_planner.hpp"
 

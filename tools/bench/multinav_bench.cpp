@@ -30,11 +30,13 @@
 namespace multinav {
 namespace {
 
-Snapshot snapshot_of(const Scene& scene) {
+Snapshot snapshot_of(const Scene& scene, const Params& params) {
+  const std::vector<RobotModel> models = robot_models(scene, params, scene.name);
   Snapshot robots(scene.robots.size());
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     const RobotSpec& s = scene.robots[i];
     robots[i].id = s.id;
+    robots[i].model = models[i];
     robots[i].state = {s.start, wrap_angle(deg_to_rad(s.heading_deg)), s.speed};
     robots[i].goal = s.goal;
   }
@@ -61,9 +63,9 @@ const Crowd& crowd(int n) {
   def.robots = n;
   def.seed = 42;
   def.arena_w = def.arena_h = 0.0;
-  def.speed = 0.5 * c.params.v_max;
+  def.speed = 0.5 * default_robot_model(c.params).v_max;
   c.scene = random_scene(def, c.params);
-  c.robots = snapshot_of(c.scene);
+  c.robots = snapshot_of(c.scene, c.params);
   for (RobotView& r : c.robots) r.state.heading = r.goal_heading();
   c.memory.resize(c.robots.size());
   return cache.emplace(n, std::move(c)).first->second;
@@ -114,7 +116,7 @@ void BM_OrcaDecision8(benchmark::State& state) {
     const double bearing = 2.0 * kPi * k / 8.0;
     const Vec2 p = robots[0].state.p + rng.uniform(2.0, 5.0) * unit_vector(bearing);
     robots[k].id = k + 1;
-    robots[k].state = {p, rng.uniform(-kPi, kPi), rng.uniform(0.0, params.v_max)};
+    robots[k].state = {p, rng.uniform(-kPi, kPi), rng.uniform(0.0, robots[k].model.v_max)};
     robots[k].goal = Vec2(10.0, 10.0);
   }
   const std::vector<int> neighbors{1, 2, 3, 4, 5, 6, 7, 8};
@@ -172,11 +174,16 @@ void BM_Box2DInterval(benchmark::State& state) {
   const std::vector<RobotPlan> plans = plan_interval(context, c.robots, c.memory, nullptr);
   std::vector<Trajectory> paths;
   std::vector<Vec2> starts;
+  std::vector<RobotModel> models;
   for (const RobotPlan& p : plans) paths.push_back(p.path);
-  for (const RobotView& r : c.robots) starts.push_back(r.state.p);
+  for (const RobotView& r : c.robots) {
+    starts.push_back(r.state.p);
+    models.push_back(r.model);
+  }
   for (auto _ : state) {
     state.PauseTiming();
-    std::unique_ptr<Executor> executor = make_box2d_executor(c.scene.arena(), starts, c.params);
+    std::unique_ptr<Executor> executor =
+        make_box2d_executor(c.scene.arena(), starts, models, c.params);
     state.ResumeTiming();
     executor->execute(paths, 0.0, c.params.dt_s, 0.0, {});
     state.PauseTiming();
@@ -220,7 +227,8 @@ std::pair<double, double> bare_box2d_seconds(const Scene& scene, const Params& p
   const double t0 = wall_seconds();
   const double cpu0 = thread_cpu_seconds();
   b2World world(b2Vec2(0.0f, 0.0f));
-  configure_box2d_world(world, params);
+  const std::vector<RobotModel> models = robot_models(scene, params, scene.name);
+  configure_box2d_world(world, models, params);
   world.SetAllowSleeping(false);  // every disk stays awake
   b2BodyDef wall_def;
   b2Body* walls = world.CreateBody(&wall_def);
@@ -231,10 +239,11 @@ std::pair<double, double> bare_box2d_seconds(const Scene& scene, const Params& p
     edge.SetTwoSided(corners[k], corners[(k + 1) % 4]);
     walls->CreateFixture(&edge, 0.0f);
   }
-  b2CircleShape disk;
-  disk.m_radius = static_cast<float>(params.radius_m);
   std::vector<b2Body*> bodies;
-  for (const RobotSpec& r : scene.robots) {
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    const RobotSpec& r = scene.robots[i];
+    b2CircleShape disk;
+    disk.m_radius = static_cast<float>(models[i].radius_m);
     b2BodyDef def;
     def.type = b2_dynamicBody;
     def.fixedRotation = true;
@@ -253,7 +262,8 @@ std::pair<double, double> bare_box2d_seconds(const Scene& scene, const Params& p
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const b2Vec2 p = bodies[i]->GetPosition();
       Vec2 v = (scene.robots[i].goal - Vec2(p.x, p.y)) / step;
-      if (v.norm() > params.v_max) v *= params.v_max / v.norm();
+      const double v_max = models[i].v_max;
+      if (v.norm() > v_max) v *= v_max / v.norm();
       bodies[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())));
     }
     world.Step(static_cast<float>(step), params.velocity_iterations, params.position_iterations);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "../../fleet_defaults.hpp"
 #include "coordination/studies/training.hpp"
 #include "planners/genome.hpp"
 #include "planners/oracle_planner.hpp"

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../../fleet_defaults.hpp"
 #include "coordination/studies/training.hpp"
 #include "planners/genome.hpp"
 #include "scenes/foundation/file_io.hpp"
