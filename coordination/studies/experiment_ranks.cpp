@@ -61,62 +61,39 @@ class ByteReader {
   std::size_t at_ = 0;
 };
 
-// Every member of JobResult, in one order for both directions: `io` is a ByteWriter's put or a
-// ByteReader's get.
+// `io` (a ByteWriter's put or a ByteReader's get) applied to each value in turn: one list of a
+// record's members serves both directions.
+template <class Io, class... Member>
+void each(Io&& io, Member&... member) {
+  (io(member), ...);
+}
+
+// Every scalar member of JobResult, in one order for both directions.
 template <class Io, class Result>
 void each_scalar(Io&& io, Result& r) {
-  io(r.job.scene);
-  io(r.job.planner);
-  io(r.job.strategy);
-  io(r.job.preset);
+  each(io, r.job.scene, r.job.planner, r.job.strategy, r.job.preset);
   auto& run = r.run;
-  io(run.robot_contacts);
-  io(run.wall_contacts);
-  io(run.collision_free);
-  io(run.all_reached);
-  io(run.total_travel_time_s);
-  io(run.straight_line_time_sum_s);
-  io(run.min_clearance_m);
-  io(run.max_tracking_error_m);
-  io(run.closest.t);
-  io(run.closest.a);
-  io(run.closest.b);
-  io(run.closest.distance);
-  io(run.closest.point);
-  io(run.end_time_s);
-  io(run.intervals_run);
-  io(run.planner_calls);
-  io(run.planning_cpu_s);
-  io(run.physics_cpu_s);
-  io(run.threads);
-  io(run.stopped);
+  each(io, run.robot_contacts, run.wall_contacts, run.collision_free, run.all_reached,
+       run.total_travel_time_s, run.straight_line_time_sum_s, run.min_clearance_m,
+       run.max_tracking_error_m, run.closest.t, run.closest.a, run.closest.b, run.closest.distance,
+       run.closest.point, run.end_time_s, run.intervals_run, run.planner_calls, run.planning_cpu_s,
+       run.physics_cpu_s, run.threads, run.stopped);
 }
 
 template <class Io, class Robot>
 void each_robot_scalar(Io&& io, Robot& robot) {
-  io(robot.id);
-  io(robot.reached);
-  io(robot.travel_time_s);
-  io(robot.straight_line_time_s);
-  io(robot.intervals);
-  io(robot.t_rem_s);
-  io(robot.violations);
+  each(io, robot.id, robot.reached, robot.travel_time_s, robot.straight_line_time_s,
+       robot.intervals, robot.t_rem_s, robot.violations);
 }
 
 template <class Io, class Contact>
 void each_contact_scalar(Io&& io, Contact& c) {
-  io(c.t);
-  io(c.a);
-  io(c.b);
-  io(c.point);
+  each(io, c.t, c.a, c.b, c.point);
 }
 
 template <class Io, class Sample>
 void each_sample_scalar(Io&& io, Sample& p) {
-  io(p.t);
-  io(p.x);
-  io(p.y);
-  io(p.heading_deg);
+  each(io, p.t, p.x, p.y, p.heading_deg);
 }
 
 /// Bytes of one robot, path sample and contact as encoded: the bound a count is checked against.
