@@ -221,20 +221,9 @@ std::string set_field(S& s, const Choice<S, E>& f, const nlohmann::json& value) 
   return not_one_of_problem(text, choices_text(f.names));
 }
 
-template <typename S>
-nlohmann::json get_field(const S& s, const Real<S>& f) {
-  return s.*f.member;
-}
-template <typename S>
-nlohmann::json get_field(const S& s, const Integer<S>& f) {
-  return s.*f.member;
-}
-template <typename S>
-nlohmann::json get_field(const S& s, const Unsigned<S>& f) {
-  return s.*f.member;
-}
-template <typename S>
-nlohmann::json get_field(const S& s, const Flag<S>& f) {
+/// A number or a flag as it is; a choice by its name (the overload below, the more specialised).
+template <typename S, typename Field>
+nlohmann::json get_field(const S& s, const Field& f) {
   return s.*f.member;
 }
 template <typename S, typename E>
