@@ -274,7 +274,7 @@ std::string frame_path(const std::string& frames_dir, long index, long count) {
   if (static_cast<int>(num.size()) < digits) {
     num.insert(0, static_cast<std::size_t>(digits) - num.size(), '0');
   }
-  return (std::filesystem::path(frames_dir) / ("frame_" + num + ".png")).string();
+  return (std::filesystem::path(frames_dir) / (kFrameNamePrefix + num + kFrameNameSuffix)).string();
 }
 
 std::string find_program(const std::string& program) {

@@ -44,6 +44,12 @@ inline constexpr double kMaxFps = 240.0;
 inline constexpr long kMaxFrames = 100000;
 /// Largest |x| or |y| of a position in a report [m] (arena sides are at most 1e6 m).
 inline constexpr double kMaxCoordinate = 1e9;
+/// Largest time in a report [s] (sample, contact and travel times; time_limit_s is at most 1e6 s):
+/// the viewer stores times as 64-bit integers of up to 1e6 units a second.
+inline constexpr double kMaxReportTimeS = 1e9;
+/// Largest |heading| in a report [deg]: a run writes headings in (-180, 180]; beyond 1e6 deg the
+/// viewer's integer hundredths of a degree and the short-way interpolation lose the angle.
+inline constexpr double kMaxHeadingDeg = 1e6;
 /// Largest report or CSV file read [bytes].
 inline constexpr std::size_t kMaxInputBytes = 512u << 20;
 
@@ -242,6 +248,9 @@ PlotOutputs plot_outputs(const std::string& plot, const std::string& svg,
 /// existing writable parent (true). Throws FileError otherwise.
 bool check_frame_folder(const std::string& frames_dir);
 
+/// Frame files are named kFrameNamePrefix + digits + kFrameNameSuffix.
+inline constexpr const char* kFrameNamePrefix = "frame_";
+inline constexpr const char* kFrameNameSuffix = ".png";
 /// The path of a frame in a frame folder (frame_00042.png, more digits beyond 99999 frames).
 std::string frame_path(const std::string& frames_dir, long index, long frame_count);
 

@@ -54,6 +54,27 @@ class Checker : public JsonReader {
     }
     return d;
   }
+  /// A number within [lo, hi] (`unit` for the message): what the viewer and the plots can
+  /// represent, not only finite.
+  double bounded(const json& v, const std::string& field, double lo, double hi,
+                 const char* unit) const {
+    const double d = number(v, field);
+    if (d < lo || d > hi) {
+      fail(field, out_of_range_problem(number_text(d) + unit, "[" + number_text(lo) + ", " +
+                                                                  number_text(hi) + "]" + unit));
+    }
+    return d;
+  }
+  double time(const json& v, const std::string& field) const {
+    return bounded(v, field, 0.0, kMaxReportTimeS, " s");
+  }
+  std::optional<double> time_or_null(const json& v, const std::string& field) const {
+    if (v.is_null()) return std::nullopt;
+    return time(v, field);
+  }
+  double heading(const json& v, const std::string& field) const {
+    return bounded(v, field, -kMaxHeadingDeg, kMaxHeadingDeg, " deg");
+  }
   Vec2 position(const json& v, const std::string& field) const {
     if (!v.is_array() || v.size() != 2) fail(field, "expected [x, y]");
     return {coordinate(v[0], field + "[0]"), coordinate(v[1], field + "[1]")};
@@ -73,8 +94,9 @@ void parse_robot_fields(const Checker& c, const json& jr, const std::string& w,
   rb.start = c.position(c.key(jr, w, "start"), w + ".start");
   rb.goal = c.position(c.key(jr, w, "goal"), w + ".goal");
   rb.reached = c.boolean(c.key(jr, w, "reached"), w + ".reached");
-  rb.travel_time_s = c.number_or_null(c.key(jr, w, "travel_time_s"), w + ".travel_time_s");
+  rb.travel_time_s = c.time_or_null(c.key(jr, w, "travel_time_s"), w + ".travel_time_s");
   if (const auto it = jr.find("straight_line_time_s"); it != jr.end()) {
+    // Not bounded: a robot with a tiny v_max has a huge straight-line time, which no one draws.
     rb.straight_line_time_s = c.number_or_null(*it, w + ".straight_line_time_s");
   }
   if (const auto it = jr.find("violations"); it != jr.end()) {
@@ -89,9 +111,9 @@ void parse_robot_fields(const Checker& c, const json& jr, const std::string& w,
     const json& s = path[k];
     if (!s.is_array() || s.size() != 4) c.fail(sw, "expected [t_s, x_m, y_m, heading_deg]");
     PathSampleView ps;
-    ps.t_s = c.number(s[0], sw + "[0]");
+    ps.t_s = c.time(s[0], sw + "[0]");
     ps.pos = {c.coordinate(s[1], sw + "[1]"), c.coordinate(s[2], sw + "[2]")};
-    ps.heading_deg = c.number(s[3], sw + "[3]");
+    ps.heading_deg = c.heading(s[3], sw + "[3]");
     if (!rb.path.empty() && ps.t_s <= rb.path.back().t_s) {
       c.fail(sw + "[0]", "sample times must increase (" + std::to_string(ps.t_s) + " after " +
                              std::to_string(rb.path.back().t_s) + ")");
@@ -129,9 +151,9 @@ ReportView parse_report(const json& r, const std::string& source) {
   v.arena_h = arena.y();
 
   const json& params = c.object(c.key(r, "", "params"), "params");
-  v.dt_s = c.number(c.key(params, "params", "dt_s"), "params.dt_s");
-  v.d_min_m = c.number(c.key(params, "params", "d_min_m"), "params.d_min_m");
-  v.radius_m = c.number(c.key(params, "params", "radius_m"), "params.radius_m");
+  v.dt_s = c.time(c.key(params, "params", "dt_s"), "params.dt_s");
+  v.d_min_m = c.coordinate(c.key(params, "params", "d_min_m"), "params.d_min_m");
+  v.radius_m = c.coordinate(c.key(params, "params", "radius_m"), "params.radius_m");
   if (v.dt_s <= 0) c.fail("params.dt_s", "must be positive");
   if (v.d_min_m <= 0) c.fail("params.d_min_m", "must be positive");
   if (v.radius_m <= 0) c.fail("params.radius_m", "must be positive");
@@ -146,8 +168,7 @@ ReportView parse_report(const json& r, const std::string& source) {
       if (std::string(name) == "min_clearance_m") v.min_clearance_m = value;
     }
   }
-  const auto end_time = c.number_or_null(c.key(r, "", "end_time_s"), "end_time_s");
-  if (end_time && *end_time < 0) c.fail("end_time_s", "must not be negative");
+  const auto end_time = c.time_or_null(c.key(r, "", "end_time_s"), "end_time_s");
 
   const json& robots = c.array(c.key(r, "", "robots"), "robots");
   double last_sample = 0.0;
@@ -174,7 +195,7 @@ ReportView parse_report(const json& r, const std::string& source) {
   // A contact or the closest approach at `w`: time, robot a, b as `read_b` reads it, point.
   auto read_event = [&](const json& jc, const std::string& w, auto read_b) {
     ContactView e;
-    e.t_s = c.number(c.key(jc, w, "t"), w + ".t");
+    e.t_s = c.time(c.key(jc, w, "t"), w + ".t");
     e.a = robot_ref(c.key(jc, w, "a"), w + ".a");
     e.b = read_b(c.key(jc, w, "b"), w + ".b");
     e.point = c.position(c.key(jc, w, "point"), w + ".point");

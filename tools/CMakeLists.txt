@@ -2,6 +2,7 @@
 add_library(multinav_cli
   cli_common.cpp
   run_setup.cpp
+  admission.cpp
   cmd_run.cpp
   cmd_scene.cpp
   cmd_render.cpp)

@@ -143,18 +143,32 @@ void check_threads(int threads) {
   }
 }
 
-const CLI::Validator& seed_text() {
-  static const CLI::Validator v(
-      [](std::string& text) -> std::string {
+namespace {
+
+/// A decimal integer in [0, 2^64 - 1], checked on the text.
+CLI::Validator unsigned_validator(const std::string& noun) {
+  return CLI::Validator(
+      [noun](std::string& text) -> std::string {
         std::uint64_t value = 0;
         const char* end = text.data() + text.size();
         const auto [ptr, ec] = std::from_chars(text.data(), end, value);
         if (text.empty() || ptr != end || ec != std::errc()) {
-          return "seed " + text + " is not an integer in [0, 18446744073709551615]";
+          return noun + " " + text + " is not an integer in [0, 18446744073709551615]";
         }
         return {};
       },
-      "SEED");
+      "UINT64");
+}
+
+}  // namespace
+
+const CLI::Validator& seed_text() {
+  static const CLI::Validator v = unsigned_validator("seed");
+  return v;
+}
+
+const CLI::Validator& count_text() {
+  static const CLI::Validator v = unsigned_validator("count");
   return v;
 }
 

@@ -44,6 +44,8 @@ bool stderr_is_terminal();
 /// For --seed options: a decimal integer in [0, 2^64 - 1], checked on the text (CLI11 alone
 /// clamps -1, 2^64 and 1e23 to 2^64 - 1 without a word).
 const CLI::Validator& seed_text();
+/// The same for counts such as --max-steps (-1 wrapped to 2^64 - 1: no budget at all).
+const CLI::Validator& count_text();
 
 /// For options naming a file: an empty name is an error, not "no output".
 const CLI::Validator& file_name();

@@ -240,7 +240,8 @@ void register_compare(CLI::App& app, int& exit_code) {
                   "Memory budget of each run's estimate, e.g. 8G (default 4G)")
       ->check(byte_count());
   cmd->add_option("--max-steps", args->max_steps,
-                  "Budget of physics steps of each run (default 10000000)");
+                  "Budget of physics steps of each run (default 10000000)")
+      ->check(count_text());
   cmd->add_flag("--analytic", args->analytic, "Planner-level model instead of Box2D");
   cmd->add_flag("--no-timings", args->no_timings,
                 "Leave CPU timings out, so identical comparisons give byte-identical output");

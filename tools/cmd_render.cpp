@@ -11,6 +11,7 @@
 
 #include "render/render.hpp"
 #include "scenes/foundation/file_io.hpp"
+#include "tools/admission.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 
@@ -61,16 +62,17 @@ void run_render(const RenderArgs& a, bool size_given, bool fps_given) {
         "--video needs ffmpeg, which is not installed; install it with "
         "`apt-get install ffmpeg` (or write PNG frames with --frames DIR)");
   }
-  // All outputs checked before the first one is drawn: writable, distinct, not the report, and
-  // each plot's format known from its extension.
-  std::vector<NamedPath> outputs;
-  if (!a.plot.empty()) outputs.push_back({"--plot", a.plot});
-  if (!a.svg.empty()) outputs.push_back({"--svg", a.svg});
-  if (!a.pdf.empty()) outputs.push_back({"--pdf", a.pdf});
-  if (!a.video.empty()) outputs.push_back({"--video", a.video});
-  check_outputs(outputs, {{"report", a.report}});
+  // All outputs checked before the first one is drawn (tools/admission.hpp): writable, distinct,
+  // not the report, and each plot's format known from its extension.
+  FileRequest files;
+  if (!a.plot.empty()) files.outputs.push_back({"--plot", a.plot});
+  if (!a.svg.empty()) files.outputs.push_back({"--svg", a.svg});
+  if (!a.pdf.empty()) files.outputs.push_back({"--pdf", a.pdf});
+  if (!a.video.empty()) files.outputs.push_back({"--video", a.video});
+  files.inputs.push_back({"report", a.report});
+  files.frames_dir = a.frames;
+  const AdmittedFiles admitted = admit_files(files);
   const render::PlotOutputs plots = render::plot_outputs(a.plot, a.svg, a.pdf);
-  const bool create_frames_dir = !a.frames.empty() && render::check_frame_folder(a.frames);
   if (stderr_is_terminal()) {
     frames.progress = [](long done, long total) {
       if (done == total || done % 10 == 0) {
@@ -96,14 +98,11 @@ void run_render(const RenderArgs& a, bool size_given, bool fps_given) {
       render::write_path_plot(report, plot, stage_plots(staged, plots));
     }
     if (!a.frames.empty() || !a.video.empty()) {
-      if (create_frames_dir) std::filesystem::create_directory(a.frames);
-      n = render::write_frames(report, frames,
-                               a.frames.empty() ? "" : staged.stage_folder(a.frames), a.video);
+      n = render::write_frames(
+          report, frames, a.frames.empty() ? "" : staged.stage_folder(admitted.frames), a.video);
     }
     staged.commit();
   } catch (const FileError& e) {
-    std::error_code ignored;  // a frame folder made for this run goes too (only if still empty)
-    if (create_frames_dir) std::filesystem::remove(a.frames, ignored);
     throw FileError(staged.translate(e.what()));  // name the file the user asked for
   }
   for (const std::string* p : {&plots.png, &plots.svg, &plots.pdf}) {
@@ -123,10 +122,11 @@ void run_training(const TrainingArgs& a) {
     throw UsageError("render-training: nothing to do; give --plot or --svg");
   }
   render::check_size(a.size);
-  std::vector<NamedPath> outputs;
-  if (!a.plot.empty()) outputs.push_back({"--plot", a.plot});
-  if (!a.svg.empty()) outputs.push_back({"--svg", a.svg});
-  check_outputs(outputs, {{"curve", a.csv}});
+  FileRequest files;
+  if (!a.plot.empty()) files.outputs.push_back({"--plot", a.plot});
+  if (!a.svg.empty()) files.outputs.push_back({"--svg", a.svg});
+  files.inputs.push_back({"curve", a.csv});
+  admit_files(files);
   static constexpr std::array<std::string_view, 1> kPng{".png"}, kSvg{".svg"};
   if (!a.plot.empty()) render::check_extension("--plot", a.plot, kPng);
   if (!a.svg.empty()) render::check_extension("--svg", a.svg, kSvg);

@@ -14,6 +14,7 @@
 #include "render/render.hpp"
 #include "render/viewer/viewer.hpp"
 #include "scenes/foundation/file_io.hpp"
+#include "tools/admission.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 #include "tools/run_setup.hpp"
@@ -157,47 +158,31 @@ int run_command(const RunArgs& args) {
   const Params params =
       resolve_run_params(loaded, preset, parse_param_overrides(args.params), planner.get());
 
-  // Every output checked before the run: writable, distinct, none of them an input, and each
-  // plot's format known from its extension (--plot: PNG, SVG or PDF).
+  // Every output checked before the run (tools/admission.hpp): writable, distinct, none of them
+  // an input, and each plot's format known from its extension (--plot: PNG, SVG or PDF).
   const bool plotting = !args.plot_path.empty() || !args.svg_path.empty();
   const bool drawing = plotting || !args.frames_dir.empty();
-  std::vector<NamedPath> outputs, inputs;
-  if (!args.report_path.empty()) outputs.push_back({"--report", args.report_path});
-  if (!args.plot_path.empty()) outputs.push_back({"--plot", args.plot_path});
-  if (!args.svg_path.empty()) outputs.push_back({"--svg", args.svg_path});
-  if (!args.view_path.empty()) outputs.push_back({"--view", args.view_path});
-  if (loaded.source == args.scene) inputs.push_back({"scene", args.scene});
-  if (!args.net_path.empty()) inputs.push_back({"--net", args.net_path});
-  check_outputs(outputs, inputs);
-  const render::PlotOutputs plot_out = render::plot_outputs(args.plot_path, args.svg_path);
-  bool create_frames_dir = false;
-  if (!args.frames_dir.empty()) {
-    create_frames_dir = render::check_frame_folder(args.frames_dir);
-    render::check_fps(args.fps);
-  }
+  FileRequest files;
+  if (!args.report_path.empty()) files.outputs.push_back({"--report", args.report_path});
+  if (!args.plot_path.empty()) files.outputs.push_back({"--plot", args.plot_path});
+  if (!args.svg_path.empty()) files.outputs.push_back({"--svg", args.svg_path});
+  if (!args.view_path.empty()) files.outputs.push_back({"--view", args.view_path});
+  if (!loaded.path.empty()) files.inputs.push_back({"scene", loaded.path});
+  if (!args.net_path.empty()) files.inputs.push_back({"--net", args.net_path});
+  files.frames_dir = args.frames_dir;
+  if (!args.frames_dir.empty()) render::check_fps(args.fps);
   if (args.size != 0) render::check_size(args.size);
 
   // The cost, estimated from the scene and options, against the budgets (coordination/cost.hpp).
-  const bool report_needed = !args.report_path.empty() || drawing || !args.view_path.empty();
-  RunCostOptions cost_options;
-  cost_options.path_every_s = args.path_every_s;
-  cost_options.report = report_needed;
-  const RunCost cost = estimate_run_cost(loaded.scene, params, cost_options);
-  RunBudget budget;
-  if (!args.max_memory.empty()) budget.max_memory_bytes = parse_byte_count(args.max_memory);
-  budget.max_physics_steps = args.max_steps;
-  if (report_needed) budget.max_report_bytes = render::kMaxInputBytes;
-  const std::string over = check_run_cost(cost, budget);
-  if (!over.empty()) throw UsageError(loaded.source + ": " + over);
-  if (!args.report_path.empty() && cost.report_bytes > free_bytes(args.report_path)) {
-    throw FileError(args.report_path + ": the report could reach " +
-                    format_bytes(cost.report_bytes) + " but only " +
-                    format_bytes(free_bytes(args.report_path)) + " are free there");
-  }
-  for (const NamedPath& out : outputs) sweep_temp_files(out.path);
-  if (!args.frames_dir.empty() && !create_frames_dir) {
-    sweep_temp_files(staged_folder_prefix(args.frames_dir));
-  }
+  RunRequest request;
+  request.path_every_s = args.path_every_s;
+  request.report = !args.report_path.empty() || drawing || !args.view_path.empty();
+  if (!args.max_memory.empty()) request.limits.max_memory_bytes = parse_byte_count(args.max_memory);
+  request.limits.max_physics_steps = args.max_steps;
+  request.report_path = args.report_path;
+  const AdmittedFiles admitted = admit_files(files);
+  const render::PlotOutputs plot_out = render::plot_outputs(args.plot_path, args.svg_path);
+  admit_run(loaded, params, request);
 
   RunOptions options;
   options.strategy = args.strategy == 1 ? Strategy::one : Strategy::two;
@@ -236,15 +221,12 @@ int run_command(const RunArgs& args) {
         render::FrameOptions frames;
         frames.fps = args.fps;
         if (args.size != 0) frames.size = args.size;
-        if (create_frames_dir) std::filesystem::create_directory(args.frames_dir);
-        render::write_frames(view, frames, staged.stage_folder(args.frames_dir), "");
+        render::write_frames(view, frames, staged.stage_folder(admitted.frames), "");
       }
     }
     if (!args.report_path.empty()) staged.write(args.report_path, report_text(report));
     staged.commit();
   } catch (const FileError& e) {
-    std::error_code ignored;  // a frame folder made for this run goes too (only if still empty)
-    if (create_frames_dir) std::filesystem::remove(args.frames_dir, ignored);
     throw FileError(staged.translate(e.what()));  // name the file the user asked for
   }
   if (!args.quiet) {
@@ -309,7 +291,8 @@ void register_run(CLI::App& app, int& exit_code) {
                   "Memory budget of the estimate made before the run, e.g. 8G (default 4G)")
       ->check(byte_count());
   run->add_option("--max-steps", args->max_steps,
-                  "Budget of physics steps (time_limit_s * physics_hz; default 10000000)");
+                  "Budget of physics steps (time_limit_s * physics_hz; default 10000000)")
+      ->check(count_text());
   run->callback([args, &exit_code] { exit_code = run_command(*args); });
 }
 

@@ -5,6 +5,7 @@
 
 #include "scenes/foundation/file_io.hpp"
 #include "scenes/scene.hpp"
+#include "tools/admission.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 #include "tools/run_setup.hpp"
@@ -58,7 +59,7 @@ void register_scene(CLI::App& app, int& exit_code) {
       def.arena_w = ra->arena[0];
       def.arena_h = ra->arena[1];
     }
-    if (!ra->out.empty()) check_writable(ra->out);
+    if (!ra->out.empty()) admit_files({{{"--out", ra->out}}, {}, ""});
     emit(random_scene(def, preset_params(Preset::safe)), ra->out);
     exit_code = 0;
   });
@@ -77,7 +78,7 @@ void register_scene(CLI::App& app, int& exit_code) {
       throw UsageError("--robots " + std::to_string(ca->robots) + ": must be in [2, " +
                        std::to_string(kMaxRobots) + "]");
     }
-    if (!ca->out.empty()) check_writable(ca->out);
+    if (!ca->out.empty()) admit_files({{{"--out", ca->out}}, {}, ""});
     emit(circle_scene(ca->robots, 0.0, preset_params(Preset::safe)), ca->out);
     exit_code = 0;
   });
@@ -88,7 +89,7 @@ void register_scene(CLI::App& app, int& exit_code) {
   show->add_option("name", *show_name, "Built-in scene name")->required();
   show->add_option("--out", *show_out, "Write to this file instead of stdout")->check(file_name());
   show->callback([show_name, show_out, &exit_code] {
-    if (!show_out->empty()) check_writable(*show_out);
+    if (!show_out->empty()) admit_files({{{"--out", *show_out}}, {}, ""});
     emit(builtin_scene(*show_name), *show_out);
     exit_code = 0;
   });

@@ -16,6 +16,7 @@
 #include "coordination/studies/training.hpp"
 #include "planners/genome.hpp"
 #include "scenes/foundation/file_io.hpp"
+#include "tools/admission.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/commands.hpp"
 
@@ -152,12 +153,11 @@ void prepare_outputs(TrainArgs& args) {
   std::vector<NamedPath> outputs{{"--out", args.out}};
   if (!args.curve.empty()) outputs.push_back({"--curve", args.curve});
   if (!args.checkpoint.empty()) outputs.push_back({"--checkpoint", args.checkpoint});
-  check_outputs(outputs, {});
   if (!args.resume.empty()) {
     const auto not_checkpoint = outputs.begin() + (args.curve.empty() ? 1 : 2);
     check_outputs({outputs.begin(), not_checkpoint}, {{"--resume", args.resume}});
   }
-  for (const NamedPath& out : outputs) sweep_temp_files(out.path);
+  admit_files({outputs, {}, ""});  // checks each, then sweeps their temporary files
 }
 
 int train_command(TrainArgs& args) {

@@ -7,6 +7,7 @@
 #include "render/render.hpp"
 #include "render/viewer/viewer.hpp"
 #include "scenes/foundation/file_io.hpp"
+#include "tools/admission.hpp"
 #include "tools/commands.hpp"
 
 namespace multinav::cli {
@@ -17,7 +18,7 @@ struct ViewArgs {
 };
 
 void run_view(const ViewArgs& a) {
-  check_writable(a.out);
+  admit_files({{{"--out", a.out}}, {{"report", a.report}}, ""});
   const render::ReportView report = render::load_report(a.report);
   viewer::write_viewer(report, a.out);
   std::printf("wrote %s\n", a.out.c_str());

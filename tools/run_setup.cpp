@@ -2,6 +2,10 @@
 
 #include <sys/stat.h>
 
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+
 #include "coordination/run.hpp"
 #include "scenes/foundation/file_io.hpp"
 #include "tools/cli_common.hpp"
@@ -9,14 +13,17 @@
 namespace multinav::cli {
 
 LoadedScene load_scene_arg(const std::string& arg) {
+  check_no_nul(arg);
   struct stat st {};
-  if (::stat(arg.c_str(), &st) == 0) {
+  // Anything but "no such file" (a symlink loop, a folder that cannot be searched) is the file's
+  // problem, which the reader names; only a missing file may be a built-in name.
+  if (::stat(arg.c_str(), &st) == 0 || (errno != ENOENT && errno != ENOTDIR)) {
     const std::string text = read_text_file(arg, kMaxSceneFileBytes);
     Scene scene = parse_scene(text, arg);
-    return {std::move(scene), arg};
+    return {std::move(scene), arg, arg};
   }
   for (const std::string& name : builtin_scene_names()) {
-    if (name == arg) return {builtin_scene(name), "built-in scene " + name};
+    if (name == arg) return {builtin_scene(name), "built-in scene " + name, ""};
   }
   std::string names;
   for (const std::string& name : builtin_scene_names()) names += (names.empty() ? "" : ", ") + name;
@@ -32,10 +39,28 @@ ParamOverrides parse_param_overrides(const std::vector<std::string>& args) {
     }
     const std::string name = arg.substr(0, eq), text = arg.substr(eq + 1);
     nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (value.is_discarded()) value = text;  // a bare word such as tangent
+    if (value.is_discarded()) {
+      if (!finite_number_text(text)) throw non_finite_param("--param", name, text);
+      value = text;  // a bare word such as tangent
+    }
     out.emplace_back(name, std::move(value));
   }
   return out;
+}
+
+bool finite_number_text(const std::string& text) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ptr != end || text.empty()) return true;  // not a number at all
+  return ec == std::errc() && std::isfinite(value);
+}
+
+UsageError non_finite_param(const std::string& origin, const std::string& name,
+                            const std::string& text) {
+  return UsageError(origin + " " + name + "=" + text +
+                    ": not a finite number (parameters are finite numbers within their limits; "
+                    "`multinav scene check` lists them)");
 }
 
 Preset parse_preset_arg(const std::string& name) {

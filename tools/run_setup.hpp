@@ -8,6 +8,7 @@
 #include "coordination/studies/experiment.hpp"
 #include "planners/planner.hpp"
 #include "scenes/scene.hpp"
+#include "tools/cli_common.hpp"
 
 namespace multinav::cli {
 
@@ -15,13 +16,23 @@ struct LoadedScene {
   Scene scene;
   /// The file name, or "built-in scene NAME", for messages.
   std::string source;
+  /// The file it was read from (an input no output may replace), empty for a built-in or
+  /// generated scene.
+  std::string path;
 };
 
 /// A path to a scene file, or the name of a built-in scene when no such file exists.
 LoadedScene load_scene_arg(const std::string& arg);
 
-/// Parses "--param name=value" overrides (value: JSON, or a bare word taken as a string).
+/// Parses "--param name=value" overrides (value: JSON, or a bare word taken as a string; a
+/// number that is not a finite double, such as 1e999 or nan, is refused as such).
 ParamOverrides parse_param_overrides(const std::vector<std::string>& args);
+
+/// False when `text` reads as a number but not as a finite double (1e999, nan, inf).
+bool finite_number_text(const std::string& text);
+/// The error for such a value, from `origin` ("--param", or "params" in Python).
+UsageError non_finite_param(const std::string& origin, const std::string& name,
+                            const std::string& text);
 
 /// params_in_force (coordination/studies/experiment.hpp) for a scene the command line named.
 Params resolve_run_params(const LoadedScene& loaded, Preset preset, const ParamOverrides& overrides,

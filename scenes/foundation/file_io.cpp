@@ -5,6 +5,7 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -22,9 +23,32 @@ std::string folder_of(const std::string& path) {
   return parent.empty() ? std::string(".") : parent.string();
 }
 
+/// What a file of this mode is, for "is a FIFO, not a regular file".
+const char* kind_of(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+/// The longest name the system takes in `folder` (NAME_MAX, 255 on Linux file systems).
+std::size_t name_max(const std::string& folder) {
+  const long n = ::pathconf(folder.c_str(), _PC_NAME_MAX);
+  return n > 0 ? static_cast<std::size_t>(n) : 255;
+}
+
 }  // namespace
 
+void check_no_nul(const std::string& path) {
+  const auto at = path.find('\0');
+  if (at != std::string::npos) {
+    throw FileError(path.substr(0, at) + "\\0...: the file name contains a NUL byte");
+  }
+}
+
 std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+  check_no_nul(path);
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     throw FileError(path + ": cannot open: " + std::strerror(errno));
@@ -46,18 +70,59 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   return data;
 }
 
-void check_writable(const std::string& path) {
+namespace {
+
+/// What write_file_atomic checks itself: a name, no special file, an existing folder.
+void check_target(const std::string& path) {
   if (path.empty()) throw FileError("output path is empty");
+  check_no_nul(path);
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-    throw FileError(path + ": is a directory, expected a file name");
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw FileError(path + ": is a directory, expected a file name");
+    // Renaming over a FIFO or a device would replace it with a regular file (as root, /dev/null).
+    if (!S_ISREG(st.st_mode)) {
+      throw FileError(path + ": is " + std::string(kind_of(st.st_mode)) +
+                      ", not a regular file; outputs are written as regular files");
+    }
+  } else if (errno != ENOENT) {
+    throw FileError(path + ": cannot use as an output: " + std::strerror(errno));
   }
   const std::string folder = folder_of(path);
   if (::stat(folder.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
     throw FileError(path + ": folder " + folder + " does not exist");
   }
-  if (::access(folder.c_str(), W_OK) != 0) {
-    throw FileError(path + ": folder " + folder + " is not writable");
+}
+
+}  // namespace
+
+void check_writable(const std::string& path) {
+  check_target(path);
+  const std::string folder = folder_of(path);
+  const std::string name = std::filesystem::path(path).filename().string();
+  const std::size_t longest = name_max(folder);
+  if (name.size() + kMaxTempSuffixBytes > longest) {
+    throw FileError(
+        path + ": the file name is " + std::to_string(name.size()) +
+        " bytes; an output name may have at most " +
+        std::to_string(longest > kMaxTempSuffixBytes ? longest - kMaxTempSuffixBytes : 0) +
+        " (its temporary name adds up to " + std::to_string(kMaxTempSuffixBytes) +
+        " to the system's " + std::to_string(longest) + ")");
+  }
+  // The real test of the folder (a read-only or virtual file system such as /sys passes access()):
+  // create and remove a file of the temporary names' shape, which a sweep removes if we die here.
+  // The folder's times are put back afterwards (where we may): a refused request changes nothing.
+  struct stat before {};
+  const bool have_times = ::stat(folder.c_str(), &before) == 0;
+  const std::string probe = temp_path_for(temp_path_for(path));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw FileError(path + ": folder " + folder + " is not writable: " + std::strerror(errno));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+  if (have_times) {
+    const struct timespec times[2] = {before.st_atim, before.st_mtim};
+    ::utimensat(AT_FDCWD, folder.c_str(), times, 0);
   }
 }
 
@@ -68,10 +133,19 @@ std::string temp_path_for(const std::string& path) {
 }
 
 void write_file_atomic(const std::string& path, std::string_view data) {
-  check_writable(path);
+  // Not check_writable: a staged output's temporary file comes here, and its name already has one
+  // suffix; creating the temporary file tests the folder.
+  check_target(path);
   const std::string tmp = temp_path_for(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw FileError(path + ": cannot create temporary file: " + std::strerror(errno));
+  if (fd < 0) {
+    const int error = errno;
+    if (error == EACCES || error == EPERM || error == EROFS) {
+      throw FileError(path + ": folder " + folder_of(path) +
+                      " is not writable: " + std::strerror(error));
+    }
+    throw FileError(path + ": cannot create temporary file: " + std::strerror(error));
+  }
   std::size_t written = 0;
   while (written < data.size()) {
     const ssize_t n = ::write(fd, data.data() + written, data.size() - written);
@@ -211,11 +285,17 @@ StagedOutputs::~StagedOutputs() {
     std::error_code ec;
     std::filesystem::remove_all(e.temp, ec);
   }
+  // After the temporary folders inside them: a folder made for this command goes too (only if
+  // still empty).
+  for (const std::string& dir : created_) {
+    std::error_code ec;
+    std::filesystem::remove(dir, ec);
+  }
 }
 
 std::string StagedOutputs::stage(const std::string& path) {
   check_writable(path);
-  entries_.push_back({path, temp_path_for(path), false});
+  entries_.push_back({path, temp_path_for(path), false, {}});
   return entries_.back().temp;
 }
 
@@ -223,15 +303,52 @@ std::string staged_folder_prefix(const std::string& dir) {
   return (std::filesystem::path(dir) / "frames").string();
 }
 
-std::string StagedOutputs::stage_folder(const std::string& dir) {
-  const std::string temp = temp_path_for(staged_folder_prefix(dir));
+std::string StagedOutputs::stage_folder(const StagedFolder& folder) {
   std::error_code ec;
-  if (!std::filesystem::create_directory(temp, ec) || ec) {
-    throw FileError(dir + ": cannot create a temporary folder: " + ec.message());
+  if (folder.create) {
+    if (!std::filesystem::create_directory(folder.dir, ec) || ec) {
+      throw FileError(folder.dir + ": cannot create the folder: " +
+                      (ec ? ec.message() : std::string("it exists")));
+    }
+    created_.push_back(folder.dir);
   }
-  entries_.push_back({dir, temp, true});
+  const std::string temp = temp_path_for(staged_folder_prefix(folder.dir));
+  if (!std::filesystem::create_directory(temp, ec) || ec) {
+    throw FileError(folder.dir + ": cannot create a temporary folder: " + ec.message());
+  }
+  entries_.push_back({folder.dir, temp, true, folder});
   return temp;
 }
+
+namespace {
+
+bool in_sequence(const std::string& name, const StagedFolder& f) {
+  const std::size_t p = f.sequence_prefix.size(), s = f.sequence_suffix.size();
+  if (name.size() <= p + s || name.compare(0, p, f.sequence_prefix) != 0 ||
+      name.compare(name.size() - s, s, f.sequence_suffix) != 0) {
+    return false;
+  }
+  return std::all_of(name.begin() + static_cast<std::ptrdiff_t>(p),
+                     name.end() - static_cast<std::ptrdiff_t>(s),
+                     [](char c) { return c >= '0' && c <= '9'; });
+}
+
+/// Removes the files of `folder`'s sequence in its target that are not in `kept`.
+void remove_stale_sequence(const StagedFolder& folder, const std::vector<std::string>& kept) {
+  if (folder.sequence_prefix.empty() && folder.sequence_suffix.empty()) return;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(folder.dir, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!in_sequence(name, folder) || std::find(kept.begin(), kept.end(), name) != kept.end()) {
+      continue;
+    }
+    std::error_code rm;
+    std::filesystem::remove(it->path(), rm);
+  }
+}
+
+}  // namespace
 
 std::string StagedOutputs::translate(std::string message) const {
   for (const Entry& e : entries_) {
@@ -256,15 +373,19 @@ void StagedOutputs::commit() {
       if (ec) throw FileError(e.target + ": cannot replace: " + ec.message());
       continue;
     }
+    std::vector<std::string> moved;
     for (std::filesystem::directory_iterator it(e.temp, ec), end; !ec && it != end;
          it.increment(ec)) {
       std::error_code mv;
       std::filesystem::rename(it->path(), std::filesystem::path(e.target) / it->path().filename(),
                               mv);
       if (mv) throw FileError(e.target + ": cannot move a frame into place: " + mv.message());
+      moved.push_back(it->path().filename().string());
     }
     if (ec) throw FileError(e.target + ": " + ec.message());
+    remove_stale_sequence(e.sequence, moved);
   }
+  created_.clear();  // committed: the folders stay
   // Renamed files are gone from their temporary names; the destructor removes the folders.
   for (Entry& e : entries_) {
     if (!e.folder) e.temp.clear();

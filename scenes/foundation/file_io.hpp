@@ -25,11 +25,21 @@ class FileError : public InputError {
 std::string read_text_file(const std::string& path, std::size_t max_bytes);
 
 /// Writes `data` to `path` atomically. Throws FileError (nothing created or changed) when the
-/// folder does not exist or is not writable, or `path` is a directory.
+/// folder does not exist or is not writable, or `path` is a directory or a special file.
 void write_file_atomic(const std::string& path, std::string_view data);
 
-/// Checks, before long work starts, that `path` could be written (its folder exists and is
-/// writable, and it is not a directory). Throws FileError otherwise. Creates nothing.
+/// The most a temporary name adds to its target's name: a staged output is written through
+/// write_file_atomic, so NAME.tmp.PID.N.tmp.PID.N, each suffix at most ".tmp." + 7 digits of PID
+/// (Linux's pid_max is at most 2^22) + "." + 10 digits of the counter.
+inline constexpr std::size_t kMaxTempSuffixBytes = 2 * (5 + 7 + 1 + 10);
+
+/// Throws FileError when `path` contains a NUL byte (the system would see a shorter name).
+void check_no_nul(const std::string& path);
+
+/// Checks, before long work starts, that `path` could be written: no NUL byte, not a directory
+/// nor a special file (FIFO, device, socket), its folder exists and a file of its temporary
+/// name's length can be created there (probed, then removed), so a name that fits only without
+/// the temporary suffix is refused now, not after the run. Throws FileError otherwise.
 void check_writable(const std::string& path);
 
 /// A file a command reads or writes, with the option or argument that named it (for messages).
@@ -62,6 +72,17 @@ std::uint64_t free_bytes(const std::string& path);
 /// The name a staged folder's temporary folder is made from (DIR/frames, so DIR/frames.tmp.PID.N).
 std::string staged_folder_prefix(const std::string& dir);
 
+/// A folder of numbered files (frames) staged as a whole.
+struct StagedFolder {
+  std::string dir;
+  /// Create `dir` (its parent must exist); it is removed again unless commit() succeeds.
+  bool create = false;
+  /// The sequence's names are PREFIX<digits>SUFFIX: on commit, such files in `dir` that the new
+  /// sequence does not have (the tail of a longer earlier sequence) are removed, so the folder
+  /// holds one sequence, not a mix.
+  std::string sequence_prefix, sequence_suffix;
+};
+
 class StagedOutputs {
  public:
   StagedOutputs() = default;
@@ -71,9 +92,9 @@ class StagedOutputs {
 
   /// The temporary path to write `path`'s content to (by any writer, e.g. write_file_atomic).
   std::string stage(const std::string& path);
-  /// Creates and returns a temporary folder inside the existing folder `dir` for files that
-  /// commit() moves into `dir`.
-  std::string stage_folder(const std::string& dir);
+  /// Creates (when `folder.create`) the folder, and returns a temporary folder inside it for files
+  /// that commit() moves into it.
+  std::string stage_folder(const StagedFolder& folder);
   /// Writes `data` to `path`'s temporary file.
   void write(const std::string& path, std::string_view data);
   /// Renames everything staged over its targets. Throws FileError if a rename fails.
@@ -85,8 +106,11 @@ class StagedOutputs {
   struct Entry {
     std::string target, temp;
     bool folder = false;
+    StagedFolder sequence;  // for folders
   };
   std::vector<Entry> entries_;
+  /// Folders stage_folder created, removed by the destructor unless committed.
+  std::vector<std::string> created_;
 };
 
 }  // namespace multinav

@@ -165,6 +165,11 @@ std::string set_field(S& s, const Real<S>& f, const nlohmann::json& value) {
 template <typename S>
 std::string set_field(S& s, const Integer<S>& f, const nlohmann::json& value) {
   if (!value.is_number_integer() && !value.is_number_unsigned()) {
+    // An integer beyond 64 bits (10**30) arrives as a float: it is out of range, not fractional.
+    if (value.is_number_float() && std::isfinite(value.get<double>()) &&
+        std::abs(value.get<double>()) >= 0x1p63) {
+      return out_of_range(number_text(value.get<double>()), allowed_text(f));
+    }
     return "expected an integer, got " + json_type_name(value);
   }
   if (value.is_number_unsigned()) {

@@ -73,6 +73,13 @@ inline void report_one(const std::uint8_t* data, std::size_t size) {
   try {
     const render::ReportView view = render::parse_report(j, "fuzz.json");
     for (const render::RobotReportView& robot : view.robots) {
+      // The viewer stores times (up to 1e6 units a second) and headings (hundredths of a
+      // degree) as 64-bit integers: an accepted value must fit (a heading of 1e17 deg did not).
+      for (const render::PathSampleView& s : robot.path) {
+        if (!(std::abs(s.t_s) * 1e6 < 9e18) || !(std::abs(s.heading_deg) * 1e2 < 9e18)) {
+          finding("an accepted time or heading overflows the viewer's integers");
+        }
+      }
       for (double t : {-1.0, 0.0, 0.5 * view.end_time_s, view.end_time_s, 1e300}) {
         const render::PathSampleView s = render::sample_at(robot, t);
         if (!std::isfinite(s.pos.x()) || !std::isfinite(s.pos.y())) {

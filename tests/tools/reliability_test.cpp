@@ -6,11 +6,14 @@
 // were not range-checked; compare ignored signals during a run.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -416,6 +419,160 @@ TEST_F(Reliability, CheckpointValuesAreChecked) {
   r = run(
       {"train", "--resume", input("ok.json", good.dump()), "--out", work("n2.json"), "--quiet"});
   EXPECT_EQ(r.status, 0) << r.err;
+}
+
+// Issue 29, the third round: every check is made for what a file is, before any work, by the one
+// admission (tools/admission.hpp) that every command uses.
+class Admission : public Reliability {
+ protected:
+  /// A report of head-on (analytic), written by `run`.
+  std::string report(const std::string& name) {
+    const ProcessResult r =
+        run({"run", "head-on", "--analytic", "--quiet", "--report", work(name)});
+    EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;
+    EXPECT_TRUE(fs::exists(work_ / name)) << r.err;
+    return work(name);
+  }
+  std::string edited_report(const std::string& name,
+                            const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = nlohmann::json::parse(read_all(report("base.json")));
+    fs::remove(work_ / "base.json");
+    edit(j);
+    return input(name, j.dump());
+  }
+};
+
+// Fault 1: `view --out` onto its own report exited 0 and replaced the report with the page.
+TEST_F(Admission, ViewRefusesToReplaceItsReport) {
+  const std::string r = report("r.json");
+  expect_rejected({"view", r, "--out", r}, {"r.json", "--out", "input report"});
+  expect_rejected({"view", r, "--out", "./r.json"}, {"input report"});
+}
+
+// Fault 6: a heading of 1e17 deg or a time of 1e300 s was accepted; the viewer's integers
+// overflowed (every later heading -1.8e17 deg). Readers refuse what their consumers cannot hold.
+TEST_F(Admission, ReportReadersRefuseNumbersBeyondTheirRange) {
+  const std::string heading =
+      edited_report("h.json", [](nlohmann::json& j) { j["robots"][0]["path"][3][3] = 1e17; });
+  expect_rejected({"view", heading, "--out", work("v.html")},
+                  {"h.json", "robots[0].path[3][3]", "deg is out of range"});
+  expect_rejected({"render", heading, "--plot", work("p.png")}, {"robots[0].path[3][3]"});
+  const std::string time =
+      edited_report("t.json", [](nlohmann::json& j) { j["robots"][0]["path"].back()[0] = 1e300; });
+  expect_rejected({"view", time, "--out", work("v.html")},
+                  {"t.json", "robots[0].path", "s is out of range"});
+  const std::string contact = edited_report("c.json", [](nlohmann::json& j) {
+    j["contacts"] = {{{"t", 1e300}, {"a", 1}, {"b", 2}, {"point", {1, 1}}}};
+  });
+  expect_rejected({"view", contact, "--out", work("v.html")}, {"contacts[0].t"});
+}
+
+// Fault 7: `--report` onto a FIFO (or a device) exited 0 and replaced it with a regular file.
+TEST_F(Admission, SpecialFilesAreNotReplaced) {
+  const std::string fifo = work("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  expect_rejected({"run", "head-on", "--analytic", "--quiet", "--report", fifo},
+                  {"fifo", "a FIFO, not a regular file"});
+  const std::string r = report("r.json");
+  expect_rejected({"view", r, "--out", fifo}, {"a FIFO"});
+  expect_rejected({"render", r, "--plot", fifo}, {"a FIFO"});
+  expect_rejected({"scene", "show", "crossing", "--out", fifo}, {"a FIFO"});
+  struct stat st {};
+  ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+}
+
+// Fault 8: `render --frames DIR` never removed the stale DIR/frames.tmp.PID.N of a killed render.
+TEST_F(Admission, RenderSweepsStaleFrameFolders) {
+  const std::string r = report("r.json");
+  fs::create_directories(work_ / "fr" / "frames.tmp.99999999.0");
+  write_all(work_ / "fr" / "frames.tmp.99999999.0" / "frame_00000.png", "stale");
+  fs::create_directories(work_ / "fr" / "keep.tmp.99999999.0");
+  const ProcessResult res =
+      run({"render", r, "--frames", work("fr"), "--fps", "1", "--size", "64"});
+  ASSERT_EQ(res.status, 0) << res.err;
+  EXPECT_FALSE(fs::exists(work_ / "fr" / "frames.tmp.99999999.0"));
+  EXPECT_TRUE(fs::exists(work_ / "fr" / "keep.tmp.99999999.0"));  // not ours
+  EXPECT_TRUE(fs::exists(work_ / "fr" / "frame_00000.png"));
+}
+
+// Fault 9: a name that fits only without its temporary suffix passed the checks; the run
+// completed and only then failed "File name too long".
+TEST_F(Admission, LongNamesAreRefusedBeforeTheRun) {
+  for (const std::size_t length : {std::size_t{240}, std::size_t{255}}) {
+    const std::string name = work(std::string(length - 5, 'r') + ".json");
+    expect_rejected({"run", "head-on", "--analytic", "--quiet", "--report", name},
+                    {"an output name may have at most", "temporary name"});
+    const std::string r = report("r.json");
+    expect_rejected({"view", r, "--out", name}, {"an output name may have at most"});
+    fs::remove(r);
+  }
+  // The longest name admitted is written.
+  const std::string longest = work(std::string(255 - 46 - 5, 'r') + ".json");
+  const ProcessResult res = run({"run", "head-on", "--analytic", "--quiet", "--report", longest});
+  EXPECT_TRUE(res.status == 0 || res.status == 1) << res.err;
+  EXPECT_TRUE(fs::exists(longest));
+}
+
+// Fault 11: --max-steps -1, -2 or 2^64 were taken as "no budget" (wrapped into uint64).
+TEST_F(Admission, MaxStepsIsACount) {
+  for (const std::string bad : {"-1", "-2", "18446744073709551616", "1e9"}) {
+    expect_usage_error({"run", "head-on", "--max-steps", bad}, "is not an integer in [0, ");
+    expect_usage_error({"compare", "head-on", "--planners", "straight", "--max-steps", bad},
+                       "is not an integer in [0, ");
+  }
+}
+
+// Fault 13: `render --frames` into a new folder on a full disk exited 2 but left the folder.
+TEST_F(Admission, FullDiskLeavesNoNewFrameFolder) {
+  const std::string r = report("r.json");
+  const auto before = snapshot(work_);
+  ProcessOptions full;
+  full.file_size_limit = 1024;  // the first frame does not fit
+  const ProcessResult res =
+      run({"render", r, "--frames", work("new-frames"), "--size", "256"}, full);
+  EXPECT_EQ(res.status, 2) << res.err;
+  EXPECT_FALSE(fs::exists(work_ / "new-frames"));
+  EXPECT_EQ(snapshot(work_), before);
+}
+
+// The misleading messages of issue 29.
+TEST_F(Admission, MessagesSayWhatIsWrong) {
+  // A symlink loop is not "no such file".
+  // (Outside the working folder, which the snapshot walks.)
+  const std::string loop = (tmp_.path() / "loop.json").string();
+  ASSERT_EQ(::symlink(loop.c_str(), loop.c_str()), 0);
+  expect_rejected({"run", loop}, {"loop.json", "symbolic links"});
+  // 1e999 is a number too large, not "a string".
+  expect_rejected({"run", "head-on", "--param", "dt_s=1e999"},
+                  {"dt_s=1e999", "not a finite number"});
+  expect_rejected({"run", "head-on", "--param", "dt_s=nan"}, {"dt_s=nan", "not a finite number"});
+  // An integer beyond 64 bits is out of range, not "non-integer".
+  expect_rejected({"run", "head-on", "--param", "rounds=1000000000000000000000000000000"},
+                  {"rounds", "out of range"});
+  // A folder that cannot be written in, though access() says it can (/proc as root), is found
+  // before the run, not after it.
+  expect_rejected({"run", "head-on", "--analytic", "--quiet", "--report", "/proc/r.json"},
+                  {"/proc/r.json", "not writable"});
+  expect_rejected({"render", report("r.json"), "--plot", "/proc/p.png"}, {"not writable"});
+}
+
+// Frames written into a folder that holds a longer earlier sequence: the old tail frames go, so
+// the folder holds one sequence.
+TEST_F(Admission, FramesReplaceALongerEarlierSequence) {
+  const std::string r = report("r.json");
+  ASSERT_EQ(run({"render", r, "--frames", work("fr"), "--fps", "2", "--size", "64"}).status, 0);
+  const auto count = [&] {
+    return std::distance(fs::directory_iterator(work_ / "fr"), fs::directory_iterator());
+  };
+  const auto many = count();
+  write_all(work_ / "fr" / "notes.txt", "the user's");
+  ASSERT_EQ(run({"render", r, "--frames", work("fr"), "--fps", "1", "--size", "64"}).status, 0);
+  EXPECT_LT(count(), many);
+  EXPECT_TRUE(fs::exists(work_ / "fr" / "notes.txt"));
+  const nlohmann::json j = nlohmann::json::parse(read_all(r));
+  const auto frames = static_cast<long>(std::floor(j["end_time_s"].get<double>() * 1 + 1e-9)) + 1;
+  EXPECT_EQ(count(), frames + 1);  // the new sequence and notes.txt
 }
 
 }  // namespace
