@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <span>
@@ -22,6 +23,7 @@
 #include "render/render.hpp"
 #include "scenes/foundation/file_io.hpp"
 #include "scenes/scene.hpp"
+#include "tools/admission.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/run_setup.hpp"
 
@@ -42,22 +44,33 @@ struct DecisionRecord {
   std::int32_t role;  // index into ROLES (kRoleNames)
 };
 
-using Overrides = std::vector<std::pair<std::string, nlohmann::json>>;
-
-nlohmann::json to_json(const py::handle& value) {
+/// A Python value as JSON, as `--param NAME=VALUE` would give it: a number that is not finite
+/// (nan, inf) is refused with the command line's words, not the JSON library's.
+nlohmann::json to_json(const std::string& name, const py::handle& value) {
   const auto dumps = py::module_::import("json").attr("dumps");
-  return nlohmann::json::parse(py::cast<std::string>(dumps(value)));
+  std::string text;
+  try {
+    text = py::cast<std::string>(dumps(value, py::arg("allow_nan") = false));
+  } catch (py::error_already_set& e) {
+    const std::string repr = py::cast<std::string>(py::repr(value));
+    if (e.matches(PyExc_ValueError)) throw cli::non_finite_param("params", name, repr);
+    throw cli::UsageError("params " + name + "=" + repr + ": not a parameter value (" +
+                          py::cast<std::string>(py::str(value.get_type().attr("__name__"))) +
+                          "; give a number, a string or a bool)");
+  }
+  return nlohmann::json::parse(text);
 }
 
 py::object from_json(const nlohmann::json& value) {
   return py::module_::import("json").attr("loads")(value.dump());
 }
 
-Overrides to_overrides(const py::object& params) {
-  Overrides out;
+ParamOverrides to_overrides(const py::object& params) {
+  ParamOverrides out;
   if (params.is_none()) return out;
   for (const auto& [key, value] : py::cast<py::dict>(params)) {
-    out.emplace_back(py::cast<std::string>(key), to_json(value));
+    const std::string name = py::cast<std::string>(py::str(key));
+    out.emplace_back(name, to_json(name, value));
   }
   return out;
 }
@@ -68,15 +81,33 @@ cli::LoadedScene to_scene(const py::object& scene) {
   return cli::load_scene_arg(py::cast<std::string>(py::str(scene)));
 }
 
+/// The columns of Simulation.states and PlanRequest.robots, defined once: the module exports the
+/// names as STATE_COLUMNS.
+struct StateColumn {
+  const char* name;
+  double (*value)(const RobotView&);
+};
+constexpr StateColumn kStateColumns[] = {
+    {"id", [](const RobotView& v) { return double(v.id); }},
+    {"x_m", [](const RobotView& v) { return v.state.p.x(); }},
+    {"y_m", [](const RobotView& v) { return v.state.p.y(); }},
+    {"heading_rad", [](const RobotView& v) { return v.state.heading; }},
+    {"v_m_s", [](const RobotView& v) { return v.state.v; }},
+    {"goal_x_m", [](const RobotView& v) { return v.goal.x(); }},
+    {"goal_y_m", [](const RobotView& v) { return v.goal.y(); }},
+    // 0 moving, 1 final approach, 2 parked (RobotPhase)
+    {"phase", [](const RobotView& v) { return double(int(v.phase)); }},
+};
+constexpr auto kStateColumnCount = static_cast<py::ssize_t>(std::size(kStateColumns));
+
 py::array_t<double> states_array(std::span<const RobotView> robots) {
   const auto n = static_cast<py::ssize_t>(robots.size());
-  py::array_t<double> a({n, py::ssize_t{8}});
+  py::array_t<double> a({n, kStateColumnCount});
   auto m = a.mutable_unchecked<2>();
   for (py::ssize_t i = 0; i < n; ++i) {
-    const RobotView& v = robots[static_cast<std::size_t>(i)];
-    const double row[8] = {double(v.id), v.state.p.x(), v.state.p.y(), v.state.heading,
-                           v.state.v,    v.goal.x(),    v.goal.y(),    double(int(v.phase))};
-    for (int k = 0; k < 8; ++k) m(i, k) = row[k];
+    for (py::ssize_t k = 0; k < kStateColumnCount; ++k) {
+      m(i, k) = kStateColumns[k].value(robots[static_cast<std::size_t>(i)]);
+    }
   }
   return a;
 }
@@ -104,8 +135,7 @@ py::array_t<DecisionRecord> decisions_array(const std::vector<Decision>& d) {
 struct PyRequest {
   double distance_m = 0, angle_rad = 0;
   int self = -1, critical = -1;
-  /// One row per robot: id, x, y, heading_rad, v, goal_x, goal_y, phase (0 moving, 1 approach, 2
-  /// parked).
+  /// One row per robot, kStateColumns.
   py::array_t<double> robots;
   py::array_t<int> neighbors;
   py::dict params;
@@ -159,6 +189,20 @@ struct PyResult {
   std::string planner;
   RunResult result;
   nlohmann::json report;
+  /// The files the run read (the scene file, the network): no output may replace them.
+  std::vector<NamedPath> inputs;
+};
+
+/// run()'s and Simulation()'s options, one value (multinav/__init__.py fills it by keyword).
+struct PyRunOptions {
+  int strategy = 2;
+  std::string preset = "safe";
+  py::object params = py::none();
+  /// "box2d" (physics verification) or "analytic" (the planner-level model).
+  std::string executor = "box2d";
+  double path_every_s = 0.25;
+  std::string net_path;
+  cli::RunLimits limits;
 };
 
 /// What run() and Simulation() share: the scene, the parameters in force, the planner, options.
@@ -169,34 +213,49 @@ struct Prepared {
   std::string planner_name;
   std::unique_ptr<Planner> planner;
   RunOptions options;
+  std::vector<NamedPath> inputs;
 };
 
-Prepared prepare(const py::object& scene_arg, const py::object& planner_arg, int strategy,
-                 const std::string& preset_name, const py::object& params, bool box2d,
-                 double path_every_s, const std::string& net_path) {
-  cli::check_strategy_and_path_every(strategy, path_every_s);
-  Prepared out;
-  out.preset = cli::parse_preset_arg(preset_name);
-  out.scene = to_scene(scene_arg);
-  out.params = cli::resolve_run_params(out.scene, out.preset, to_overrides(params));
+std::unique_ptr<Planner> make_py_or_named_planner(const py::object& planner_arg,
+                                                  const std::string& net_path, std::string& name) {
   if (planner_arg.is_none() || py::isinstance<py::str>(planner_arg)) {
-    out.planner_name =
-        planner_arg.is_none() ? default_planner_name() : py::cast<std::string>(planner_arg);
+    name = planner_arg.is_none() ? default_planner_name() : py::cast<std::string>(planner_arg);
     PlannerConfig config;
     config.net_path = net_path;
-    out.planner = make_planner(out.planner_name, config);
-  } else {
-    if (!py::hasattr(planner_arg, "plan")) {
-      throw std::invalid_argument("planner: expected a name or an object with plan(request)");
-    }
-    out.planner_name = py::hasattr(planner_arg, "name")
-                           ? py::cast<std::string>(py::str(planner_arg.attr("name")))
-                           : py::cast<std::string>(planner_arg.get_type().attr("__name__"));
-    out.planner = std::make_unique<PyPlanner>(planner_arg, out.planner_name);
+    return make_planner(name, config);
   }
-  out.options.strategy = strategy == 1 ? Strategy::one : Strategy::two;
-  out.options.box2d = box2d;
-  out.options.path_every_s = path_every_s;
+  if (!py::hasattr(planner_arg, "plan")) {
+    throw std::invalid_argument("planner: expected a name or an object with plan(request)");
+  }
+  name = py::hasattr(planner_arg, "name")
+             ? py::cast<std::string>(py::str(planner_arg.attr("name")))
+             : py::cast<std::string>(planner_arg.get_type().attr("__name__"));
+  return std::make_unique<PyPlanner>(planner_arg, name);
+}
+
+/// Every check `multinav run` makes before a run (tools/admission.hpp), the budgets included.
+Prepared prepare(const py::object& scene_arg, const py::object& planner_arg,
+                 const PyRunOptions& o) {
+  cli::check_strategy_and_path_every(o.strategy, o.path_every_s);
+  if (o.executor != "box2d" && o.executor != "analytic") {
+    throw cli::UsageError("executor " + o.executor + ": allowed values are box2d, analytic");
+  }
+  Prepared out;
+  out.preset = cli::parse_preset_arg(o.preset);
+  out.scene = to_scene(scene_arg);
+  out.planner = make_py_or_named_planner(planner_arg, o.net_path, out.planner_name);
+  out.params =
+      cli::resolve_run_params(out.scene, out.preset, to_overrides(o.params), out.planner.get());
+  cli::RunRequest request;
+  request.path_every_s = o.path_every_s;
+  request.report = true;  // every Result carries its report
+  request.limits = o.limits;
+  cli::admit_run(out.scene, out.params, request);
+  if (!out.scene.path.empty()) out.inputs.push_back({"scene", out.scene.path});
+  if (!o.net_path.empty()) out.inputs.push_back({"net", o.net_path});
+  out.options.strategy = o.strategy == 1 ? Strategy::one : Strategy::two;
+  out.options.box2d = o.executor == "box2d";
+  out.options.path_every_s = o.path_every_s;
   return out;
 }
 
@@ -207,27 +266,43 @@ void drop_planner(std::unique_ptr<Planner>& planner) {
 }
 
 PyResult make_result(Prepared& p, RunResult result) {
-  PyResult out{p.scene, p.params, p.planner_name, std::move(result), {}};
+  PyResult out{p.scene, p.params, p.planner_name, std::move(result), {}, p.inputs};
   const ReportHeader header{p.planner_name, p.options.strategy, p.preset, /*timings=*/true};
   out.report = report_to_json(out.scene.scene, out.params, header, out.result);
   return out;
 }
 
-PyResult run(const py::object& scene_arg, const py::object& planner_arg, int strategy,
-             const std::string& preset_name, const py::object& params, bool box2d,
-             double path_every_s, const std::string& net_path) {
-  Prepared p =
-      prepare(scene_arg, planner_arg, strategy, preset_name, params, box2d, path_every_s, net_path);
+/// Python's signals while C++ runs: the stop request polled before every interval runs Python's
+/// handlers (on the main thread), so Ctrl-C ends a run within one interval as KeyboardInterrupt.
+struct SignalCheck {
+  bool raised = false;
+  bool operator()() {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) raised = true;  // the exception stays set for the caller
+    return raised;
+  }
+};
+
+PyResult run(const py::object& scene_arg, const py::object& planner_arg, const PyRunOptions& o) {
+  Prepared p = prepare(scene_arg, planner_arg, o);
+  SignalCheck signals;
+  p.options.stop = [&signals] { return signals(); };
   RunResult result;
   {
     py::gil_scoped_release release;  // C++ runs; a Python planner takes the GIL per call
     result = run_scene(p.scene.scene, p.params, *p.planner, p.options);
   }
+  if (signals.raised) {
+    drop_planner(p.planner);
+    throw py::error_already_set();  // KeyboardInterrupt, or what a signal handler raised
+  }
   drop_planner(p.planner);
   return make_result(p, std::move(result));
 }
 
-/// The step API: one interval per step(), state readable in between.
+/// The step API: one interval per step(), state readable in between. One call at a time: step()
+/// releases the GIL, so a second call (from this Simulation's own Python planner, or from another
+/// thread) would touch a run in the middle of an interval; it raises RuntimeError instead.
 class PySimulation {
  public:
   explicit PySimulation(Prepared p)
@@ -237,27 +312,67 @@ class PySimulation {
     sim_.reset();
     drop_planner(p_.planner);
   }
-  bool done() const { return !sim_ || sim_->done(); }
-  void step() {
-    if (!sim_) throw std::invalid_argument("Simulation: finished");
-    py::gil_scoped_release release;
-    sim_->step();
+
+  /// Marks a call under way for its lifetime; throws if another one is.
+  class Call {
+   public:
+    Call(PySimulation& s, const char* what) : s_(s) {
+      const char* busy = nullptr;
+      if (!s_.busy_.compare_exchange_strong(busy, what)) {
+        throw std::runtime_error(std::string("Simulation.") + what + ": called while Simulation." +
+                                 busy +
+                                 " is under way (from this Simulation's own planner, or from "
+                                 "another thread); a Simulation takes one call at a time");
+      }
+      if (!s_.failed_.empty()) {
+        s_.busy_ = nullptr;
+        throw std::runtime_error(std::string("Simulation.") + what + ": an earlier step failed (" +
+                                 s_.failed_ + "); start a new Simulation");
+      }
+    }
+    ~Call() { s_.busy_ = nullptr; }
+    Call(const Call&) = delete;
+    Call& operator=(const Call&) = delete;
+
+   private:
+    PySimulation& s_;
+  };
+
+  bool done(const char* what) {
+    Call call(*this, what);
+    return !sim_ || sim_->done();
   }
-  const Simulation& sim() const {
+  void step() {
+    Call call(*this, "step()");
     if (!sim_) throw std::invalid_argument("Simulation: finished");
-    return *sim_;
+    try {
+      py::gil_scoped_release release;
+      sim_->step();
+    } catch (const std::exception& e) {
+      failed_ = e.what();  // the interval is half done: its state is no run's
+      throw;
+    }
+  }
+  /// `read` applied to the simulation, as one call.
+  template <typename F>
+  auto read(const char* what, F&& reader) {
+    Call call(*this, what);
+    if (!sim_) throw std::invalid_argument("Simulation: finished");
+    return reader(*sim_);
   }
   PyResult finish() {
+    Call call(*this, "finish()");
     if (!sim_) throw std::invalid_argument("Simulation: finished");
     RunResult result = sim_->finish();
     sim_.reset();
     return make_result(p_, std::move(result));
   }
-  const Prepared& prepared() const { return p_; }
 
  private:
   Prepared p_;
   std::unique_ptr<Simulation> sim_;
+  std::atomic<const char*> busy_{nullptr};
+  std::string failed_;
 };
 
 py::array_t<double> path_array(const RobotResult& r) {
@@ -280,14 +395,51 @@ void plot(const PyResult& r, const std::string& png, const std::string& svg, con
     throw cli::UsageError("plot: give png, svg or pdf");
   }
   if (size != 0) render::check_size(size);
-  for (const std::string* p : {&png, &svg, &pdf}) {
-    if (!p->empty()) check_writable(*p);
-  }
+  cli::FileRequest files;
+  files.inputs = r.inputs;
+  if (!png.empty()) files.outputs.push_back({"png", png});
+  if (!svg.empty()) files.outputs.push_back({"svg", svg});
+  if (!pdf.empty()) files.outputs.push_back({"pdf", pdf});
+  cli::admit_files(files);
   py::gil_scoped_release release;
   const render::ReportView view = render::parse_report(r.report, r.scene.source);
   render::PlotOptions options;
   options.size = size;
-  render::write_path_plot(view, options, render::PlotOutputs{png, svg, pdf});
+  // All of them or none, as `multinav render` writes them.
+  StagedOutputs staged;
+  try {
+    render::write_path_plot(view, options, cli::stage_plots(staged, {png, svg, pdf}));
+    staged.commit();
+  } catch (const FileError& e) {
+    throw FileError(staged.translate(e.what()));
+  }
+}
+
+void save_report(const PyResult& r, const std::string& path) {
+  cli::admit_files({{{"save_report", path}}, r.inputs, ""});
+  write_file_atomic(path, report_text(r.report));
+}
+
+/// ValueError with the message as the command line prints it, whatever bytes it holds (a scene's
+/// invalid UTF-8 is shown escaped, not dropped with the whole message).
+void translate_input_errors(std::exception_ptr error) {
+  try {
+    if (error) std::rethrow_exception(error);
+  } catch (const std::invalid_argument& e) {
+    const std::string text = e.what();
+    PyObject* message =
+        PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()), "backslashreplace");
+    PyErr_SetObject(PyExc_ValueError, message);
+    Py_XDECREF(message);
+  }
+}
+
+/// A source name for messages: no NUL byte, which would cut every message at it.
+std::string checked_source(const std::string& source) {
+  if (source.find('\0') != std::string::npos) {
+    throw std::invalid_argument("parse_scene: the source name contains a NUL byte");
+  }
+  return source;
 }
 
 }  // namespace
@@ -299,6 +451,7 @@ using namespace multinav::python;
 PYBIND11_MODULE(_multinav, m) {
   m.doc() = "multinav: coordinated motion planning of many wheeled robots (native part)";
   // Bad input throws InputError, an std::invalid_argument, which pybind11 raises as ValueError.
+  py::register_exception_translator(&translate_input_errors);
   PYBIND11_NUMPY_DTYPE(ContactRecord, t, a, b, x, y);
   PYBIND11_NUMPY_DTYPE(DecisionRecord, interval, round, robot, critical, distance_m, angle_rad,
                        deviation_rad, accel, role);
@@ -364,7 +517,7 @@ PYBIND11_MODULE(_multinav, m) {
   m.def(
       "parse_scene",
       [](const std::string& text, const std::string& source) {
-        return cli::LoadedScene{parse_scene(text, source), source};
+        return cli::LoadedScene{parse_scene(text, checked_source(source)), source, ""};
       },
       py::arg("text"), py::arg("source") = "<string>");
   m.def(
@@ -377,8 +530,10 @@ PYBIND11_MODULE(_multinav, m) {
         def.arena_w = arena_w;
         def.arena_h = arena_h;
         Scene s = random_scene(def, preset_params(cli::parse_preset_arg(preset)));
-        return cli::LoadedScene{s, "random scene (" + std::to_string(robots) + " robots, seed " +
-                                       std::to_string(seed) + ")"};
+        return cli::LoadedScene{s,
+                                "random scene (" + std::to_string(robots) + " robots, seed " +
+                                    std::to_string(seed) + ")",
+                                ""};
       },
       py::arg("robots"), py::arg("seed"), py::arg("arena_w") = 19.95, py::arg("arena_h") = 19.95,
       py::arg("preset") = "safe");
@@ -386,7 +541,7 @@ PYBIND11_MODULE(_multinav, m) {
       "circle_scene",
       [](int robots, const std::string& preset) {
         Scene s = circle_scene(robots, 0.0, preset_params(cli::parse_preset_arg(preset)));
-        return cli::LoadedScene{s, s.name};
+        return cli::LoadedScene{s, s.name, ""};
       },
       py::arg("robots"), py::arg("preset") = "safe");
   m.def("builtin_scenes", &builtin_scene_names);
@@ -409,8 +564,28 @@ PYBIND11_MODULE(_multinav, m) {
       .def_readonly("neighbors", &PyRequest::neighbors)
       .def_readonly("params", &PyRequest::params);
 
-  m.def("_run", &run, py::arg("scene"), py::arg("planner"), py::arg("strategy"), py::arg("preset"),
-        py::arg("params"), py::arg("box2d"), py::arg("path_every"), py::arg("net"));
+  py::tuple state_columns(std::size(kStateColumns));
+  for (std::size_t k = 0; k < std::size(kStateColumns); ++k) {
+    state_columns[k] = kStateColumns[k].name;
+  }
+  m.attr("STATE_COLUMNS") = state_columns;
+
+  py::class_<PyRunOptions>(m, "_RunOptions", "run()'s and Simulation()'s options.")
+      .def(py::init<>())
+      .def_readwrite("strategy", &PyRunOptions::strategy)
+      .def_readwrite("preset", &PyRunOptions::preset)
+      .def_readwrite("params", &PyRunOptions::params)
+      .def_readwrite("executor", &PyRunOptions::executor)
+      .def_readwrite("path_every_s", &PyRunOptions::path_every_s)
+      .def_readwrite("net_path", &PyRunOptions::net_path)
+      .def_property(
+          "max_memory_bytes", [](const PyRunOptions& o) { return o.limits.max_memory_bytes; },
+          [](PyRunOptions& o, std::uint64_t v) { o.limits.max_memory_bytes = v; })
+      .def_property(
+          "max_physics_steps", [](const PyRunOptions& o) { return o.limits.max_physics_steps; },
+          [](PyRunOptions& o, std::uint64_t v) { o.limits.max_physics_steps = v; });
+
+  m.def("_run", &run, py::arg("scene"), py::arg("planner"), py::arg("options"));
 
   py::class_<PyResult>(m, "_Result")
       .def_property_readonly("planner", [](const PyResult& r) { return r.planner; })
@@ -447,35 +622,42 @@ PYBIND11_MODULE(_multinav, m) {
       .def_property_readonly("decisions",
                              [](const PyResult& r) { return decisions_array(r.result.decisions); })
       .def("report_json", [](const PyResult& r) { return report_text(r.report); })
-      .def("save_report",
-           [](const PyResult& r, const std::string& path) {
-             write_file_atomic(path, report_text(r.report));
-           })
+      .def("save_report", &save_report)
       .def("plot", &plot, py::arg("png") = "", py::arg("svg") = "", py::arg("pdf") = "",
            py::arg("size") = 0);
 
   m.def(
       "_simulation",
-      [](const py::object& scene, const py::object& planner, int strategy,
-         const std::string& preset, const py::object& params, bool box2d, double path_every,
-         const std::string& net) {
-        return std::make_unique<PySimulation>(
-            prepare(scene, planner, strategy, preset, params, box2d, path_every, net));
+      [](const py::object& scene, const py::object& planner, const PyRunOptions& options) {
+        return std::make_unique<PySimulation>(prepare(scene, planner, options));
       },
-      py::arg("scene"), py::arg("planner"), py::arg("strategy"), py::arg("preset"),
-      py::arg("params"), py::arg("box2d"), py::arg("path_every"), py::arg("net"));
+      py::arg("scene"), py::arg("planner"), py::arg("options"));
 
   py::class_<PySimulation>(m, "_Simulation")
-      .def_property_readonly("done", &PySimulation::done)
+      .def_property_readonly("done", [](PySimulation& s) { return s.done("done"); })
       .def("step", &PySimulation::step)
-      .def_property_readonly("time_s", [](const PySimulation& s) { return s.sim().time_s(); })
+      .def_property_readonly(
+          "time_s",
+          [](PySimulation& s) { return s.read("time_s", [](auto& x) { return x.time_s(); }); })
       .def_property_readonly("intervals_run",
-                             [](const PySimulation& s) { return s.sim().intervals_run(); })
+                             [](PySimulation& s) {
+                               return s.read("intervals_run",
+                                             [](auto& x) { return x.intervals_run(); });
+                             })
       .def_property_readonly("states",
-                             [](const PySimulation& s) { return states_array(s.sim().robots()); })
+                             [](PySimulation& s) {
+                               return s.read("states",
+                                             [](auto& x) { return states_array(x.robots()); });
+                             })
       .def_property_readonly(
-          "decisions", [](const PySimulation& s) { return decisions_array(s.sim().decisions()); })
-      .def_property_readonly(
-          "contacts", [](const PySimulation& s) { return contacts_array(s.sim().contacts()); })
+          "decisions",
+          [](PySimulation& s) {
+            return s.read("decisions", [](auto& x) { return decisions_array(x.decisions()); });
+          })
+      .def_property_readonly("contacts",
+                             [](PySimulation& s) {
+                               return s.read("contacts",
+                                             [](auto& x) { return contacts_array(x.contacts()); });
+                             })
       .def("finish", &PySimulation::finish);
 }

@@ -18,6 +18,7 @@ import numpy as np
 from ._multinav import (
     ROBOT_PALETTE,
     ROLES,
+    STATE_COLUMNS,
     PlanRequest,
     Scene,
     builtin_scenes,
@@ -45,22 +46,14 @@ __all__ = [
     "random_scene",
     "run",
     "Simulation",
+    "STATE_COLUMNS",
 ]
 
 # Column order of RobotResult.path. Result.decisions["role"] is an index into ROLES; ROBOT_PALETTE
 # is the path plot's and the viewer's robot colours ("#rrggbb"): both come from the native module.
 PATH_COLUMNS = ("t_s", "x_m", "y_m", "heading_deg")
-# Columns of Simulation.states and PlanRequest.robots; phase 0 moving, 1 approach, 2 parked.
-STATE_COLUMNS = (
-    "id",
-    "x_m",
-    "y_m",
-    "heading_rad",
-    "v_m_s",
-    "goal_x_m",
-    "goal_y_m",
-    "phase",
-)
+# STATE_COLUMNS (from the native module, where the rows are made): the columns of
+# Simulation.states and PlanRequest.robots; phase 0 moving, 1 approach, 2 parked.
 
 
 @dataclass(frozen=True)
@@ -116,6 +109,24 @@ class Result:
         )
 
 
+def _options(strategy, preset, params, box2d, path_every, net, max_memory, max_steps):
+    """run()'s and Simulation()'s keyword arguments as the native options value."""
+    from ._multinav import _RunOptions
+
+    o = _RunOptions()
+    o.strategy = int(strategy)
+    o.preset = str(preset)
+    o.params = params
+    o.executor = "box2d" if box2d else "analytic"
+    o.path_every_s = float(path_every)
+    o.net_path = str(net)
+    if max_memory is not None:
+        o.max_memory_bytes = int(max_memory)
+    if max_steps is not None:
+        o.max_physics_steps = int(max_steps)
+    return o
+
+
 def run(
     scene,
     planner=None,
@@ -125,27 +136,25 @@ def run(
     box2d=True,
     path_every=0.25,
     net="",
+    max_memory=None,
+    max_steps=None,
 ):
     """Runs a scene (a Scene, a file path or a built-in name) like `multinav run`.
 
     planner: a registered name (see planners()), None for the default, or a Python object with
-    ``plan(request) -> (deviation_rad, accel)``; params: overrides, as ``--param NAME=VALUE``.
+    ``plan(request) -> (deviation_rad, accel)``; params: overrides, as ``--param NAME=VALUE``;
+    max_memory [bytes] and max_steps: the budgets of ``--max-memory`` and ``--max-steps`` (None:
+    their defaults, 4 GiB and 10^7). A run past a budget raises ValueError before it starts;
+    Ctrl-C raises KeyboardInterrupt within one planning interval.
     """
     from ._multinav import _run
 
     if not isinstance(scene, Scene):
         scene = str(scene)
-    native = _run(
-        scene,
-        planner,
-        int(strategy),
-        str(preset),
-        params,
-        bool(box2d),
-        float(path_every),
-        str(net),
+    options = _options(
+        strategy, preset, params, box2d, path_every, net, max_memory, max_steps
     )
-    return Result(native)
+    return Result(_run(scene, planner, options))
 
 
 def _native_property(name):
@@ -156,8 +165,9 @@ def _native_property(name):
 class Simulation:
     """The step API: a run advanced one planning interval at a time (the arguments are run()'s).
 
-    Between steps, ``states`` (one row per robot, STATE_COLUMNS), ``decisions`` and ``contacts``
-    (so far), ``time_s`` and ``intervals_run`` show where the run is; ``finish()`` gives the
+    One call at a time: a call made while another is under way (from the Simulation's own
+    planner, or from another thread) raises RuntimeError. Between steps, ``states`` (one row
+    per robot, STATE_COLUMNS), ``decisions`` and ``contacts`` (so far), ``time_s`` and ``intervals_run`` show where the run is; ``finish()`` gives the
     Result that run() would have returned.
     """
 
@@ -171,21 +181,17 @@ class Simulation:
         box2d=True,
         path_every=0.25,
         net="",
+        max_memory=None,
+        max_steps=None,
     ):
         from ._multinav import _simulation
 
         if not isinstance(scene, Scene):
             scene = str(scene)
-        self._native = _simulation(
-            scene,
-            planner,
-            int(strategy),
-            str(preset),
-            params,
-            bool(box2d),
-            float(path_every),
-            str(net),
+        options = _options(
+            strategy, preset, params, box2d, path_every, net, max_memory, max_steps
         )
+        self._native = _simulation(scene, planner, options)
 
     def step(self):
         self._native.step()

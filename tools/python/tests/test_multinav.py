@@ -189,3 +189,206 @@ def test_simulation_with_python_planner_sees_contacts():
         sim.step()
     assert len(sim.contacts) > 0
     assert sim.finish().robot_contacts > 0
+
+
+# Issue 29: every check the command line makes holds for the Python module too.
+
+
+def _in_child(code):
+    """Runs `code` in a fresh interpreter (a crash there fails this test, not the suite)."""
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ)
+    return subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+    )
+
+
+def test_simulation_refuses_reentrant_calls_from_its_planner():
+    """Fault 2: finish() inside plan() killed the interpreter; step() there nested a step."""
+    code = """
+import multinav
+class Reentrant:
+    def __init__(self, call):
+        self.call, self.sim, self.seen = call, None, []
+    def plan(self, request):
+        try:
+            getattr(self.sim, self.call)()
+        except RuntimeError as e:
+            self.seen.append(str(e))
+            raise
+        return 0.0, request.params["a_max"]
+for call in ("finish", "step"):
+    p = Reentrant(call)
+    sim = multinav.Simulation("head-on", planner=p, strategy=1)
+    p.sim = sim
+    try:
+        while not sim.done:  # until the robots are close enough to ask the planner
+            sim.step()
+        print("no error")
+    except RuntimeError as e:
+        print("RuntimeError:", e)
+    print("seen:", p.seen[:1])
+"""
+    r = _in_child(code)
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert len(lines) == 4, r.stdout
+    for call, (raised, seen) in zip(
+        ("finish()", "step()"), zip(lines[0::2], lines[1::2])
+    ):
+        assert raised.startswith("RuntimeError: Simulation." + call), raised
+        assert "while Simulation.step() is under way" in raised
+        assert call in seen
+
+
+def test_simulation_refuses_concurrent_calls():
+    """Fault 3: finish() during another thread's step() aborted the interpreter."""
+    code = """
+import threading, multinav
+inside, release = threading.Event(), threading.Event()
+class Waits:
+    def plan(self, request):
+        inside.set()
+        release.wait(30)
+        return 0.0, request.params["a_max"]
+sim = multinav.Simulation("head-on", planner=Waits(), strategy=1)
+errors = []
+def steps():
+    while not sim.done:  # until the robots are close enough to ask the planner, and on
+        sim.step()
+t = threading.Thread(target=steps)
+t.start()
+assert inside.wait(30)
+for name in ("finish", "step"):
+    try:
+        getattr(sim, name)()
+        print(name, "no error")
+    except RuntimeError as e:
+        print(name, "RuntimeError:", e)
+try:
+    sim.states
+    print("states no error")
+except RuntimeError as e:
+    print("states RuntimeError:", e)
+release.set()
+t.join()
+while not sim.done:
+    sim.step()
+print("finished", sim.finish().end_time_s > 0)
+"""
+    r = _in_child(code)
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert len(lines) == 4, r.stdout
+    for line in lines[:3]:
+        assert "RuntimeError: Simulation." in line, line
+        assert "while Simulation.step() is under way" in line
+    assert lines[3] == "finished True"
+
+
+def test_run_applies_the_budgets():
+    """Fault 4: run() applied no budget (path_every=1e-300 never returned)."""
+    with pytest.raises(ValueError, match="path samples"):
+        multinav.run("head-on", path_every=1e-300)
+    slow = multinav.parse_scene(
+        json.dumps(
+            {
+                "name": "slow",
+                "arena": [19.95, 19.95],
+                "params": {
+                    "time_limit_s": 1e6,
+                    "physics_hz": 1000,
+                    "v_max": 1e-9,
+                    "approach_min_speed": 1e-9,
+                },
+                "robots": [
+                    {"id": 1, "start": [3, 5], "goal": [16, 5]},
+                    {"id": 2, "start": [3, 15], "goal": [16, 15]},
+                ],
+            }
+        )
+    )
+    with pytest.raises(ValueError, match="physics steps"):
+        multinav.run(slow)
+    with pytest.raises(ValueError, match="physics steps"):
+        multinav.Simulation(slow)
+    with pytest.raises(ValueError, match="memory"):
+        multinav.run("crossing", max_memory=1 << 20)
+    with pytest.raises(ValueError, match="physics steps"):
+        multinav.run("crossing", max_steps=10)
+
+
+def test_ctrl_c_stops_a_run_within_an_interval():
+    """Fault 5: SIGINT during run() with a built-in planner was seen only when the run ended."""
+    code = """
+import os, signal, threading, time, multinav
+scene = multinav.random_scene(robots=1, seed=1)
+# 10^6 intervals of 0.1 s: over a minute uninterrupted (the decision bound wants max_memory).
+params = {"time_limit_s": 1e5, "v_max": 1e-6, "approach_min_speed": 1e-6, "dt_s": 0.1}
+t0 = time.monotonic()
+threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+try:
+    multinav.run(scene, planner="straight", params=params, path_every=0, max_memory=1 << 40)
+    print("completed", time.monotonic() - t0)
+except KeyboardInterrupt:
+    print("interrupted", time.monotonic() - t0)
+"""
+    r = _in_child(code)
+    assert r.returncode == 0, r.stderr
+    what, seconds = r.stdout.split()
+    # The run takes over a minute; the signal comes after one second.
+    assert what == "interrupted", r.stdout
+    assert float(seconds) < 10, r.stdout
+
+
+def test_messages_name_the_parameter_and_survive_odd_bytes():
+    """Fault 10: nan params gave the JSON library's text; invalid UTF-8 or a NUL, no message."""
+    for bad in (float("nan"), float("inf")):
+        with pytest.raises(
+            ValueError, match=r"^params dt_s=(nan|inf): not a finite number"
+        ):
+            multinav.run("head-on", params={"dt_s": bad})
+    with pytest.raises(ValueError, match=r"rounds.*out of range"):
+        multinav.run("head-on", params={"rounds": 10**30})
+    with pytest.raises(ValueError) as e:
+        multinav.parse_scene(b'{"name": "\xff"}')
+    assert "<string>" in str(e.value) and len(str(e.value)) > 20
+    with pytest.raises(ValueError, match="NUL"):
+        multinav.parse_scene("{}", source="a\0b")
+    with pytest.raises(ValueError, match="NUL"):
+        multinav.load_scene("crossing\0.json")
+
+
+def test_outputs_are_checked_against_each_other_and_the_inputs(tmp_path):
+    """Fault 14: plot(png=X, svg=X) left only the SVG; save_report() replaced the scene file."""
+    scene = tmp_path / "s.json"
+    multinav.load_scene("head-on").save(str(scene))
+    before = scene.read_bytes()
+    res = multinav.run(scene, box2d=False)
+    with pytest.raises(ValueError, match="input scene"):
+        res.save_report(scene)
+    assert scene.read_bytes() == before
+    x = tmp_path / "x"
+    with pytest.raises(ValueError, match="both png and svg"):
+        res.plot(png=x, svg=x)
+    assert not x.exists()
+    with pytest.raises(ValueError, match="input scene"):
+        res.plot(png=scene)
+    assert scene.read_bytes() == before
+    fifo = tmp_path / "fifo"
+    import os
+
+    os.mkfifo(fifo)
+    with pytest.raises(ValueError, match="a FIFO"):
+        res.save_report(fifo)
+    res.save_report(tmp_path / "r.json")
+    assert (
+        json.loads((tmp_path / "r.json").read_text())["format"] == "multinav-report/1"
+    )
