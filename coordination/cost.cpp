@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/critical.hpp"
+#include "engine/world.hpp"
 
 namespace multinav {
 namespace {
@@ -78,6 +79,22 @@ RunCost estimate_run_cost(const Scene& scene, const Params& params, const RunCos
       cost.path_samples = add(cost.path_samples, r.start == r.goal ? parked : moving);
     }
   }
+  if (options.decisions) {
+    // Re-picks and brakes answer another robot: a robot alone records its Strategy decision only.
+    // A robot that starts on its goal is in its final approach (no Strategy decision, no re-pick
+    // in the rounds) for its one interval before it parks: at most its Strategy decision and the
+    // last line of defence's two.
+    const std::uint64_t per_interval =
+        robots > 1 ? add(static_cast<std::uint64_t>(std::max(params.rounds, 1)),
+                         kExtraDecisionsPerInterval)
+                   : 1;
+    const std::uint64_t parked_once = robots > 1 ? 1 + kExtraDecisionsPerInterval : 1;
+    for (const RobotSpec& r : scene.robots) {
+      cost.decisions =
+          add(cost.decisions, r.start == r.goal ? parked_once : mul(intervals, per_interval));
+    }
+  }
+  cost.contacts = kMaxRecordedContacts;
   std::vector<Vec2> starts, goals;
   starts.reserve(scene.robots.size());
   goals.reserve(scene.robots.size());
@@ -93,10 +110,16 @@ RunCost estimate_run_cost(const Scene& scene, const Params& params, const RunCos
   cost.memory_bytes = add(cost.memory_bytes, mul(cost.neighbor_entries, kBytesPerNeighborEntry));
   if (options.report) {
     cost.memory_bytes = add(cost.memory_bytes, mul(cost.path_samples, kBytesPerPathSample));
+    cost.memory_bytes = add(cost.memory_bytes, mul(cost.decisions, kBytesPerDecision));
+    cost.memory_bytes = add(cost.memory_bytes, mul(cost.contacts, kBytesPerContact));
     cost.report_bytes =
-        add(mul(cost.path_samples, kReportBytesPerSample), mul(robots, kReportBytesPerRobot));
+        add(add(mul(cost.path_samples, kReportBytesPerSample), mul(robots, kReportBytesPerRobot)),
+            add(mul(cost.decisions, kReportBytesPerDecision),
+                mul(cost.contacts, kReportBytesPerContact)));
   } else {
     cost.memory_bytes = add(cost.memory_bytes, mul(cost.path_samples, kBytesPerPathSampleNoReport));
+    cost.memory_bytes = add(cost.memory_bytes, mul(cost.decisions, kBytesPerDecisionNoReport));
+    cost.memory_bytes = add(cost.memory_bytes, mul(cost.contacts, kBytesPerContactNoReport));
   }
   return cost;
 }
@@ -128,14 +151,15 @@ std::string check_run_cost(const RunCost& cost, const RunBudget& budget) {
   }
   if (budget.max_report_bytes != 0 && cost.report_bytes > budget.max_report_bytes) {
     return "the report could reach " + format_bytes(cost.report_bytes) + " (" +
-           std::to_string(cost.path_samples) + " path samples), more than the " +
-           format_bytes(budget.max_report_bytes) +
-           " that render reads; raise --path-every (0: no paths) or lower time_limit_s";
+           std::to_string(cost.path_samples) + " path samples, " + std::to_string(cost.decisions) +
+           " decisions), more than the " + format_bytes(budget.max_report_bytes) +
+           " that render reads; raise --path-every (0: no paths) or dt_s, or lower time_limit_s "
+           "or rounds";
   }
   if (cost.memory_bytes > budget.max_memory_bytes) {
     return "the run needs up to " + format_bytes(cost.memory_bytes) + " of memory (" +
-           std::to_string(cost.path_samples) + " path samples, " +
-           std::to_string(cost.neighbor_entries) +
+           std::to_string(cost.path_samples) + " path samples, " + std::to_string(cost.decisions) +
+           " decisions, " + std::to_string(cost.neighbor_entries) +
            " neighbour-list entries: robots closer than the neighbour radius), more than the "
            "budget of " +
            format_bytes(budget.max_memory_bytes) +

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "coordination/robot_lifecycle.hpp"
 #include "coordination/route.hpp"
@@ -130,13 +131,13 @@ struct Simulation::Impl {
       result.total_travel_time_s += r.travel_time_s;
     }
     result.contacts = executor->contacts();
-    for (ContactEvent& c : result.contacts) {
-      if (c.b == ContactEvent::kWall) {
-        ++result.wall_contacts;
-      } else {
-        ++result.robot_contacts;
-      }
-    }
+    // Every contact counts, also those past kMaxRecordedContacts (not listed).
+    const ContactCounts& counts = executor->contact_log().counts();
+    const auto as_int = [](long long n) {
+      return static_cast<int>(std::min<long long>(n, std::numeric_limits<int>::max()));
+    };
+    result.robot_contacts = as_int(counts.robot);
+    result.wall_contacts = as_int(counts.wall);
     // A wall is as solid as a robot: touching it is a collision too (SPEC 8 counts robot-robot
     // contacts only) [ours].
     result.collision_free = result.robot_contacts == 0 && result.wall_contacts == 0;

@@ -176,11 +176,11 @@ class ContactRecorder : public b2ContactListener {
     e.b = b;
     const int points = contact->GetManifold()->pointCount;
     e.point = points > 0 ? Vec2(manifold.points[0].x, manifold.points[0].y) : Vec2::Zero();
-    events.push_back(e);
+    events.add(e);
   }
 
   double time = 0.0;
-  std::vector<ContactEvent> events;
+  ContactLog events;
 };
 
 class Box2DExecutor final : public Executor {
@@ -279,7 +279,7 @@ class Box2DExecutor final : public Executor {
   }
 
   Vec2 position(int i) const override { return positions_[i]; }
-  const std::vector<ContactEvent>& contacts() const override { return recorder_.events; }
+  const ContactLog& contact_log() const override { return recorder_.events; }
   const ClosestPair& closest_pair() const override { return probe_.closest(); }
   double cpu_seconds() const override { return cpu_ - excluded_cpu_; }
   double max_tracking_error_m() const override { return std::sqrt(max_error2_); }
@@ -404,7 +404,7 @@ class AnalyticExecutor final : public Executor {
         if (d >= radii_[i] + radii_[j]) return;
         overlapping.insert({i, j});
         if (!overlapping_.count({i, j})) {
-          contacts_.push_back({t, i, j, 0.5 * (positions_[i] + positions_[j])});
+          contacts_.add({t, i, j, 0.5 * (positions_[i] + positions_[j])});
         }
       });
       overlapping_ = std::move(overlapping);
@@ -414,8 +414,7 @@ class AnalyticExecutor final : public Executor {
         const bool touching = arena_.past_walls_m(p, radii_[i], 0.0) > 0.0;
         const bool was = wall_touching_.count(static_cast<int>(i)) > 0;
         if (touching && !was) {
-          contacts_.push_back(
-              {t, static_cast<int>(i), ContactEvent::kWall, arena_.nearest_inside(p)});
+          contacts_.add({t, static_cast<int>(i), ContactEvent::kWall, arena_.nearest_inside(p)});
           wall_touching_.insert(static_cast<int>(i));
         } else if (!touching && was) {
           wall_touching_.erase(static_cast<int>(i));
@@ -426,7 +425,7 @@ class AnalyticExecutor final : public Executor {
   }
 
   Vec2 position(int i) const override { return positions_[i]; }
-  const std::vector<ContactEvent>& contacts() const override { return contacts_; }
+  const ContactLog& contact_log() const override { return contacts_; }
   const ClosestPair& closest_pair() const override { return probe_.closest(); }
   double cpu_seconds() const override { return cpu_ - excluded_cpu_; }
   double max_tracking_error_m() const override { return 0.0; }
@@ -440,7 +439,7 @@ class AnalyticExecutor final : public Executor {
   std::vector<Vec2> positions_;
   std::vector<double> radii_;
   ClearanceProbe probe_;
-  std::vector<ContactEvent> contacts_;
+  ContactLog contacts_;
   std::set<std::pair<int, int>> overlapping_;
   std::set<int> wall_touching_;
   double cpu_ = 0.0, excluded_cpu_ = 0.0;

@@ -35,6 +35,32 @@ struct ContactEvent {
   static constexpr int kWall = -1;
 };
 
+/// A run records its first kMaxRecordedContacts contact events in full and only counts the later
+/// ones [ours]: robots that keep touching could otherwise grow the list (and the report) without
+/// bound, and the run's cost estimate (coordination/cost.hpp) counts it. The verdict and the
+/// contact counts stay exact.
+inline constexpr std::size_t kMaxRecordedContacts = 10000;
+
+/// Every contact of a run, recorded or not, by kind.
+struct ContactCounts {
+  long long robot = 0, wall = 0;
+};
+
+/// The contact events of a run: the first kMaxRecordedContacts, and the counts of all.
+class ContactLog {
+ public:
+  void add(const ContactEvent& e) {
+    (e.b == ContactEvent::kWall ? counts_.wall : counts_.robot) += 1;
+    if (events_.size() < kMaxRecordedContacts) events_.push_back(e);
+  }
+  const std::vector<ContactEvent>& events() const { return events_; }
+  const ContactCounts& counts() const { return counts_; }
+
+ private:
+  std::vector<ContactEvent> events_;
+  ContactCounts counts_;
+};
+
 /// Where and when two robots came closest.
 struct ClosestPair {
   /// Simulated time [s].
@@ -59,7 +85,9 @@ class Executor {
   virtual int max_samples(double duration_s, double sample_every_s) const = 0;
   /// Current centre of robot i [m].
   virtual Vec2 position(int i) const = 0;
-  virtual const std::vector<ContactEvent>& contacts() const = 0;
+  virtual const ContactLog& contact_log() const = 0;
+  /// The recorded contact events (the first kMaxRecordedContacts).
+  const std::vector<ContactEvent>& contacts() const { return contact_log().events(); }
   /// The closest two robots have come so far (checked every sub-step): exact whenever it is
   /// below d_min; distance +inf if no two robots ever came within the probe's range (>= d_min).
   virtual const ClosestPair& closest_pair() const = 0;

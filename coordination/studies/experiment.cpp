@@ -118,6 +118,7 @@ void check_experiment(const ExperimentSpec& spec) {
         RunCostOptions cost;
         cost.path_every_s = 0.0;  // as the jobs run
         cost.report = false;
+        cost.decisions = false;
         const std::string over =
             check_run_cost(estimate_run_cost(s.scene, params, cost), spec.budget);
         if (!over.empty()) {

@@ -17,3 +17,8 @@ if(MULTINAV_HAVE_MPI)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:multinav> ${MPIEXEC_EXECUTABLE})
   set_tests_properties(mpi_test PROPERTIES TIMEOUT 300)
 endif()
+# The run-cost estimate against measured peak memory and report size (issue 29): it computes the
+# estimate itself, so it links the libraries.
+multinav_add_test(cost_bound_test cost_bound_test.cpp LIBS multinav_studies nlohmann_json::nlohmann_json)
+target_compile_definitions(cost_bound_test PRIVATE MULTINAV_EXE="$<TARGET_FILE:multinav>")
+add_dependencies(cost_bound_test multinav)

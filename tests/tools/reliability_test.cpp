@@ -575,5 +575,16 @@ TEST_F(Admission, FramesReplaceALongerEarlierSequence) {
   EXPECT_EQ(count(), frames + 1);  // the new sequence and notes.txt
 }
 
+// Fault 12: the estimate left decisions out: ORCA on 400 dense robots for 100 s was estimated at
+// 207 MiB, took 382 MB and wrote 240,195 decisions, and `--max-memory 250M` let it through.
+TEST_F(Admission, EstimateCountsDecisions) {
+  ProcessResult r = run({"scene", "random", "--robots", "400", "--seed", "1", "--arena", "90", "90",
+                         "--out", work("dense.json")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_rejected({"run", work("dense.json"), "--planner", "orca", "--param", "time_limit_s=100",
+                   "--max-memory", "250M", "--report", work("r.json")},
+                  {"dense.json", "decisions", "--max-memory"}, limited());
+}
+
 }  // namespace
 }  // namespace multinav::test
