@@ -109,8 +109,17 @@ class Result:
         )
 
 
-def _options(strategy, preset, params, box2d, path_every, net, max_memory, max_steps):
-    """run()'s and Simulation()'s keyword arguments as the native options value."""
+def _options(
+    strategy=2,
+    preset="safe",
+    params=None,
+    box2d=True,
+    path_every=0.25,
+    net="",
+    max_memory=None,
+    max_steps=None,
+):
+    """run()'s and Simulation()'s options (written here once) as the native options value."""
     from ._multinav import _RunOptions
 
     o = _RunOptions()
@@ -127,18 +136,23 @@ def _options(strategy, preset, params, box2d, path_every, net, max_memory, max_s
     return o
 
 
-def run(
-    scene,
-    planner=None,
-    strategy=2,
-    preset="safe",
-    params=None,
-    box2d=True,
-    path_every=0.25,
-    net="",
-    max_memory=None,
-    max_steps=None,
-):
+def _with_run_options(function):
+    """Gives `function(..., *options, **keywords)` the signature of _options' parameters (help())."""
+    import inspect
+
+    own = list(inspect.signature(function).parameters.values())[:-2]
+    options = list(inspect.signature(_options).parameters.values())
+    function.__signature__ = inspect.Signature(own + options)
+    return function
+
+
+def _scene_argument(scene):
+    """A Scene as it is; a file path or a built-in name as text."""
+    return scene if isinstance(scene, Scene) else str(scene)
+
+
+@_with_run_options
+def run(scene, planner=None, *options, **keywords):
     """Runs a scene (a Scene, a file path or a built-in name) like `multinav run`.
 
     planner: a registered name (see planners()), None for the default, or a Python object with
@@ -149,12 +163,8 @@ def run(
     """
     from ._multinav import _run
 
-    if not isinstance(scene, Scene):
-        scene = str(scene)
-    options = _options(
-        strategy, preset, params, box2d, path_every, net, max_memory, max_steps
-    )
-    return Result(_run(scene, planner, options))
+    native = _run(_scene_argument(scene), planner, _options(*options, **keywords))
+    return Result(native)
 
 
 def _native_property(name):
@@ -171,27 +181,12 @@ class Simulation:
     Result that run() would have returned.
     """
 
-    def __init__(
-        self,
-        scene,
-        planner=None,
-        strategy=2,
-        preset="safe",
-        params=None,
-        box2d=True,
-        path_every=0.25,
-        net="",
-        max_memory=None,
-        max_steps=None,
-    ):
+    @_with_run_options
+    def __init__(self, scene, planner=None, *options, **keywords):
         from ._multinav import _simulation
 
-        if not isinstance(scene, Scene):
-            scene = str(scene)
-        options = _options(
-            strategy, preset, params, box2d, path_every, net, max_memory, max_steps
-        )
-        self._native = _simulation(scene, planner, options)
+        options = _options(*options, **keywords)
+        self._native = _simulation(_scene_argument(scene), planner, options)
 
     def step(self):
         self._native.step()
