@@ -83,7 +83,8 @@ void each_scalar(Io&& io, Result& r) {
 template <class Io, class Robot>
 void each_robot_scalar(Io&& io, Robot& robot) {
   each(io, robot.id, robot.reached, robot.travel_time_s, robot.straight_line_time_s,
-       robot.intervals, robot.t_rem_s, robot.violations);
+       robot.intervals, robot.t_rem_s, robot.violations, robot.model.radius_m, robot.model.v_max,
+       robot.model.a_min, robot.model.a_max, robot.model.b_max);
 }
 
 template <class Io, class Contact>

@@ -115,7 +115,9 @@ std::vector<ImitationDecision> scene_decisions(const TrainingOptions& options, c
 }
 
 // A scene's decisions as bytes, for the ranks of a group (their doubles bit for bit).
-constexpr std::size_t kDecisionDoubles = 16;
+// Every member the fitness reads, the deciding robot's model and the other's radius included: a
+// rank that left them out would score with the defaults instead of the recorded fleet.
+constexpr std::size_t kDecisionDoubles = 22;
 constexpr std::size_t kDecisionBytes = kDecisionDoubles * sizeof(double) + 2;
 
 std::string encode_decisions(const std::vector<ImitationDecision>& decisions) {
@@ -123,10 +125,14 @@ std::string encode_decisions(const std::vector<ImitationDecision>& decisions) {
   out.reserve(decisions.size() * kDecisionBytes);
   for (const ImitationDecision& d : decisions) {
     const std::array<double, kDecisionDoubles> x = {
-        d.closeness,    d.frontness,   d.turn_sign,   d.target_deviation,
-        d.target_accel, d.self.p.x(),  d.self.p.y(),  d.self.heading,
-        d.self.v,       d.goal_line,   d.other_p.x(), d.other_p.y(),
-        d.other_v.x(),  d.other_v.y(), d.arena_w,     d.arena_h};
+        d.closeness,        d.frontness,           d.turn_sign,
+        d.target_deviation, d.target_accel,        d.self.p.x(),
+        d.self.p.y(),       d.self.heading,        d.self.v,
+        d.goal_line,        d.other_p.x(),         d.other_p.y(),
+        d.other_v.x(),      d.other_v.y(),         d.arena_w,
+        d.arena_h,          d.self_model.radius_m, d.self_model.v_max,
+        d.self_model.a_min, d.self_model.a_max,    d.self_model.b_max,
+        d.other_radius_m};
     out.append(reinterpret_cast<const char*>(x.data()), sizeof x);
     out += static_cast<char>(d.may_hit);
     out += static_cast<char>(d.may_leave);
@@ -157,6 +163,8 @@ std::vector<ImitationDecision> decode_decisions(const std::string& bytes) {
     d.other_v = Vec2(x[12], x[13]);
     d.arena_w = x[14];
     d.arena_h = x[15];
+    d.self_model = RobotModel{x[16], x[17], x[18], x[19], x[20]};
+    d.other_radius_m = x[21];
     d.may_hit = at[sizeof x] != 0;
     d.may_leave = at[sizeof x + 1] != 0;
   }

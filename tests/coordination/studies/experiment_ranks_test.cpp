@@ -62,6 +62,17 @@ TEST(JobResultBytes, RoundTripKeepsEveryNumberBitForBit) {
   EXPECT_TRUE(some_contact);
 }
 
+TEST(JobResultBytes, RoundTripKeepsEachRobotsOwnModel) {
+  JobResult result;
+  result.run.robots.resize(2);
+  result.run.robots[0].model = RobotModel{0.3, 0.45, 0.01, 0.07, 0.25};
+  result.run.robots[1].model = RobotModel{0.8, 0.2, 0.004, 0.03, 0.1};
+  const JobResult decoded = decode_job_result(encode_job_result(result));
+  ASSERT_EQ(decoded.run.robots.size(), 2u);
+  EXPECT_EQ(decoded.run.robots[0].model, result.run.robots[0].model);
+  EXPECT_EQ(decoded.run.robots[1].model, result.run.robots[1].model);
+}
+
 TEST(JobResultBytes, OtherBytesAreRefused) {
   const ExperimentSpec spec = small_spec(false);
   const ExperimentRun run = run_experiment(spec, 1);
