@@ -189,7 +189,9 @@ int train_command(TrainArgs& args) {
   }
   // Stopped by a signal at `generation` (-1: before the first one was complete).
   auto report_stop = [&](int generation) {
-    const int sig = StopOnSignals::signal_number();
+    // Every rank reaches here together (the stop was agreed), but the signal may have reached
+    // only some of them: the group agrees on its number too.
+    const int sig = group->agree(StopOnSignals::signal_number());
     if (!group->leader()) return 128 + sig;
     if (terminal && !args.quiet) std::fputc('\n', stderr);
     const std::string at = generation < 0 ? "before the first generation"
@@ -244,9 +246,13 @@ int train_command(TrainArgs& args) {
     progress(state, options, seconds_since(loop_start), ++done_here, terminal, args.quiet);
   }
   int complete = state.generation;  // the generation of the last checkpoint
+  bool stopped = false;
   try {
     while (!trainer.done(state)) {
-      if (StopOnSignals::stop_requested()) break;
+      // Agreed by the group: a rank that stopped here alone would leave the others waiting in
+      // the next generation's hand-out.
+      stopped = group->agree(StopOnSignals::stop_requested() ? 1 : 0) != 0;
+      if (stopped) break;
       // Stopped inside a step, `state` is half-stepped and is not saved: the last checkpoint is
       // that of the previous generation.
       trainer.step(state);
@@ -257,7 +263,7 @@ int train_command(TrainArgs& args) {
   } catch (const TrainingStopped&) {
     return report_stop(complete);
   }
-  if (StopOnSignals::stop_requested() && !trainer.done(state)) return report_stop(state.generation);
+  if (stopped) return report_stop(state.generation);
   save(state);
   group->leader_does([&] {
     write_file_atomic(args.out, format_network_file(trained_network_file(options, state)));
