@@ -46,10 +46,13 @@ cmp one.csv three.csv || fail "train: curve differs under mpirun -n 3"
 # The checkpoints differ only in the output paths they name.
 sed 's/three\./one./g' three.ckpt | cmp - one.ckpt || fail "train: checkpoint differs"
 
-# Stopped under K = 3 (SIGINT once a generation's checkpoint exists), resumed under K = 2.
+# Stopped under K = 3 (SIGINT once a generation's checkpoint exists), resumed under K = 2. The
+# trainings are far longer than the test waits, so the stops do not depend on the machine's speed
+# (with 400 generations an idle machine finished the resumed one before the signal was sent).
+long=100000
 # (mpirun itself in the background, so that $! is its process: a background shell ignores SIGINT.)
 "$mpiexec" --allow-run-as-root --oversubscribe -n 3 "$multinav" train --scenes 6 --population 12 \
-  --generations 400 --threads 1 --quiet --out long.json --checkpoint long.ckpt &
+  --generations $long --threads 1 --quiet --out long.json --checkpoint long.ckpt &
 pid=$!
 i=0
 while [ ! -s long.ckpt ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
@@ -59,11 +62,11 @@ wait $pid || status=$?
 [ "$status" -ne 0 ] || fail "stopped training exited 0"
 [ ! -e long.json ] || fail "a stopped training wrote its network"
 gen=$(sed 's/.*"generation":\([0-9]*\).*/\1/' long.ckpt)
-[ "$gen" -lt 400 ] || fail "the training was not stopped"
+[ "$gen" -lt "$long" ] || fail "the training was not stopped"
 # The checkpoint's own generation count is kept on resume; one process to the same end for
 # comparison.
 "$mpiexec" --allow-run-as-root --oversubscribe -n 2 "$multinav" train --resume long.ckpt \
-  --threads 1 --quiet --generations 400 &
+  --threads 1 --quiet --generations $long &
 pid=$!
 sleep 1
 kill -INT $pid
@@ -71,7 +74,8 @@ wait $pid || true
 gen2=$(sed 's/.*"generation":\([0-9]*\).*/\1/' long.ckpt)
 [ "$gen2" -ge "$gen" ] || fail "resume under K = 2 went back from generation $gen to $gen2"
 cp long.ckpt resumed.ckpt
-sed 's/"generations":400/"generations":'"$((gen2 + 2))"'/' resumed.ckpt >short.ckpt
+sed 's/"generations":'"$long"'/"generations":'"$((gen2 + 2))"'/' resumed.ckpt >short.ckpt
+grep -q '"generations":'"$((gen2 + 2))" short.ckpt || fail "the resumed checkpoint's generation count was not found"
 mpi 2 "$multinav" train --resume short.ckpt --threads 1 --quiet --out resumed.json
 "$multinav" train --scenes 6 --population 12 --generations $((gen2 + 2)) --threads 1 --quiet \
   --out straight.json
