@@ -50,32 +50,93 @@ void check_params_or_throw(const Params& params, const std::string& name) {
   }
 }
 
-/// `count` points uniform in [lo, hi_x] x [lo, hi_y], rounded to the centimetre, pairwise at least
-/// `min_distance` apart. Expected O(count) with the hash grid.
-std::vector<Vec2> place_points(Rng& rng, int count, double lo, double hi_x, double hi_y,
-                               double min_distance, const char* what, const Scene& scene) {
-  detail::PointGrid grid(min_distance, static_cast<std::size_t>(count));
+/// The smallest centre distance random placement keeps between robots i and j: the rule of one
+/// kind of point (starts or goals), from the two robots' radii.
+struct Spacing {
+  /// The distance for every pair [m], or 0.
+  double floor_m = 0.0;
+  /// The distance kept over r_i + r_j [m]: the parked margin for goals by default, else 0.
+  double margin_m = 0.0;
+
+  double pair_m(double r_i, double r_j) const { return std::max(floor_m, r_i + r_j + margin_m); }
+};
+
+/// `radii.size()` points, point i uniform in [2 r_i, W - 2 r_i] x [2 r_i, H - 2 r_i], rounded to
+/// the centimetre, pairwise at least `spacing.pair_m(r_i, r_j)` apart. Expected O(count) with the
+/// hash grid.
+std::vector<Vec2> place_points(Rng& rng, const std::vector<double>& radii, const Spacing& spacing,
+                               const char* what, const Scene& scene) {
+  const std::size_t count = radii.size();
+  const double largest_radius = *std::max_element(radii.begin(), radii.end());
+  const double cell_m = spacing.pair_m(largest_radius, largest_radius);
+  detail::PointGrid grid(cell_m, count);
   std::vector<Vec2> points;
-  points.reserve(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) {
+  points.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double r_i = radii[i];
+    const double lo = 2.0 * r_i;
+    const double hi_x = scene.arena_w - lo;
+    const double hi_y = scene.arena_h - lo;
+    const auto too_close = [&](const Vec2& p) {
+      return [&, p](int j, const Vec2& q) {
+        const double d = spacing.pair_m(r_i, radii[static_cast<std::size_t>(j)]);
+        return (q - p).squaredNorm() < d * d;
+      };
+    };
     bool placed = false;
     for (int attempt = 0; attempt < kMaxAttemptsPerPoint && !placed; ++attempt) {
       const Vec2 p(round_to_cm(rng.uniform(lo, hi_x)), round_to_cm(rng.uniform(lo, hi_y)));
       if (p.x() < lo || p.x() > hi_x || p.y() < lo || p.y() > hi_y) continue;
-      if (grid.find_closer_than(p, min_distance) >= 0) continue;
-      grid.insert(i, p);
+      if (grid.find_first(p, too_close(p)) >= 0) continue;
+      grid.insert(static_cast<int>(i), p);
       points.push_back(p);
       placed = true;
     }
     if (!placed) {
-      throw SceneError(
-          scene.name + ": could not place the " + what + " of robot " + std::to_string(i + 1) +
-          " after " + std::to_string(kMaxAttemptsPerPoint) + " attempts: " + std::to_string(count) +
-          " robots " + number_text(min_distance) + " m apart do not fit in the " +
-          number_text(scene.arena_w) + " x " + number_text(scene.arena_h) + " m arena (too dense)");
+      const double smallest_radius = *std::min_element(radii.begin(), radii.end());
+      const double smallest = spacing.pair_m(smallest_radius, smallest_radius);
+      throw SceneError(scene.name + ": could not place the " + what + " of robot " +
+                       std::to_string(i + 1) + " after " + std::to_string(kMaxAttemptsPerPoint) +
+                       " attempts: " + std::to_string(count) + " " + what + "s at least " +
+                       number_text(smallest) + " m apart do not fit in the " +
+                       number_text(scene.arena_w) + " x " + number_text(scene.arena_h) +
+                       " m arena (too dense: lower the spacing or the density, or enlarge the "
+                       "arena)");
     }
   }
   return points;
+}
+
+/// The arena of a random scene: given, from the density, or at the paper's density.
+void set_random_arena(Scene& scene, const RandomSceneDef& def) {
+  const bool arena_given = def.arena_w > 0.0 || def.arena_h > 0.0;
+  if (def.density_per_m2) {
+    const double density = *def.density_per_m2;
+    if (!(std::isfinite(density) && density > 0.0)) {
+      throw SceneError(scene.name, "density",
+                       number_text(density) + " robots/m^2: must be a positive number");
+    }
+    if (arena_given) {
+      throw SceneError(scene.name, "density",
+                       "give the density or the arena size, not both (the density sets the "
+                       "arena)");
+    }
+    const double side = std::sqrt(static_cast<double>(def.robots) / density);
+    scene.arena_w = scene.arena_h = round_to_cm(side);
+  } else if (!arena_given) {
+    const double side =
+        kPaperArenaSideM * std::sqrt(static_cast<double>(def.robots) / kPaperRobots);
+    scene.arena_w = scene.arena_h = round_to_cm(side);
+  } else {
+    scene.arena_w = def.arena_w;
+    scene.arena_h = def.arena_h;
+  }
+  for (const double side : {scene.arena_w, scene.arena_h}) {
+    if (!(side > 0.0 && side <= kMaxArenaSideM)) {
+      throw SceneError(scene.name + ": arena: side " + number_text(side) + " m is out of range " +
+                       arena_side_allowed());
+    }
+  }
 }
 
 }  // namespace
@@ -85,37 +146,36 @@ Scene random_scene(const RandomSceneDef& def, const Params& params) {
   scene.name = "random-s" + std::to_string(def.seed) + "-n" + std::to_string(def.robots);
   check_count(def.robots, scene.name);
   check_params_or_throw(params, scene.name);
-  if (def.arena_w <= 0.0 || def.arena_h <= 0.0) {
-    const double side =
-        kPaperArenaSideM * std::sqrt(static_cast<double>(def.robots) / kPaperRobots);
-    scene.arena_w = scene.arena_h = round_to_cm(side);
-  } else {
-    scene.arena_w = def.arena_w;
-    scene.arena_h = def.arena_h;
-  }
-  for (const double side : {scene.arena_w, scene.arena_h}) {
-    if (!(side <= kMaxArenaSideM)) {
-      throw SceneError(scene.name + ": arena: side " + number_text(side) + " m is out of range " +
-                       arena_side_allowed());
-    }
-  }
+  set_random_arena(scene, def);
   // Every robot of a generated scene has the fleet's default model.
   const double radius_m = default_robot_model(params).radius_m;
   const double lo = 2.0 * radius_m;
-  const double hi_x = scene.arena_w - lo;
-  const double hi_y = scene.arena_h - lo;
-  if (hi_x < lo || hi_y < lo) {
+  if (scene.arena_w - lo < lo || scene.arena_h - lo < lo) {
     throw SceneError(scene.name + ": arena: " + number_text(scene.arena_w) + " x " +
                      number_text(scene.arena_h) +
                      " m leaves no room 2 * radius_m = " + number_text(lo) + " m from the walls");
   }
+  const std::vector<double> radii(static_cast<std::size_t>(def.robots), radius_m);
+
+  Spacing start_spacing{params.d_min_m, 0.0};
+  Spacing goal_spacing{0.0, std::max(0.0, clearance_margins(params).parked_m)};
+  if (def.spacing_m) {
+    const double spacing = *def.spacing_m;
+    const double contact = 2.0 * radius_m;
+    if (!std::isfinite(spacing) || spacing > kMaxArenaSideM) {
+      throw SceneError(scene.name, "spacing", number_text(spacing) + " m: not a finite distance");
+    }
+    if (!(spacing >= contact)) {
+      throw SceneError(scene.name, "spacing",
+                       number_text(spacing) + " m is less than 2 * radius_m = " +
+                           number_text(contact) + " m: robots that close would overlap");
+    }
+    start_spacing = goal_spacing = Spacing{spacing, 0.0};
+  }
 
   Rng rng(def.seed);
-  const std::vector<Vec2> starts =
-      place_points(rng, def.robots, lo, hi_x, hi_y, params.d_min_m, "start", scene);
-  const double goal_spacing = std::max(params.parked_clearance_m, 2.0 * radius_m);
-  const std::vector<Vec2> goals =
-      place_points(rng, def.robots, lo, hi_x, hi_y, goal_spacing, "goal", scene);
+  const std::vector<Vec2> starts = place_points(rng, radii, start_spacing, "start", scene);
+  const std::vector<Vec2> goals = place_points(rng, radii, goal_spacing, "goal", scene);
 
   scene.robots.resize(static_cast<std::size_t>(def.robots));
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -85,16 +86,25 @@ nlohmann::json scene_to_json(const Scene& scene);
 /// line. parse_scene(format_scene(s)) reproduces s exactly.
 std::string format_scene(const Scene& scene);
 
-/// Random scene of the paper's setting (SPEC 1): random starts, goals and headings, starts at least
-/// d_min apart, goals at least parked_clearance_m apart (and 2 radii), all 2 radii from the walls.
-/// Deterministic in `seed`. Throws SceneError if the robots cannot be placed.
+/// Random scene of the paper's setting (SPEC 1): random starts, goals and headings, all 2 radii
+/// from the walls. By default starts are at least d_min apart and goals at least
+/// parked_clearance_m apart (and 2 radii); `spacing_m` > 0 keeps both starts and goals that far
+/// apart instead (crowds, issue 25). Deterministic in `seed`. Throws SceneError if the definition
+/// is bad or the robots cannot be placed. docs/scene-format.md ("Generated scenes") has the rules.
 struct RandomSceneDef {
   /// Number of robots, in [1, kMaxRobots].
   int robots = 8;
   std::uint64_t seed = 1;
-  /// Arena size [m]; <= 0 picks the paper's density (8 robots on 19.95 x 19.95 m).
+  /// Arena size [m]; <= 0 (both) picks the arena from `density_per_m2`, or the paper's density
+  /// (8 robots on 19.95 x 19.95 m) when that is 0 too.
   double arena_w = 19.95;
   double arena_h = 19.95;
+  /// Robots per square metre of arena, > 0: a square arena of side sqrt(robots / density),
+  /// rounded to 0.01 m (the arena must then be left <= 0).
+  std::optional<double> density_per_m2;
+  /// Smallest centre distance between two starts and between two goals [m], at least 2 radius_m;
+  /// unset: the paper's rule (starts d_min_m, goals max(parked_clearance_m, 2 radius_m) apart).
+  std::optional<double> spacing_m;
   /// Initial speed of every robot [m/s].
   double speed = 0.0;
 };

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "scenes/foundation/file_io.hpp"
 #include "scenes/scene.hpp"
@@ -22,6 +23,20 @@ void emit(const Scene& scene, const std::string& out_path) {
   }
 }
 
+/// The generators name a bad definition by its field, spelled as the option without its dashes
+/// ("spacing"); on the command line the message names the option ("--spacing").
+template <class Make>
+Scene generate(Make make) {
+  try {
+    return make();
+  } catch (const InputError& e) {
+    for (const char* option : {"density", "spacing"}) {
+      if (e.field() == option) throw UsageError("--" + e.field() + ": " + e.problem());
+    }
+    throw;
+  }
+}
+
 }  // namespace
 
 void register_scene(CLI::App& app, int& exit_code) {
@@ -32,14 +47,25 @@ void register_scene(CLI::App& app, int& exit_code) {
     int robots = 8;
     std::uint64_t seed = 1;
     std::vector<double> arena;
+    std::optional<double> density;
+    std::optional<double> spacing;
     std::string out;
   };
   auto ra = std::make_shared<RandomArgs>();
   CLI::App* random = scene->add_subcommand("random", "Random scene of the paper's setting");
   random->add_option("--robots", ra->robots, "Number of robots (default 8)");
   random->add_option("--seed", ra->seed, "Random seed (default 1)")->check(seed_text());
-  random->add_option("--arena", ra->arena, "Arena width and height [m] (default: paper density)")
-      ->expected(2);
+  CLI::Option* arena =
+      random
+          ->add_option("--arena", ra->arena, "Arena width and height [m] (default: paper density)")
+          ->expected(2);
+  random
+      ->add_option("--density", ra->density,
+                   "Robots per m^2: a square arena of side sqrt(N / RHO) (instead of --arena)")
+      ->excludes(arena);
+  random->add_option("--spacing", ra->spacing,
+                     "Smallest distance between starts and between goals [m] (default: starts "
+                     "d_min_m, goals max(parked_clearance_m, 2 radius_m) apart)");
   random->add_option("--out", ra->out, "Write to this file instead of stdout")->check(file_name());
   random->callback([ra, &exit_code] {
     if (ra->robots < 1 || static_cast<std::size_t>(ra->robots) > kMaxRobots) {
@@ -49,6 +75,8 @@ void register_scene(CLI::App& app, int& exit_code) {
     RandomSceneDef def;
     def.robots = ra->robots;
     def.seed = ra->seed;
+    def.density_per_m2 = ra->density;
+    def.spacing_m = ra->spacing;
     if (ra->arena.empty()) {
       def.arena_w = def.arena_h = 0.0;  // the paper's density: 19.95 m square for 8 robots
     } else {
@@ -60,7 +88,7 @@ void register_scene(CLI::App& app, int& exit_code) {
       def.arena_h = ra->arena[1];
     }
     if (!ra->out.empty()) admit_files({{{"--out", ra->out}}, {}, ""});
-    emit(random_scene(def, preset_params(Preset::safe)), ra->out);
+    emit(generate([&] { return random_scene(def, preset_params(Preset::safe)); }), ra->out);
     exit_code = 0;
   });
 

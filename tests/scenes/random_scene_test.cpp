@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scene_test_util.hpp"
@@ -162,6 +163,112 @@ TEST(RandomScene, RejectsBadDefinitions) {
   Params bad;
   bad.a_min = 1.0;
   EXPECT_SCENE_ERROR(random_scene(RandomSceneDef{}, bad), "params", "a_min");
+}
+
+// A crowd as issue 25 asks for it: the spacing binds starts and goals alike, far below d_min.
+TEST(RandomScene, SpacingKeepsStartsAndGoalsApart) {
+  const Params params;
+  for (const auto& [robots, spacing] : {std::pair{32, 2.0}, std::pair{64, 1.6}}) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      SCOPED_TRACE(std::to_string(robots) + " robots, seed " + std::to_string(seed));
+      RandomSceneDef def;
+      def.robots = robots;
+      def.seed = seed;
+      def.spacing_m = spacing;
+      const Scene s = random_scene(def, params);
+      ASSERT_EQ(s.robots.size(), static_cast<std::size_t>(robots));
+      EXPECT_EQ(s.arena_w, 19.95);
+      std::vector<Vec2> starts;
+      std::vector<Vec2> goals;
+      for (const RobotSpec& r : s.robots) {
+        starts.push_back(r.start);
+        goals.push_back(r.goal);
+      }
+      const double start_gap = min_pair_distance(starts);
+      const double goal_gap = min_pair_distance(goals);
+      EXPECT_GE(start_gap, spacing);
+      EXPECT_GE(goal_gap, spacing);
+      // At this density random placement packs some pairs near the limit: the spacing is what
+      // binds, not d_min (3.2) or parked_clearance_m (2.0).
+      EXPECT_LT(start_gap, params.d_min_m);
+      if (spacing < params.parked_clearance_m) {
+        EXPECT_LT(goal_gap, params.parked_clearance_m);
+      }
+      EXPECT_NO_THROW(validate_scene(s, params, s.name));
+    }
+  }
+}
+
+TEST(RandomScene, SpacingIsDeterministicAndChangesTheScene) {
+  RandomSceneDef def;
+  def.robots = 32;
+  def.seed = 9;
+  def.spacing_m = 2.0;
+  const std::string a = scene_to_json(random_scene(def, Params{})).dump();
+  EXPECT_EQ(a, scene_to_json(random_scene(def, Params{})).dump());
+  def.spacing_m.reset();
+  def.arena_w = def.arena_h = 40.0;  // room for the default rule
+  EXPECT_NE(a, scene_to_json(random_scene(def, Params{})).dump());
+}
+
+TEST(RandomScene, SpacingBelowTwoRadiiIsRefused) {
+  RandomSceneDef def;
+  def.spacing_m = 0.99;
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "random-s1-n8", "spacing", "0.99",
+                     "2 * radius_m = 1.0", "overlap");
+  def.spacing_m = 1.0;  // touching is allowed, as in scene files
+  EXPECT_NO_THROW(random_scene(def, Params{}));
+  def.spacing_m = 0.0;
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "spacing");
+  def.spacing_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "spacing", "finite");
+  Params small;
+  small.radius_m = 0.25;
+  def.spacing_m = 0.6;
+  EXPECT_NO_THROW(random_scene(def, small));
+}
+
+TEST(RandomScene, DensitySetsASquareArena) {
+  RandomSceneDef def;
+  def.robots = 64;
+  def.arena_w = def.arena_h = 0.0;
+  def.density_per_m2 = 0.16;
+  def.spacing_m = 1.6;
+  const Scene s = random_scene(def, Params{});
+  EXPECT_EQ(s.arena_w, 20.0);  // sqrt(64 / 0.16)
+  EXPECT_EQ(s.arena_h, 20.0);
+  EXPECT_EQ(s.robots.size(), 64u);
+  def.robots = 10;
+  def.density_per_m2 = 0.03;
+  EXPECT_EQ(random_scene(def, Params{}).arena_w, 18.26);  // sqrt(333.3...) to the centimetre
+}
+
+TEST(RandomScene, BadDensityIsRefused) {
+  RandomSceneDef def;
+  def.density_per_m2 = 0.1;  // the default arena is 19.95 m: both given
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "density", "not both");
+  def.arena_w = def.arena_h = 0.0;
+  def.density_per_m2 = -1.0;
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "density", "positive");
+  def.density_per_m2 = 0.0;
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "density", "positive");
+  def.density_per_m2 = 1e-12;  // a side of 2.8e6 m
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "arena", "range");
+}
+
+TEST(RandomScene, TooDenseNamesWhatDoesNotFit) {
+  RandomSceneDef def;
+  def.robots = 200;
+  def.arena_w = def.arena_h = 0.0;
+  def.density_per_m2 = 0.3;
+  def.spacing_m = 1.6;
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "random-s1-n200", "could not place the start",
+                     "200 starts at least 1.6 m apart", "25.82 x 25.82 m arena", "too dense");
+  def.robots = 1000;
+  def.density_per_m2.reset();
+  def.spacing_m.reset();
+  def.arena_w = def.arena_h = 19.95;
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "3.2 m apart");
 }
 
 TEST(CircleScene, AutomaticRadiusAndArena) {

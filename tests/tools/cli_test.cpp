@@ -120,6 +120,12 @@ TEST_F(Cli, CommandLineValues) {
   expect_rejected({"scene", "random", "--robots", "0", "--out", work("s.json")}, {"[1, 200000]"});
   expect_rejected({"scene", "random", "--robots", "20000000"}, {"[1, 200000]"});
   expect_rejected({"scene", "random", "--arena", "0", "10"}, {"--arena", "(0, 1e6]"});
+  expect_rejected({"scene", "random", "--spacing", "0.9", "--out", work("s.json")},
+                  {"--spacing: 0.9 m is less than 2 * radius_m = 1.0 m"});
+  expect_rejected({"scene", "random", "--density", "-0.1"}, {"--density", "positive"});
+  expect_rejected({"scene", "random", "--robots", "200", "--density", "0.3", "--spacing", "1.6"},
+                  {"200 starts at least 1.6 m apart", "too dense"});
+  expect_usage_error({"scene", "random", "--density", "0.1", "--arena", "20", "20"}, "--arena");
   expect_rejected({"scene", "circle", "--robots", "1"}, {"--robots 1", "[2, 200000]"});
   expect_rejected({"scene", "show", "nosuch"}, {"nosuch"});
   expect_rejected({"train", "--population", "-1"}, {"population", "[2, 100000]"});
