@@ -22,6 +22,12 @@ struct Viewport {
   }
 };
 
+/// A robot's disk radius in `vp` [px]: its own model's radius, so robots of a mixed fleet are
+/// drawn at their own sizes in every drawing.
+inline float disk_radius_px(const RobotReportView& robot, const Viewport& vp) {
+  return static_cast<float>(robot.model.radius_m) * vp.scale;
+}
+
 /// The colour of the i-th robot of a drawing and its line style (render/palette.hpp).
 Rgba robot_colour(std::size_t index);
 Dash robot_dash(std::size_t index);

@@ -104,7 +104,7 @@ FrameState frame_state(const ReportView& report, int size, double t) {
   const float min_r = kLayout.min_robot_u * f.u;
   for (const RobotReportView& r : report.robots) {
     f.now.push_back(sample_at(r, t));
-    f.radius_px.push_back(std::max(min_r, static_cast<float>(report.radius_m) * f.vp.scale));
+    f.radius_px.push_back(std::max(min_r, disk_radius_px(r, f.vp)));
   }
   return f;
 }

@@ -437,9 +437,9 @@ void draw_path(DisplayList& dl, const Plan& p, const RobotReportView& r, std::si
   }
 }
 
-void draw_rings(DisplayList& dl, const Plan& p, const ReportView& report, std::size_t i,
-                float robot_px) {
+void draw_rings(DisplayList& dl, const Plan& p, const ReportView& report, std::size_t i) {
   const RobotReportView& r = report.robots[i];
+  const float robot_px = disk_radius_px(r, p.vp);
   Rgba c = p.slot[i] < 0 ? kFaint : marker_colour(p, i);
   c.a = 100;
   const Stroke ring{c, std::max(0.6f * p.u, (p.crowd ? 1.0f : 1.3f) * p.u)};
@@ -604,7 +604,7 @@ void draw_axes(DisplayList& dl, const Plan& p, const ReportView& report, const F
 
 /// Paths, footprints and markers: faint robots first, each robot its own group.
 void draw_robots(DisplayList& dl, const Plan& p, const ReportView& report, const Font& font,
-                 const Marks& marks, float robot_px) {
+                 const Marks& marks) {
   const std::size_t n = report.robots.size();
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < n; ++i) {
@@ -617,7 +617,7 @@ void draw_robots(DisplayList& dl, const Plan& p, const ReportView& report, const
   for (std::size_t i : order) {
     const RobotReportView& r = report.robots[i];
     dl.begin_group("robot-" + std::to_string(r.id));
-    draw_rings(dl, p, report, i, robot_px);
+    draw_rings(dl, p, report, i);
     draw_path(dl, p, r, i);
     dl.end_group();
   }
@@ -640,15 +640,16 @@ void draw_robots(DisplayList& dl, const Plan& p, const ReportView& report, const
 /// Where robots yielded (Strategy 2's partial coordination), at the decision's interval start;
 /// contacts; the closest approach.
 void draw_events(DisplayList& dl, const Plan& p, const ReportView& report, const Font& font,
-                 const Marks& marks, float robot_px) {
+                 const Marks& marks) {
   dl.begin_group("events");
   for (const DecisionView& d : report.decisions) {
     if (p.rings != Rings::every_dt) break;
     if (d.role != Role::partial || d.round != 0) continue;
     const int i = report.index_of(d.robot);
     if (p.slot[static_cast<std::size_t>(i)] < 0) continue;
-    marks.yielded(dl, p.vp.to_px(sample_at(report.robots[i], d.interval * report.dt_s).pos),
-                  robot_px);
+    const RobotReportView& r = report.robots[static_cast<std::size_t>(i)];
+    marks.yielded(dl, p.vp.to_px(sample_at(r, d.interval * report.dt_s).pos),
+                  disk_radius_px(r, p.vp));
   }
   const Marks event_marks(font, std::max(p.marker_r, 3.0f * p.P), p.u);
   for (const ContactView& ct : report.contacts) event_marks.contact(dl, p.vp.to_px(ct.point), 1.0f);
@@ -704,13 +705,13 @@ DisplayList build_path_plot(const ReportView& report, const PlotOptions& options
   dl.width = p.width;
   dl.height = p.height;
   const Marks marks(font, p.marker_r, p.u);
-  const float robot_px = static_cast<float>(report.radius_m) * p.vp.scale;
   draw_axes(dl, p, report, font);
-  draw_robots(dl, p, report, font, marks, robot_px);
-  draw_events(dl, p, report, font, marks, robot_px);
+  draw_robots(dl, p, report, font, marks);
+  draw_events(dl, p, report, font, marks);
   draw_title(dl, p, font);
   const Marks small(font, std::min(p.leg_row * 0.42f, kMarkerPt * p.P), p.u);
-  draw_legend(dl, p, font, small, robot_px);
+  // The legend's footprint and yield symbols at the fleet's size (each robot's are its own).
+  draw_legend(dl, p, font, small, static_cast<float>(report.fleet_model.radius_m) * p.vp.scale);
   return dl;
 }
 

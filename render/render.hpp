@@ -23,6 +23,7 @@
 #include "coordination/report_format.hpp"
 #include "scenes/foundation/geometry.hpp"
 #include "scenes/foundation/input_error.hpp"
+#include "scenes/robot_model.hpp"
 
 namespace multinav::render {
 
@@ -71,6 +72,8 @@ struct RobotReportView {
   /// The straight-line lower bound and the violation count (absent in older reports).
   std::optional<double> straight_line_time_s;
   std::optional<int> violations;
+  /// The robot's own body and limits: its model keys in the report over the fleet's model.
+  RobotModel model;
   /// Sorted by strictly increasing t; at least one sample.
   std::vector<PathSampleView> path;
 };
@@ -100,7 +103,10 @@ struct ReportView {
   std::string scene, planner, preset;
   int strategy = 0;
   double arena_w = 0.0, arena_h = 0.0;
-  double dt_s = 0.0, d_min_m = 0.0, radius_m = 0.0;
+  double dt_s = 0.0, d_min_m = 0.0;
+  /// The fleet's model: the report's params (radius_m required; the limits, absent in older
+  /// reports, default to RobotModel's). Each robot's own is RobotReportView::model.
+  RobotModel fleet_model;
   bool collision_free = false, all_reached = false;
   std::optional<double> total_travel_time_s, min_clearance_m;
   /// The report's end time, or the last path sample's time when the report gives null.

@@ -88,9 +88,26 @@ Role parse_role(const Checker& c, const std::string& s, const std::string& field
   c.fail(field, not_one_of_problem(s, names));
 }
 
-/// A robot's fields after its id (start, goal, outcome, path), at `w` in the report.
+/// The model fields `obj` (at `where`) gives over `model`: each a number within the limits of
+/// the parameter of its name (scenes/params.cpp), as a scene's robot or params would be checked.
+RobotModel read_model(const Checker& c, const json& obj, const std::string& where,
+                      RobotModel model) {
+  Params limits;  // only for apply_param's range check of each value
+  for (const RobotModelField& f : kRobotModelFields) {
+    const auto it = obj.find(f.name);
+    if (it == obj.end()) continue;
+    const std::string field = where + "." + std::string(f.name);
+    if (std::string problem = apply_param(limits, f.name, *it); !problem.empty()) {
+      c.fail(field, problem);
+    }
+    model.*f.model = c.number(*it, field);
+  }
+  return model;
+}
+
+/// A robot's fields after its id (start, goal, outcome, model, path), at `w` in the report.
 void parse_robot_fields(const Checker& c, const json& jr, const std::string& w,
-                        RobotReportView& rb) {
+                        const RobotModel& fleet, RobotReportView& rb) {
   rb.start = c.position(c.key(jr, w, "start"), w + ".start");
   rb.goal = c.position(c.key(jr, w, "goal"), w + ".goal");
   rb.reached = c.boolean(c.key(jr, w, "reached"), w + ".reached");
@@ -102,6 +119,8 @@ void parse_robot_fields(const Checker& c, const json& jr, const std::string& w,
   if (const auto it = jr.find("violations"); it != jr.end()) {
     rb.violations = c.integer(*it, w + ".violations");
   }
+  // The report lists a robot's model fields only where they differ from the fleet's.
+  rb.model = read_model(c, jr, w, fleet);
   const std::string pw = w + ".path";
   const json& path = c.array(c.key(jr, w, "path"), pw);
   if (path.empty()) c.fail(pw, "needs at least one sample");
@@ -153,10 +172,10 @@ ReportView parse_report(const json& r, const std::string& source) {
   const json& params = c.object(c.key(r, "", "params"), "params");
   v.dt_s = c.time(c.key(params, "params", "dt_s"), "params.dt_s");
   v.d_min_m = c.coordinate(c.key(params, "params", "d_min_m"), "params.d_min_m");
-  v.radius_m = c.coordinate(c.key(params, "params", "radius_m"), "params.radius_m");
+  c.key(params, "params", "radius_m");
+  v.fleet_model = read_model(c, params, "params", RobotModel{});
   if (v.dt_s <= 0) c.fail("params.dt_s", "must be positive");
   if (v.d_min_m <= 0) c.fail("params.d_min_m", "must be positive");
-  if (v.radius_m <= 0) c.fail("params.radius_m", "must be positive");
 
   v.collision_free = c.boolean(c.key(r, "", "collision_free"), "collision_free");
   v.all_reached = c.boolean(c.key(r, "", "all_reached"), "all_reached");
@@ -179,7 +198,7 @@ ReportView parse_report(const json& r, const std::string& source) {
     rb.id = c.integer(c.key(jr, w, "id"), w + ".id");
     if (!v.index_by_id.emplace(rb.id, static_cast<int>(i)).second)
       c.fail(w + ".id", "robot id " + std::to_string(rb.id) + " repeats");
-    parse_robot_fields(c, jr, w, rb);
+    parse_robot_fields(c, jr, w, v.fleet_model, rb);
     last_sample = std::max(last_sample, rb.path.back().t_s);
     v.robots.push_back(std::move(rb));
   }

@@ -72,9 +72,10 @@ function createView(canvas, ctx, model, state) {
     v.oy = py + wy * v.scale;
   }
 
-  const robotRadiusPx = (r) => Math.max(3, r.radius_m * state.view.scale);
+  // Each robot at its own radius (robots of a mixed fleet differ in size).
+  const robotRadiusPx = (r) => Math.max(3, r.model.radius_m * state.view.scale);
   // For what all robots share (one stroke width, one font): the largest robot.
-  const largestRadius_m = robots.reduce((m, r) => Math.max(m, r.radius_m), 0);
+  const largestRadius_m = robots.reduce((m, r) => Math.max(m, r.model.radius_m), 0);
   const largestRadiusPx = () => Math.max(3, largestRadius_m * state.view.scale);
 
   /** Pans so robot `index` is on screen (at the current time), if it is not. */

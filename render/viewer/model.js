@@ -49,8 +49,9 @@ function buildRobots(data, tables) {
     index,
     info: r,
     ...decodePath(r.path, units),
-    // One radius per robot, so robots of different sizes need no change to the drawing.
-    radius_m: data.radius_m,
+    // Its own body and limits (radius_m, v_max, a_min, a_max, b_max): the fleet's model with the
+    // robot's own fields over it (the data, like the report, lists only those that differ).
+    model: { ...data.model, ...r.model },
     // From the palette's end on, colours repeat with dashed, then dotted trails, as in the plot.
     colour: tables.palette[index % colours],
     group: (index % colours) + colours * (Math.floor(index / colours) % tables.line_styles),

@@ -23,7 +23,8 @@ function describeNow(model, index, k) {
   return `interval ${k}, round ${d.round}: ${roles[d.role]}: ${meanings[d.role]}; ${towards}`;
 }
 
-/** Robot r's facts: reached, travel time against its straight-line time, violations, yields. */
+/** Robot r's facts: reached, travel time against its straight-line time, violations, yields, and
+ * its model (radius and limits). */
 function factsTable(model, r, own) {
   const info = r.info;
   const yields = own.filter((d) => d.role === model.tables.role.partial).length;
@@ -44,6 +45,16 @@ function factsTable(model, r, own) {
     const tr = facts.insertRow();
     tr.insertCell().textContent = name;
     tr.insertCell().textContent = value;
+  }
+  // Its body and limits, one row per model field; where they are its own, the fleet's beside.
+  for (const { name, unit, doc } of model.tables.model_fields) {
+    const own = r.model[name];
+    const fleet = model.data.model[name];
+    const tr = facts.insertRow();
+    tr.dataset.field = name;
+    tr.title = doc;
+    tr.insertCell().textContent = name;
+    tr.insertCell().textContent = `${own} ${unit}${own === fleet ? '' : ` (its own; fleet ${fleet} ${unit})`}`;
   }
   return facts;
 }

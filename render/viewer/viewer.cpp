@@ -93,6 +93,16 @@ bool interpolates(const std::vector<render::PathSampleView>& path, std::size_t f
   return true;
 }
 
+/// A robot model's fields (scenes/robot_model.hpp), each only where it differs from `base`'s (all
+/// of them for no base): the page's fleet model, and each robot's own over it, as in the report.
+json model_json(const RobotModel& model, const RobotModel* base) {
+  json out = json::object();
+  for (const RobotModelField& f : kRobotModelFields) {
+    if (!base || model.*f.model != base->*f.model) out[std::string(f.name)] = model.*f.model;
+  }
+  return out;
+}
+
 /// Replaces every occurrence of `token` in `text` once; throws if it is missing (a broken page
 /// template must fail the build's tests, not produce an empty page).
 void fill_slot(std::string& text, std::string_view token, std::string_view value) {
@@ -147,7 +157,7 @@ std::string viewer_data_json(const render::ReportView& report) {
   data["arena"] = {report.arena_w, report.arena_h};
   data["dt_s"] = report.dt_s;
   data["d_min_m"] = report.d_min_m;
-  data["radius_m"] = report.radius_m;
+  data["model"] = model_json(report.fleet_model, nullptr);
   data["collision_free"] = report.collision_free;
   data["all_reached"] = report.all_reached;
   data["total_travel_time_s"] = rounded_or_null(report.total_travel_time_s, 3);
@@ -182,6 +192,7 @@ std::string viewer_data_json(const render::ReportView& report) {
                       {"travel_time_s", rounded_or_null(r.travel_time_s, 3)},
                       {"straight_line_time_s", rounded_or_null(r.straight_line_time_s, 3)},
                       {"violations", r.violations ? json(*r.violations) : json(nullptr)},
+                      {"model", model_json(r.model, &report.fleet_model)},
                       {"path", std::move(samples)}});
   }
   data["robots"] = std::move(robots);
@@ -242,7 +253,17 @@ std::string viewer_tables_json() {
   for (const std::string_view name : kRoleNames) roles.push_back(name);
   json meanings = json::array();
   for (const std::string_view meaning : kRoleMeanings) meanings.push_back(meaning);
+  // The model's fields in order, with the units of the parameters of their names.
+  json model_fields = json::array();
+  const std::span<const ParamInfo> params = param_table();
+  for (const RobotModelField& f : kRobotModelFields) {
+    const auto info = std::find_if(params.begin(), params.end(),
+                                   [&](const ParamInfo& p) { return p.name == f.name; });
+    if (info == params.end()) throw std::logic_error("no parameter " + std::string(f.name));
+    model_fields.push_back({{"name", f.name}, {"unit", info->unit}, {"doc", info->doc}});
+  }
   return json{{"palette", std::move(palette)},
+              {"model_fields", std::move(model_fields)},
               {"line_styles", render::kLineStyleCount},
               {"contact", render::css_hex(render::kContactRedHex)},
               {"roles", std::move(roles)},

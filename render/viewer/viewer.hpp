@@ -27,7 +27,9 @@ std::string viewer_data_json(const render::ReportView& report);
 /// as #viewer-tables): "palette", the robots' colours of render/palette.hpp as "#rrggbb";
 /// "line_styles", after how many rounds of the palette the styles repeat; "contact", the contact
 /// colour; "roles", the role names of the report format, whose indices are the role codes of the
-/// data's decisions, and "role_meanings", what each means in words.
+/// data's decisions, and "role_meanings", what each means in words; "model_fields", a robot
+/// model's fields in order ({name, unit, doc}: the parameter of that name's unit and meaning),
+/// which the data's "model" (the fleet's) and each robot's "model" (where it differs) carry.
 std::string viewer_tables_json();
 
 /// `text` compressed (zlib format) and base64-encoded: how the page carries its data, which the

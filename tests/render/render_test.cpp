@@ -11,7 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <numbers>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -135,6 +138,24 @@ std::string read_all(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// Calls f(command, the groups open around it, innermost last) for every command of `dl` that
+/// is not a group's start or end.
+template <typename F>
+void visit_in_groups(const DisplayList& dl, F f) {
+  std::vector<std::string> groups;
+  for (const Command& c : dl.commands) {
+    if (const auto* g = std::get_if<GroupCmd>(&c)) {
+      if (g->id.empty()) {
+        groups.pop_back();
+      } else {
+        groups.push_back(g->id);
+      }
+      continue;
+    }
+    f(c, groups);
+  }
 }
 
 bool is_red(Rgba c) {
@@ -322,6 +343,168 @@ TEST_F(RenderTest, ContactAppearsRed) {
   EXPECT_GT(red_near(plot, path_plot_viewport(v, 800, *font_).to_px({7.0, 7.0}), 5), 5);
   // No robot colour passes for contact red.
   for (std::size_t i = 0; i < 21; ++i) EXPECT_FALSE(is_red(robot_colour(i))) << i;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mixed fleets (issue 23): each robot drawn at its own radius
+
+/// Two robots standing still far apart: robot 1 of the fleet's radius (params), robot 2 with its
+/// own, larger radius_m (the report's robot key).
+constexpr double kFleetRadius = 0.5, kBigRadius = 1.25;
+const Vec2 kSmallAt{2.5, 7.5}, kBigAt{6.5, 3.0};
+
+json mixed_fleet_report() {
+  json r = still_robot(kSmallAt);
+  r["params"]["radius_m"] = kFleetRadius;
+  r["robots"].push_back(robot_json(2, kBigAt, kBigAt, 4, 0));
+  r["robots"][1]["radius_m"] = kBigRadius;
+  return r;
+}
+
+/// The outermost step k <= max_px from `c` along the unit vector (ux, uy) whose pixel satisfies
+/// `inside` (0 if none): the drawn extent of a ring in that direction.
+template <typename Inside>
+int extent_px(const Image& img, Point c, double ux, double uy, int max_px, Inside inside) {
+  int last = 0;
+  for (int k = 1; k <= max_px; ++k) {
+    const long x = std::lround(c.x + ux * k), y = std::lround(c.y + uy * k);
+    if (x < 0 || y < 0 || x >= img.width || y >= img.height) break;
+    if (inside(img.at(static_cast<int>(x), static_cast<int>(y)))) last = k;
+  }
+  return last;
+}
+
+/// The radius [px] of the disk drawn around `c`, from the area of its pixels (those `covered`
+/// says are its) below the row `gap_px` under c, clear of a heading line through c: the circular
+/// segment beyond distance d has area r^2 acos(d/r) - d sqrt(r^2 - d^2), solved for r. Counting
+/// area is exact to a fraction of a pixel, where stepping to the edge is not.
+template <typename Covered>
+double disk_radius_px(const Image& img, Point c, float gap_px, float r_max_px, Covered covered) {
+  const int first_row = static_cast<int>(std::ceil(c.y + gap_px - 0.5f));
+  const double d = first_row - c.y;  // the counted rows' top edge, below c
+  double area = 0;
+  for (int y = first_row; y <= static_cast<int>(c.y + r_max_px) + 2; ++y) {
+    for (int x = static_cast<int>(c.x - r_max_px) - 2; x <= static_cast<int>(c.x + r_max_px) + 2;
+         ++x) {
+      area += covered(img.at(x, y)) ? 1 : 0;
+    }
+  }
+  auto segment = [&](double r) { return r * r * std::acos(d / r) - d * std::sqrt(r * r - d * d); };
+  double lo = d, hi = r_max_px + 3.0;
+  for (int i = 0; i < 60; ++i) (segment((lo + hi) / 2) < area ? lo : hi) = (lo + hi) / 2;
+  return lo;
+}
+
+/// Light pixels: the background, the grid, faint rings (not a disk or its outline).
+bool is_light(Rgba c) {
+  return c.r >= 200 && c.g >= 200 && c.b >= 200;
+}
+/// Pixels carrying a robot's hue (not white, grey or black): its disk or footprint ring.
+bool is_tinted(Rgba c) {
+  return std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b}) > 20;
+}
+
+TEST(ReportTest, EachRobotsModelIsItsKeysOverTheParams) {
+  json j = mixed_fleet_report();
+  j["params"]["v_max"] = 0.4;
+  j["robots"][1]["v_max"] = 0.25;
+  j["robots"][1]["a_max"] = 0.08;
+  const ReportView v = parse_report(j, "mixed.json");
+  EXPECT_DOUBLE_EQ(v.fleet_model.radius_m, kFleetRadius);
+  EXPECT_DOUBLE_EQ(v.fleet_model.v_max, 0.4);
+  // Robot 1 sets nothing: the fleet's model; robot 2 its own fields, the rest the fleet's.
+  EXPECT_EQ(v.robots[0].model, v.fleet_model);
+  EXPECT_DOUBLE_EQ(v.robots[1].model.radius_m, kBigRadius);
+  EXPECT_DOUBLE_EQ(v.robots[1].model.v_max, 0.25);
+  EXPECT_DOUBLE_EQ(v.robots[1].model.a_max, 0.08);
+  EXPECT_DOUBLE_EQ(v.robots[1].model.a_min, v.fleet_model.a_min);
+  EXPECT_DOUBLE_EQ(v.robots[1].model.b_max, v.fleet_model.b_max);
+  // Limits are the parameters' (radius in (0, 10], ...), named by robot and field.
+  j["robots"][1]["radius_m"] = 0;
+  EXPECT_NE(expect_report_error(j).find("bad.json: robots[1].radius_m: 0"), std::string::npos)
+      << expect_report_error(j);
+  EXPECT_NE(expect_report_error(j).find("is out of range [0.01, 10]"), std::string::npos)
+      << expect_report_error(j);
+  j = mixed_fleet_report();
+  j["robots"][0]["b_max"] = "hard";
+  EXPECT_NE(expect_report_error(j).find("robots[0].b_max"), std::string::npos);
+  j = mixed_fleet_report();
+  j["params"]["radius_m"] = 11;
+  EXPECT_NE(expect_report_error(j).find("params.radius_m: 11"), std::string::npos)
+      << expect_report_error(j);
+  j = mixed_fleet_report();
+  j["params"].erase("radius_m");
+  EXPECT_NE(expect_report_error(j).find("params.radius_m: missing"), std::string::npos);
+}
+
+TEST_F(RenderTest, MixedFleetFramesDrawEachDiskAtItsOwnRadius) {
+  const ReportView v = parse_report(mixed_fleet_report(), "mixed.json");
+  const int size = 512;
+  const Image img = raster_->draw(build_frame(v, size, *font_, 1.0), *font_);
+  const Viewport vp = frame_viewport(v, size);
+  const float r_max = static_cast<float>(kBigRadius) * vp.scale + 3;
+  // Disk and outline (not light) below the heading line (it points right, at most 0.22 r wide)
+  // and the number (above right).
+  auto drawn = [&](Vec2 at) {
+    return disk_radius_px(img, vp.to_px(at), 0.2f * static_cast<float>(kFleetRadius) * vp.scale,
+                          r_max, [](Rgba c) { return !is_light(c); });
+  };
+  const double small = drawn(kSmallAt), big = drawn(kBigAt);
+  // Each disk at its own radius (the outline straddles the edge), ...
+  EXPECT_NEAR(small, kFleetRadius * vp.scale, 1.0);
+  EXPECT_NEAR(big, kBigRadius * vp.scale, 1.0);
+  // ... so they differ by the radii's difference within a pixel, and in their ratio.
+  EXPECT_NEAR(big - small, (kBigRadius - kFleetRadius) * vp.scale, 1.0) << small << " " << big;
+  EXPECT_NEAR(big / small, kBigRadius / kFleetRadius, 0.05) << small << " " << big;
+}
+
+TEST_F(RenderTest, MixedFleetPathPlotRingsEachRobotAtItsOwnRadius) {
+  const ReportView v = parse_report(mixed_fleet_report(), "mixed.json");
+  PlotOptions o;
+  o.rings = Rings::every_dt;
+  const DisplayList dl = build_path_plot(v, o, *font_);
+  const Viewport vp = path_plot_viewport(v, o, *font_);
+  // The display list that every back end draws: robot k's footprints at its radius.
+  std::map<std::string, std::set<float>> ring_radii;
+  visit_in_groups(dl, [&](const Command& c, const std::vector<std::string>& groups) {
+    const auto* ci = std::get_if<CircleCmd>(&c);
+    if (ci && !ci->fill && !groups.empty() && groups.back().starts_with("robot-")) {
+      ring_radii[groups.back()].insert(ci->radius);
+    }
+  });
+  EXPECT_EQ(ring_radii["robot-1"], (std::set<float>{disk_radius_px(v.robots[0], vp)}));
+  EXPECT_EQ(ring_radii["robot-2"], (std::set<float>{disk_radius_px(v.robots[1], vp)}));
+  EXPECT_FLOAT_EQ(disk_radius_px(v.robots[1], vp),
+                  static_cast<float>(kBigRadius / kFleetRadius) * disk_radius_px(v.robots[0], vp));
+
+  // Pixels: the outermost pixel of the robot's hue around its start (markers inside, the ring
+  // outside), averaged over 16 directions.
+  const Image img = raster_->draw(dl, *font_);
+  const int limit = static_cast<int>(1.5 * kBigRadius * vp.scale);
+  auto ring_edge = [&](Vec2 at) {
+    double sum = 0;
+    for (int k = 0; k < 16; ++k) {
+      const double a = k * std::numbers::pi / 8;
+      sum += extent_px(img, vp.to_px(at), std::cos(a), std::sin(a), limit, is_tinted);
+    }
+    return sum / 16;
+  };
+  const double small = ring_edge(kSmallAt), big = ring_edge(kBigAt);
+  EXPECT_NEAR(small, kFleetRadius * vp.scale, 1.5);
+  EXPECT_NEAR(big, kBigRadius * vp.scale, 1.5);
+  EXPECT_NEAR(big - small, (kBigRadius - kFleetRadius) * vp.scale, 1.0) << small << " " << big;
+
+  // The SVG and the PDF are written from the same list: the SVG's circles of robot 2 carry its
+  // radius.
+  TempDir dir;
+  write_path_plot(v, o, {"", dir.file("p.svg"), dir.file("p.pdf")});
+  const std::string svg = read_all(dir.file("p.svg"));
+  const std::size_t at = svg.find("id=\"robot-2\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t r_at = svg.find(" r=\"", at);
+  ASSERT_NE(r_at, std::string::npos);
+  EXPECT_NEAR(std::stod(svg.substr(r_at + 4)), disk_radius_px(v.robots[1], vp), 0.01);
+  EXPECT_GT(fs::file_size(dir.file("p.pdf")), 0u);
 }
 
 TEST_F(RenderTest, GridHasOneLinePerMetre) {
@@ -777,22 +960,15 @@ struct TextSizes {
 };
 TextSizes text_sizes(const DisplayList& dl) {
   TextSizes t;
-  std::vector<std::string> groups;
-  for (const Command& c : dl.commands) {
-    if (const auto* g = std::get_if<GroupCmd>(&c)) {
-      if (g->id.empty()) {
-        groups.pop_back();
-      } else {
-        groups.push_back(g->id);
-      }
-    } else if (const auto* tx = std::get_if<TextCmd>(&c)) {
+  visit_in_groups(dl, [&](const Command& c, const std::vector<std::string>& groups) {
+    if (const auto* tx = std::get_if<TextCmd>(&c)) {
       const bool marker = !groups.empty() && groups.back().ends_with("-markers");
       if (!marker) t.smallest = std::min(t.smallest, tx->size_px);
       if (tx->text == "0" && !groups.empty() && groups.back() == "axes") {
         t.zero_labels.push_back(tx->size_px);
       }
     }
-  }
+  });
   return t;
 }
 
@@ -1149,7 +1325,7 @@ TEST_F(RenderTest, AnyParsedReportRendersEverywhere) {
     json j = base_report();
     j["arena"] = {pick({1e-6, 0.5, 10, 1e6}), pick({1e-3, 10, 1e6})};
     j["params"]["dt_s"] = pick({1e-3, 2, 1e9});
-    j["params"]["radius_m"] = pick({0, 1, 1e6});
+    j["params"]["radius_m"] = pick({0, 1, 10});  // 10 m: the parameter's limit
     j["scene"] = trial % 2 ? std::string("n\0\x1f\xfe", 4) : std::string("ok");
     j["robots"][0]["path"][1][1] = pick({-1e9, 0, 1e9, 2e9, 1e308});
     j["robots"][1]["path"][0][2] = pick({-5, 3, 1e9});

@@ -192,6 +192,33 @@ TEST(ViewerPage, DataKeepsTheDecisionsAndDecimatesThePath) {
   EXPECT_EQ(d["role"], nlohmann::json({0}));
 }
 
+// Issue 23: the page gets the fleet's model and, per robot, its own fields where they differ (as
+// the report lists them); the tables name every model field with its parameter's unit.
+TEST(ViewerPage, DataCarriesEachRobotsModelWhereItDiffers) {
+  nlohmann::json j = small_report("mixed");
+  nlohmann::json big = j["robots"][0];
+  big["id"] = 8;
+  big["radius_m"] = 1.2;
+  big["v_max"] = 0.2;
+  j["robots"].push_back(big);
+  const render::ReportView report = render::parse_report(j, "mixed.json");
+  const nlohmann::json data = nlohmann::json::parse(viewer::viewer_data_json(report));
+  for (const RobotModelField& f : kRobotModelFields) {
+    EXPECT_EQ(data["model"][std::string(f.name)], report.fleet_model.*f.model) << f.name;
+  }
+  EXPECT_EQ(data["model"]["radius_m"], 0.5);
+  EXPECT_EQ(data["robots"][0]["model"], nlohmann::json::object());
+  EXPECT_EQ(data["robots"][1]["model"], (nlohmann::json{{"radius_m", 1.2}, {"v_max", 0.2}}));
+
+  const nlohmann::json tables = page_tables(viewer::viewer_html(report));
+  ASSERT_EQ(tables["model_fields"].size(), kRobotModelFields.size());
+  for (std::size_t i = 0; i < kRobotModelFields.size(); ++i) {
+    EXPECT_EQ(tables["model_fields"][i]["name"], kRobotModelFields[i].name);
+  }
+  EXPECT_EQ(tables["model_fields"][0]["unit"], "m");
+  EXPECT_EQ(tables["model_fields"][1]["unit"], "m/s");
+}
+
 TEST(ViewerPage, TheDataBlockInflatesToTheDataJson) {
   const render::ReportView report = render::parse_report(small_report("demo"), "demo.json");
   const std::string page = viewer::viewer_html(report);

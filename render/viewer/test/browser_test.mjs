@@ -1,7 +1,8 @@
 // Browser test of the HTML viewer: writes pages with `multinav run --view`, opens them in headless
 // Chromium (the system's, driven by playwright-core) and checks from screenshots and the DOM that
 // robots are drawn where the report says, that selecting a robot shows its decisions, that clicking
-// a contact jumps there, that no console error is logged and that the page makes no request.
+// a contact jumps there, that robots of a mixed fleet are drawn at their own sizes, that no console
+// error is logged and that the page makes no request.
 //
 //   node browser_test.mjs MULTINAV_BINARY WORK_DIR [--screenshot FILE.png]
 //   node browser_test.mjs --measure PAGE.html [--seconds S] [--at T] [--no-trails]
@@ -374,6 +375,75 @@ async function testContacts(browser, dir, binary, problems) {
   await page.close();
 }
 
+/** A robot's own model in a report (docs/report-format.md): its keys over the report's params. */
+const MODEL_FIELDS = ['radius_m', 'v_max', 'a_min', 'a_max', 'b_max'];
+const modelOf = (report, robot) => Object.fromEntries(MODEL_FIELDS.map((k) => [k, robot[k] ?? report.params[k]]));
+
+/** The last pixel from (x, y) along the unit vector (ux, uy) that keeps `colour`: a disk's drawn
+ * radius (the white heading line's end may cover the first pixels). */
+function colourExtent(image, x, y, ux, uy, colour, limit) {
+  const inside = (k) => near(image.at(x + ux * k, y + uy * k), colour, 40);
+  let k = 0;
+  while (k < 3 && !inside(k + 1)) k += 1;
+  while (k < limit && inside(k + 1)) k += 1;
+  return k;
+}
+
+/** A mixed fleet (a scene written here, two radii): each robot is drawn at its own radius, and
+ * its panel shows its own radius and limits. */
+async function testMixedFleetSizes(browser, dir, binary, problems) {
+  const sceneFile = path.join(dir, 'mixed.json');
+  const reportFile = path.join(dir, 'mixed-report.json');
+  const pageFile = path.join(dir, 'mixed.html');
+  fs.writeFileSync(sceneFile, JSON.stringify({
+    name: 'mixed',
+    arena: [19.95, 19.95],
+    robots: [
+      { id: 1, start: [3, 4], goal: [16, 4] },
+      { id: 2, start: [3, 14], goal: [16, 14], radius_m: 1.2, v_max: 0.2, a_max: 0.03 },
+    ],
+  }));
+  runMultinav(binary, ['run', sceneFile, '--report', reportFile, '--view', pageFile, '--no-timings', '--quiet']);
+  const report = JSON.parse(fs.readFileSync(reportFile, 'utf8'));
+  const models = report.robots.map((r) => modelOf(report, r));
+  check(models[1].radius_m > 2 * models[0].radius_m,
+    `the report gives robot 2 its own radius (${models[1].radius_m} m; fleet ${models[0].radius_m} m)`);
+  const palette = pagePalette(pageFile);
+  const page = await newPage(browser, problems);
+  const t = spreadOutTime(report);
+  await open(page, pageFile, `#t=${t}`);
+  const { image, box } = await canvasShot(page);
+  const scale = await scaleOf(page);
+  const extents = [];
+  for (const [index, robot] of report.robots.entries()) {
+    const [, x, y, heading] = positionAt(robot, t);
+    const [px, py] = await screenOf(page, x, y);
+    // Backwards from the centre (the white heading line points ahead), on screen (y down).
+    const h = (heading * Math.PI) / 180;
+    const drawn = colourExtent(image, box.x + px, box.y + py, -Math.cos(h), Math.sin(h),
+      palette[index % palette.length], 4 * models[1].radius_m * scale);
+    extents.push(drawn);
+    const expected = models[index].radius_m * scale;
+    check(Math.abs(drawn - expected) <= 1.5, `robot ${robot.id} drawn ${drawn} px from its centre to its edge `
+      + `(its radius ${models[index].radius_m} m: ${expected.toFixed(1)} px)`);
+  }
+  const expectedGap = (models[1].radius_m - models[0].radius_m) * scale;
+  check(Math.abs(extents[1] - extents[0] - expectedGap) <= 1.5,
+    `the two disks differ by ${extents[1] - extents[0]} px (radii: ${expectedGap.toFixed(1)} px)`);
+
+  // The panel of robot 2 gives its own radius and limits beside the fleet's.
+  await page.evaluate(() => window.multinavViewer.select(2));
+  await page.waitForTimeout(50);
+  const rows = Object.fromEntries(await page.locator('#robot-panel .facts tr[data-field]').evaluateAll((trs) =>
+    trs.map((tr) => [tr.dataset.field, tr.cells[1].textContent])));
+  for (const [name, value] of Object.entries(models[1])) {
+    const own = value !== models[0][name];
+    check(rows[name] !== undefined && rows[name].startsWith(`${value} `) && rows[name].includes('its own') === own,
+      `robot 2's panel: ${name} ${rows[name]}`);
+  }
+  await page.close();
+}
+
 async function measure(file, seconds, trails, at) {
   const browser = await openBrowser();
   const problems = [];
@@ -430,6 +500,7 @@ async function main() {
     await testPositionsAndSelection(browser, dir, binary, problems, screenshot);
     await testPaletteBeyondSeven(browser, dir, binary, problems);
     await testContacts(browser, dir, binary, problems);
+    await testMixedFleetSizes(browser, dir, binary, problems);
   } finally {
     await browser.close();
   }
