@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -81,8 +82,8 @@ cli::LoadedScene to_scene(const py::object& scene) {
   return cli::load_scene_arg(py::cast<std::string>(py::str(scene)));
 }
 
-/// The columns of Simulation.states and PlanRequest.robots, defined once: the module exports the
-/// names as STATE_COLUMNS.
+/// The columns of Simulation.states and PlanRequest.robots, defined once: the robot's state, then
+/// its model's fields (kRobotModelFields); the module exports the names as STATE_COLUMNS.
 struct StateColumn {
   const char* name;
   double (*value)(const RobotView&);
@@ -99,17 +100,86 @@ constexpr StateColumn kStateColumns[] = {
     {"phase", [](const RobotView& v) { return double(int(v.phase)); }},
 };
 constexpr auto kStateColumnCount = static_cast<py::ssize_t>(std::size(kStateColumns));
+constexpr auto kColumnCount =
+    kStateColumnCount + static_cast<py::ssize_t>(std::size(kRobotModelFields));
 
 py::array_t<double> states_array(std::span<const RobotView> robots) {
   const auto n = static_cast<py::ssize_t>(robots.size());
-  py::array_t<double> a({n, kStateColumnCount});
+  py::array_t<double> a({n, kColumnCount});
   auto m = a.mutable_unchecked<2>();
   for (py::ssize_t i = 0; i < n; ++i) {
-    for (py::ssize_t k = 0; k < kStateColumnCount; ++k) {
-      m(i, k) = kStateColumns[k].value(robots[static_cast<std::size_t>(i)]);
-    }
+    const RobotView& robot = robots[static_cast<std::size_t>(i)];
+    py::ssize_t k = 0;
+    for (const StateColumn& column : kStateColumns) m(i, k++) = column.value(robot);
+    for (const RobotModelField& f : kRobotModelFields) m(i, k++) = robot.model.*f.model;
   }
   return a;
+}
+
+/// A robot model's fields by name: every field of `model`.
+void put_model(py::dict& d, const RobotModel& model) {
+  for (const RobotModelField& f : kRobotModelFields) {
+    d[py::str(f.name.data(), f.name.size())] = model.*f.model;
+  }
+}
+
+/// The scene's robots as dicts: id, start, goal, heading_deg, speed, and the model's fields the
+/// robot sets (None where it leaves them to the parameters in force).
+py::list scene_robots(const Scene& scene) {
+  py::list out;
+  for (const RobotSpec& r : scene.robots) {
+    py::dict d;
+    d["id"] = r.id;
+    d["start"] = py::make_tuple(r.start.x(), r.start.y());
+    d["goal"] = py::make_tuple(r.goal.x(), r.goal.y());
+    d["heading_deg"] = r.heading_deg;
+    d["speed"] = r.speed;
+    for (const RobotModelField& f : kRobotModelFields) {
+      const std::optional<double>& value = r.model.*f.override;
+      d[py::str(f.name.data(), f.name.size())] =
+          value ? py::object(py::float_(*value)) : py::none();
+    }
+    out.append(d);
+  }
+  return out;
+}
+
+/// The scene with robot `id`'s model fields set (None: back to the parameters in force), checked
+/// as a scene file with those keys would be: written as the file, read back by the scene reader
+/// (types) and validated against the parameters in force over `preset` (limits, relations,
+/// geometry at the robot's radius), so the messages are the file's, naming the scene's source.
+cli::LoadedScene with_robot_model(const cli::LoadedScene& loaded, int id, const std::string& preset,
+                                  const py::kwargs& fields) {
+  nlohmann::json file = nlohmann::json::parse(format_scene(loaded.scene));
+  nlohmann::json* robot = nullptr;
+  for (nlohmann::json& r : file["robots"]) {
+    if (r["id"] == id) robot = &r;
+  }
+  if (!robot) {
+    throw std::invalid_argument("with_robot_model: " + loaded.source + " has no robot " +
+                                std::to_string(id));
+  }
+  for (const auto& [key, value] : fields) {
+    const std::string name = py::cast<std::string>(py::str(key));
+    const bool is_field = std::any_of(kRobotModelFields.begin(), kRobotModelFields.end(),
+                                      [&](const RobotModelField& f) { return f.name == name; });
+    if (!is_field) {
+      std::string names;
+      for (const RobotModelField& f : kRobotModelFields) {
+        names += (names.empty() ? "" : ", ") + std::string(f.name);
+      }
+      throw std::invalid_argument("with_robot_model: " + name +
+                                  " is not a field of a robot's model (" + names + ")");
+    }
+    if (value.is_none()) {
+      robot->erase(name);
+    } else {
+      (*robot)[name] = to_json(name, value);
+    }
+  }
+  cli::LoadedScene out{parse_scene(file.dump(), loaded.source), loaded.source, loaded.path};
+  cli::resolve_run_params(out, cli::parse_preset_arg(preset), {});
+  return out;
 }
 
 py::array_t<ContactRecord> contacts_array(const std::vector<ContactEvent>& c) {
@@ -466,7 +536,8 @@ PYBIND11_MODULE(_multinav, m) {
   }
   m.attr("ROBOT_PALETTE") = palette;
 
-  py::class_<cli::LoadedScene>(m, "Scene", "A scene: arena, robots' starts and goals, params.")
+  py::class_<cli::LoadedScene>(m, "Scene",
+                               "A scene: arena, robots' starts, goals and own models, params.")
       .def_property_readonly("name", [](const cli::LoadedScene& s) { return s.scene.name; })
       .def_property_readonly("source", [](const cli::LoadedScene& s) { return s.source; })
       .def_property_readonly("arena",
@@ -503,6 +574,28 @@ PYBIND11_MODULE(_multinav, m) {
             }
             return a;
           })
+      .def_property_readonly(
+          "robots", [](const cli::LoadedScene& s) { return scene_robots(s.scene); },
+          "Dicts: id, start, goal, heading_deg, speed and the model fields the robot sets (None: "
+          "the parameters').")
+      .def(
+          "models",
+          [](const cli::LoadedScene& s, const std::string& preset, const py::object& params) {
+            const Params in_force =
+                cli::resolve_run_params(s, cli::parse_preset_arg(preset), to_overrides(params));
+            py::list out;
+            for (const RobotModel& model : robot_models(s.scene, in_force, s.source)) {
+              py::dict d;
+              put_model(d, model);
+              out.append(d);
+            }
+            return out;
+          },
+          py::arg("preset") = "safe", py::arg("params") = py::none(),
+          "Every robot's model in force (dicts of radius_m, v_max, a_min, a_max, b_max).")
+      .def("with_robot_model", &with_robot_model, py::arg("id"), py::arg("preset") = "safe",
+           "A new scene with robot `id`'s model fields set by keyword (None: the parameters'), "
+           "checked as the scene file with those keys would be.")
       .def("__len__", [](const cli::LoadedScene& s) { return s.scene.robots.size(); })
       .def("to_json", [](const cli::LoadedScene& s) { return format_scene(s.scene); })
       .def("save", [](const cli::LoadedScene& s,
@@ -564,9 +657,11 @@ PYBIND11_MODULE(_multinav, m) {
       .def_readonly("neighbors", &PyRequest::neighbors)
       .def_readonly("params", &PyRequest::params);
 
-  py::tuple state_columns(std::size(kStateColumns));
-  for (std::size_t k = 0; k < std::size(kStateColumns); ++k) {
-    state_columns[k] = kStateColumns[k].name;
+  py::tuple state_columns(kColumnCount);
+  py::ssize_t column = 0;
+  for (const StateColumn& c : kStateColumns) state_columns[column++] = c.name;
+  for (const RobotModelField& f : kRobotModelFields) {
+    state_columns[column++] = py::str(f.name.data(), f.name.size());
   }
   m.attr("STATE_COLUMNS") = state_columns;
 
@@ -612,6 +707,7 @@ PYBIND11_MODULE(_multinav, m) {
                                  d["straight_line_time_s"] = x.straight_line_time_s;
                                  d["intervals"] = x.intervals;
                                  d["violations"] = x.violations;
+                                 put_model(d, x.model);
                                  d["path"] = path_array(x);
                                  out.append(d);
                                }

@@ -53,12 +53,17 @@ __all__ = [
 # is the path plot's and the viewer's robot colours ("#rrggbb"): both come from the native module.
 PATH_COLUMNS = ("t_s", "x_m", "y_m", "heading_deg")
 # STATE_COLUMNS (from the native module, where the rows are made): the columns of
-# Simulation.states and PlanRequest.robots; phase 0 moving, 1 approach, 2 parked.
+# Simulation.states and PlanRequest.robots; phase 0 moving, 1 approach, 2 parked; then each robot's
+# own model (radius_m, v_max, a_min, a_max, b_max).
 
 
 @dataclass(frozen=True)
 class RobotResult:
-    """One robot's outcome; ``path`` has one row per sample: t [s], x [m], y [m], heading [deg]."""
+    """One robot's outcome; ``path`` has one row per sample: t [s], x [m], y [m], heading [deg].
+
+    ``radius_m``, ``v_max``, ``a_min``, ``a_max``, ``b_max``: the robot's own model (its scene
+    keys over the parameters in force), with which it ran.
+    """
 
     id: int
     reached: bool
@@ -66,6 +71,11 @@ class RobotResult:
     straight_line_time_s: float
     intervals: int
     violations: int
+    radius_m: float
+    v_max: float
+    a_min: float
+    a_max: float
+    b_max: float
     path: np.ndarray
 
 

@@ -392,3 +392,94 @@ def test_outputs_are_checked_against_each_other_and_the_inputs(tmp_path):
     assert (
         json.loads((tmp_path / "r.json").read_text())["format"] == "multinav-report/1"
     )
+
+
+# Issue 23: mixed fleets. Robot 2 is larger and slower than the fleet (the parameters' model).
+MIXED_SCENE = {
+    "name": "mixed",
+    "arena": [19.95, 19.95],
+    "robots": [
+        {"id": 1, "start": [3, 4], "goal": [16, 4]},
+        {"id": 2, "start": [3, 14], "goal": [16, 14], "radius_m": 1.2, "v_max": 0.2},
+    ],
+}
+MODEL_FIELDS = ("radius_m", "v_max", "a_min", "a_max", "b_max")
+
+
+def test_scene_robots_give_their_own_model_fields():
+    scene = multinav.parse_scene(json.dumps(MIXED_SCENE))
+    own = scene.robots
+    assert [r["id"] for r in own] == scene.ids
+    assert own[1]["start"] == (3, 14) and own[1]["goal"] == (16, 14)
+    # What a robot sets, and None where it leaves the field to the parameters in force.
+    assert own[1]["radius_m"] == 1.2 and own[1]["v_max"] == 0.2
+    assert own[1]["a_max"] is None and all(own[0][f] is None for f in MODEL_FIELDS)
+    # Resolved: the parameters in force (preset, scene, params=) under the robot's own fields.
+    params = multinav.check_scene(scene, params={"a_max": 0.04})
+    models = scene.models(params={"a_max": 0.04})
+    assert models[0] == {f: params[f] for f in MODEL_FIELDS}
+    assert models[1] == {**models[0], "radius_m": 1.2, "v_max": 0.2}
+
+
+def test_results_states_and_requests_carry_each_robots_model():
+    scene = multinav.parse_scene(json.dumps(MIXED_SCENE))
+    models = scene.models()
+    res = multinav.run(scene, planner="pfm", box2d=False)
+    for robot, model in zip(res.robots, models):
+        assert {f: getattr(robot, f) for f in MODEL_FIELDS} == model
+    # The report lists a model field only where the robot's differs from params.
+    report = json.loads(res.report_json())
+    assert (
+        report["robots"][1]["radius_m"] == 1.2 and "radius_m" not in report["robots"][0]
+    )
+
+    columns = [multinav.STATE_COLUMNS.index(f) for f in MODEL_FIELDS]
+    seen = []
+
+    class Recorder(PyStraight):
+        def plan(self, request):
+            seen.append(request.robots[:, columns].copy())
+            return super().plan(request)
+
+    sim = multinav.Simulation(scene, planner=Recorder(), box2d=False)
+    expected = np.array([[m[f] for f in MODEL_FIELDS] for m in models])
+    assert np.array_equal(sim.states[:, columns], expected)
+    while not sim.done:
+        sim.step()
+        assert np.array_equal(sim.states[:, columns], expected)
+    assert all(np.array_equal(rows, expected[: len(rows)]) for rows in seen)
+    sim.finish()
+
+
+def test_with_robot_model_is_checked_as_the_scene_file(tmp_path):
+    good = tmp_path / "mixed.json"
+    good.write_text(json.dumps(MIXED_SCENE))
+    scene = multinav.load_scene(good)
+    changed = scene.with_robot_model(1, radius_m=0.8, a_max=0.03)
+    assert changed.robots[0]["radius_m"] == 0.8 and changed.robots[0]["a_max"] == 0.03
+    assert scene.robots[0]["radius_m"] is None  # a new scene; the old one is as it was
+    assert changed.with_robot_model(1, radius_m=None).robots[0]["radius_m"] is None
+    assert multinav.run(changed, planner="pfm", box2d=False).robots[0].radius_m == 0.8
+
+    # Each bad value gives the message the same key in the scene file gives.
+    for field, value in [
+        ("radius_m", 0),
+        ("radius_m", 20),
+        ("radius_m", 3.0),  # the arena's walls, d_min_m > 2 radius_m
+        ("v_max", -1),
+        ("a_min", 0.2),  # a_min <= a_max
+        ("b_max", "hard"),
+    ]:
+        bad = json.loads(json.dumps(MIXED_SCENE))
+        bad["robots"][1][field] = value
+        good.write_text(json.dumps(bad))
+        with pytest.raises(ValueError) as from_file:
+            multinav.check_scene(str(good))
+        with pytest.raises(ValueError) as from_python:
+            scene.with_robot_model(2, **{field: value})
+        assert str(from_python.value) == str(from_file.value), field
+        assert "robot 2" in str(from_file.value) and field in str(from_file.value)
+    with pytest.raises(ValueError, match="radius is not a field"):
+        scene.with_robot_model(2, radius=1.0)
+    with pytest.raises(ValueError, match="has no robot 9"):
+        scene.with_robot_model(9, radius_m=1.0)
