@@ -17,6 +17,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "scenes/robot_body.hpp"
+
 namespace multinav {
 
 enum class Preset { safe, paper };
@@ -41,22 +43,20 @@ struct Params {
   int position_iterations = 3;
 
   // --- robots (SPEC 1) ---
-  /// Robot disk radius [m].
-  double radius_m = 0.5;
+  // radius_m, v_max, a_min, a_max and b_max are the fleet's default model: what every robot gets
+  // for each of these fields its scene entry leaves out. Their defaults and units are RobotModel's
+  // (scenes/robot_body.hpp); only scenes/robot_model.cpp reads them, to build each robot's model.
+  double radius_m = RobotModel{}.radius_m;
   /// Critical distance, centre to centre [m]; must exceed 2 * radius_m.
   double d_min_m = 3.2;
-  /// Smallest planner acceleration [m/s^2].
-  double a_min = 0.005;
-  /// Largest planner acceleration [m/s^2].
-  double a_max = 0.05;
-  /// Top speed [m/s]; speed saturates there (not a violation).
-  double v_max = 0.3;
+  double a_min = RobotModel{}.a_min;
+  double a_max = RobotModel{}.a_max;
+  double v_max = RobotModel{}.v_max;
   /// Largest deviation from the goal line [deg].
   double theta_max_deg = 90.0;
   /// Turn rate [deg/s].
   double omega_max_deg_s = 45.0;
-  /// Largest braking deceleration (final stop, slowing down in sampled coordination) [m/s^2].
-  double b_max = 0.2;
+  double b_max = RobotModel{}.b_max;
   /// Below this speed a robot in final approach first accelerates at a_max before braking, instead
   /// of the paper's pure uniform braking, which would take 2 d / v: unbounded as v -> 0 [m/s].
   /// [ours]

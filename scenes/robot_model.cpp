@@ -67,12 +67,13 @@ std::vector<RobotModel> robot_models(const Scene& scene, const Params& params,
 }
 
 ClearanceMargins clearance_margins(const Params& params) {
-  const double contact = 2.0 * params.radius_m;
+  const RobotModel fleet = default_robot_model(params);
   ClearanceMargins m;
-  m.path_m = params.path_clearance_m - contact;
-  m.squeeze_m = params.squeeze_clearance_m - contact;
-  m.parked_m = params.parked_clearance_m - contact;
-  m.route_m = params.route_clearance_m - contact;
+  m.path_default_m = params.path_clearance_m;
+  m.squeeze_default_m = params.squeeze_clearance_m;
+  m.parked_default_m = params.parked_clearance_m;
+  m.route_default_m = params.route_clearance_m;
+  m.default_contact_m = fleet.radius_m + fleet.radius_m;
   m.routing = params.route_clearance_m > 0.0;
   return m;
 }

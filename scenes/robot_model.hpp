@@ -13,25 +13,11 @@
 #include <vector>
 
 #include "scenes/params.hpp"
+#include "scenes/robot_body.hpp"
 
 namespace multinav {
 
 struct Scene;
-
-struct RobotModel {
-  /// Disk radius [m]; limits: the parameter radius_m's (docs/scene-format.md).
-  double radius_m = 0.5;
-  /// Top speed [m/s]; speed saturates there.
-  double v_max = 0.3;
-  /// Smallest planner acceleration [m/s^2], <= a_max.
-  double a_min = 0.005;
-  /// Largest planner acceleration [m/s^2].
-  double a_max = 0.05;
-  /// Largest braking deceleration [m/s^2].
-  double b_max = 0.2;
-
-  bool operator==(const RobotModel&) const = default;
-};
 
 /// The fields a scene's robot may set; unset ones come from the parameters in force.
 struct RobotModelOverrides {
@@ -73,24 +59,31 @@ RobotModel robot_model(const Params& params, const RobotModelOverrides& override
 std::vector<RobotModel> robot_models(const Scene& scene, const Params& params,
                                      const std::string& source);
 
-/// The clearance margins of a pair: each rule of coordination keeps its centre distance as a
-/// margin over r_i + r_j. The parameters path_clearance_m, squeeze_clearance_m,
-/// parked_clearance_m and route_clearance_m are those distances for two robots of the fleet's
-/// default model, so a margin is the parameter less 2 radius_m: a uniform fleet keeps exactly the
-/// distances it always had (1.3, 1.2, 2.0 and 1.4 m at radius 0.5), and a pair of other sizes
-/// keeps the same room between its disks [ours].
+/// The clearances of a pair: each rule of coordination keeps its centre distance as a margin over
+/// r_i + r_j. The parameters path_clearance_m, squeeze_clearance_m, parked_clearance_m and
+/// route_clearance_m are those distances for two robots of the fleet's default model, so a pair
+/// of other sizes keeps the same room between its disks, and a pair of default robots keeps
+/// exactly the parameter: the distance is computed as the parameter plus the pair's excess over
+/// the default contact distance, which is exactly 0 for them (1.3, 1.2, 2.0 and 1.4 m at radius
+/// 0.5) [ours].
 struct ClearanceMargins {
-  double path_m = 0.3;
-  double squeeze_m = 0.2;
-  double parked_m = 1.0;
-  double route_m = 0.4;
+  /// The parameters' centre distances for two robots of the default model [m].
+  double path_default_m = 1.3;
+  double squeeze_default_m = 1.2;
+  double parked_default_m = 2.0;
+  double route_default_m = 1.4;
+  /// Contact distance of two robots of the default model, 2 radius_m [m].
+  double default_contact_m = 1.0;
   /// Whether robots route around parked ones at all (route_clearance_m > 0).
   bool routing = true;
 
-  double path(double r_a, double r_b) const { return r_a + r_b + path_m; }
-  double squeeze(double r_a, double r_b) const { return r_a + r_b + squeeze_m; }
-  double parked(double r_a, double r_b) const { return r_a + r_b + parked_m; }
-  double route(double r_a, double r_b) const { return r_a + r_b + route_m; }
+  double path(double r_a, double r_b) const { return path_default_m + excess(r_a, r_b); }
+  double squeeze(double r_a, double r_b) const { return squeeze_default_m + excess(r_a, r_b); }
+  double parked(double r_a, double r_b) const { return parked_default_m + excess(r_a, r_b); }
+  double route(double r_a, double r_b) const { return route_default_m + excess(r_a, r_b); }
+
+ private:
+  double excess(double r_a, double r_b) const { return (r_a + r_b) - default_contact_m; }
 };
 
 ClearanceMargins clearance_margins(const Params& params);

@@ -146,6 +146,21 @@ TEST(RobotModel, ClearanceMarginsKeepTheFleetsDistancesForAUniformFleet) {
       EXPECT_EQ(m.route(r, r), p.route_clearance_m);
     }
   }
+  // Exactly, also where a margin and the contact distance add up to another double than the
+  // parameter: at radius 0.3, (1.7 - 0.6) + 0.6 != 1.7; at 0.37, (2.9 - 0.74) + 0.74 != 2.9.
+  for (const double radius_m : {0.3, 0.37, 0.77}) {
+    for (const double clearance_m : {1.3, 1.7, 2.9}) {
+      Params p;
+      p.radius_m = radius_m;
+      p.path_clearance_m = p.squeeze_clearance_m = clearance_m;
+      p.parked_clearance_m = p.route_clearance_m = clearance_m;
+      const ClearanceMargins m = clearance_margins(p);
+      EXPECT_EQ(m.path(radius_m, radius_m), clearance_m) << radius_m;
+      EXPECT_EQ(m.squeeze(radius_m, radius_m), clearance_m) << radius_m;
+      EXPECT_EQ(m.parked(radius_m, radius_m), clearance_m) << radius_m;
+      EXPECT_EQ(m.route(radius_m, radius_m), clearance_m) << radius_m;
+    }
+  }
   // A pair of other sizes keeps the same room between its disks: 0.3 m for paths in safe.
   const ClearanceMargins m = clearance_margins(preset_params(Preset::safe));
   EXPECT_NEAR(m.path(0.3, 0.8) - (0.3 + 0.8), 0.3, 1e-12);
