@@ -92,6 +92,22 @@ if(MULTINAV_BUILD_TESTS)
   enable_testing()
 endif()
 
+# One rule for every library of the project: its sources, the project root as the include
+# directory while building (so every header is included as "engine/world.hpp"; installed consumers
+# get include/multinav instead, see scenes/foundation), and its dependencies.
+#   multinav_add_library(NAME SOURCES a.cpp ... [PUBLIC dep ...] [PRIVATE dep ...])
+function(multinav_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+  if(ARG_PUBLIC)
+    target_link_libraries(${name} PUBLIC ${ARG_PUBLIC})
+  endif()
+  if(ARG_PRIVATE)
+    target_link_libraries(${name} PRIVATE ${ARG_PRIVATE})
+  endif()
+endfunction()
+
 # Core (no OSMesa anywhere below render): foundation (scenes/foundation), scenes, engine <-
 # planners <- coordination <- studies (coordination/studies).
 add_subdirectory(scenes)

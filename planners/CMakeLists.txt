@@ -1,12 +1,11 @@
 # planners: the Planner interface, its registry, and the planners (pfm, straight; nn in issue 3).
-add_library(multinav_planners
-  planner.cpp
-  pfm_planner.cpp
-  straight_planner.cpp
-  orca_lp.cpp
-  orca_planner.cpp)
-target_include_directories(multinav_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(multinav_planners PUBLIC multinav_engine)
+multinav_add_library(multinav_planners
+  SOURCES planner.cpp
+          pfm_planner.cpp
+          straight_planner.cpp
+          orca_lp.cpp
+          orca_planner.cpp
+  PUBLIC multinav_engine)
 
 # Approach 1 (issue 3): the network, its genome, the GA, the oracle, and the shipped network,
 # embedded at build time (the file's bytes become a generated .cpp) so the binary needs no path.

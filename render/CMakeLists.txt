@@ -17,26 +17,24 @@ target_include_directories(multinav_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
 target_link_libraries(multinav_stb INTERFACE ${STB_LIBRARY})
 
 # The report reader on its own, without OSMesa, so the HTML viewer (render/viewer) can use it.
-add_library(multinav_report report_view.cpp)
-target_include_directories(multinav_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(multinav_report PUBLIC multinav_scenes nlohmann_json::nlohmann_json
-                                      PRIVATE $<BUILD_INTERFACE:multinav_options>)
+multinav_add_library(multinav_report
+  SOURCES report_view.cpp
+  PUBLIC multinav_scenes nlohmann_json::nlohmann_json
+  PRIVATE $<BUILD_INTERFACE:multinav_options>)
 
-add_library(multinav_render
-  display_list.cpp
-  font.cpp
-  rasterizer.cpp
-  png.cpp
-  plot_common.cpp
-  figure.cpp
-  path_plot.cpp
-  pdf.cpp
-  frames.cpp
-  training_plot.cpp
-  outputs.cpp
-  dynlib.cpp)
-target_include_directories(multinav_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(multinav_render
+multinav_add_library(multinav_render
+  SOURCES display_list.cpp
+          font.cpp
+          rasterizer.cpp
+          png.cpp
+          plot_common.cpp
+          figure.cpp
+          path_plot.cpp
+          pdf.cpp
+          frames.cpp
+          training_plot.cpp
+          outputs.cpp
+          dynlib.cpp
   PUBLIC multinav_report multinav_scenes nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:multinav_options> ZLIB::ZLIB multinav_stb Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(multinav_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})

@@ -1,13 +1,12 @@
 # tools: the thin `multinav` command-line program (parse arguments, call the libraries, print).
-add_library(multinav_cli
-  cli_common.cpp
-  run_setup.cpp
-  admission.cpp
-  cmd_run.cpp
-  cmd_scene.cpp
-  cmd_render.cpp)
-target_include_directories(multinav_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(multinav_cli PUBLIC multinav_studies multinav_render CLI11::CLI11)
+multinav_add_library(multinav_cli
+  SOURCES cli_common.cpp
+          run_setup.cpp
+          admission.cpp
+          cmd_run.cpp
+          cmd_scene.cpp
+          cmd_render.cpp
+  PUBLIC multinav_studies multinav_render CLI11::CLI11)
 
 add_executable(multinav main.cpp)
 target_link_libraries(multinav PRIVATE multinav_cli)

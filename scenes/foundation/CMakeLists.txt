@@ -18,15 +18,13 @@ if(MULTINAV_GIT_DESCRIBE)
   set(MULTINAV_VERSION_TEXT "${PROJECT_VERSION} (git ${MULTINAV_GIT_DESCRIBE})")
 endif()
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
-add_library(multinav_foundation
-  file_io.cpp
-  json_input.cpp
-  parallel.cpp
-  suggest.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
-target_include_directories(multinav_foundation PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(multinav_foundation PUBLIC $<BUILD_INTERFACE:multinav_options> Eigen3::Eigen
-                                                 Threads::Threads nlohmann_json::nlohmann_json)
+multinav_add_library(multinav_foundation
+  SOURCES file_io.cpp
+          json_input.cpp
+          parallel.cpp
+          suggest.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+  PUBLIC $<BUILD_INTERFACE:multinav_options> Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json)
 # Installed: headers under include/multinav/, included as "scenes/scene.hpp" (the layout the
 # sources use) or <multinav/scenes/scene.hpp>; consumers get the same floating-point contraction.
 target_include_directories(multinav_foundation INTERFACE $<INSTALL_INTERFACE:include/multinav>
