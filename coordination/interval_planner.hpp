@@ -19,11 +19,6 @@ namespace multinav {
 
 class ThreadPool;
 
-/// Strategy 1: both robots of a conflict follow their planners (zero coordination).
-/// Strategy 2: the one with the smaller |deviation| keeps its plan, the other yields its heading
-/// to partial coordination (SPEC 7).
-enum class Strategy { one = 1, two = 2 };
-
 /// Role (a robot's role in one decision) lives in report_format.hpp, which reports share.
 std::string_view role_name(Role role);
 

@@ -49,6 +49,10 @@ class OrcaPlanner final : public Planner {
   PlanCommand plan(const PlanRequest& request) const override;
   PlannerTraits traits() const override { return {true, true}; }
   std::span<const ParamDefault> param_defaults() const override { return kDefaults; }
+  /// Pure ORCA: every robot takes its half of each avoidance by itself, and Strategy 2's
+  /// yielding, which keeps paths apart by more than ORCA's close passes, only fights it (robots
+  /// held apart until the time limit).
+  Strategy default_strategy() const override { return Strategy::one; }
 
   /// ORCA's velocity for the request's robot (before the non-holonomic command; for tests).
   OrcaLpResult velocity(const PlanRequest& request) const;

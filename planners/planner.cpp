@@ -70,6 +70,10 @@ Params planner_preset_params(Preset preset, const Planner& planner) {
   return params;
 }
 
+Strategy strategy_in_force(std::optional<Strategy> asked, const Planner& planner) {
+  return asked.value_or(planner.default_strategy());
+}
+
 std::string default_planner_name() {
   return std::string(kRegistry.front().name);
 }

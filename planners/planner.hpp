@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -46,6 +47,11 @@ struct PlanCommand {
   double accel = 0.0;
 };
 
+/// Strategy 1: both robots of a conflict follow their planners (zero coordination).
+/// Strategy 2: the one with the smaller |deviation| keeps its plan, the other yields its heading
+/// to partial coordination (SPEC 7).
+enum class Strategy { one = 1, two = 2 };
+
 /// How coordination treats a planner (all false: the paper's planners, SPEC 3-4).
 struct PlannerTraits {
   /// Ask the planner every interval for every moving robot outside final approach, not only for
@@ -67,7 +73,14 @@ class Planner {
   /// Parameter defaults this planner needs over the preset's (e.g. ORCA's short decision period);
   /// a scene's params and --param still override them (planner_preset_params below).
   virtual std::span<const ParamDefault> param_defaults() const { return {}; }
+  /// The strategy this planner runs with unless a strategy is asked for (strategy_in_force
+  /// below): Strategy 2 for the paper's planners, which rely on coordination; Strategy 1 for a
+  /// planner that avoids reciprocally by itself (ORCA), which Strategy 2 would only fight.
+  virtual Strategy default_strategy() const { return Strategy::two; }
 };
+
+/// The strategy a run uses: the one asked for, else the planner's own default.
+Strategy strategy_in_force(std::optional<Strategy> asked, const Planner& planner);
 
 /// The defaults a run starts from: the preset's, then the planner's declared defaults over them.
 /// Throws std::invalid_argument when a declared default is not a valid parameter value.

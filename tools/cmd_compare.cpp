@@ -35,7 +35,7 @@ struct CompareArgs {
   int robots = 8;
   std::uint64_t seed = 1;
   std::vector<std::string> planners = {"nn", "pfm", "straight"};
-  std::vector<std::string> strategies = {"2"};
+  std::vector<std::string> strategies = {"default"};
   std::vector<std::string> presets = {"safe"};
   std::string format = "md";
   std::string table = "auto";
@@ -125,8 +125,9 @@ int compare_command(const CompareArgs& args) {
   if (spec.scenes.empty()) throw UsageError("no scenes: give scene files or names, or --random N");
   spec.planners = args.planners;
   for (const std::string& s : args.strategies) {
-    spec.strategies.push_back(
-        parse_choice<Strategy>("--strategies", s, {{"1", Strategy::one}, {"2", Strategy::two}}));
+    spec.strategies.push_back(parse_choice<std::optional<Strategy>>(
+        "--strategies", s,
+        {{"default", std::nullopt}, {"1", Strategy::one}, {"2", Strategy::two}}));
   }
   for (const std::string& p : args.presets) {
     const auto preset = parse_preset(p);
@@ -217,7 +218,8 @@ void register_compare(CLI::App& app, int& exit_code) {
       ->allow_extra_args(false)
       ->delimiter(',');
   cmd->add_option("--strategies", args->strategies,
-                  "Comma-separated strategies, 1 and/or 2 (default 2)")
+                  "Comma-separated strategies: 1, 2, default (each planner's own, "
+                  "docs/planners.md; the default)")
       ->allow_extra_args(false)
       ->delimiter(',');
   cmd->add_option("--presets", args->presets,

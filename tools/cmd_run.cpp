@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "coordination/cost.hpp"
 #include "coordination/report.hpp"
@@ -25,7 +26,8 @@ namespace {
 struct RunArgs {
   std::string scene = "default";
   std::string planner;
-  int strategy = 2;
+  /// Empty: the planner's own default (Planner::default_strategy).
+  std::optional<int> strategy;
   std::string preset = "safe";
   std::string report_path;
   std::string net_path;
@@ -49,10 +51,11 @@ constexpr std::size_t kTableRobots = 20;
 /// Ids of robots that did not arrive listed below a cut table, at most.
 constexpr std::size_t kListedNotArrived = 20;
 
-void print_header(const Scene& scene, const std::string& planner,
+void print_header(const Scene& scene, const std::string& planner, Strategy strategy,
                   std::span<const ParamDefault> defaults, const RunArgs& args) {
-  std::printf("scene %s: %zu robots, planner %s, strategy %d, preset %s\n", scene.name.c_str(),
-              scene.robots.size(), planner.c_str(), args.strategy, args.preset.c_str());
+  std::printf("scene %s: %zu robots, planner %s, strategy %d%s, preset %s\n", scene.name.c_str(),
+              scene.robots.size(), planner.c_str(), static_cast<int>(strategy),
+              args.strategy ? "" : " (the planner's default)", args.preset.c_str());
   if (!defaults.empty()) {
     std::string text;
     for (const ParamDefault& d : defaults) {
@@ -89,18 +92,20 @@ void print_robot_table(const RunResult& result, const RunArgs& args) {
               args.report_path.empty() ? "the report (--report FILE)" : args.report_path.c_str());
 }
 
-void print_summary(const Params& params, const RunResult& result) {
+void print_summary(const Params& params, const std::string& planner, Strategy strategy,
+                   const RunResult& result) {
   const double ratio = result.straight_line_time_sum_s > 0.0
                            ? result.total_travel_time_s / result.straight_line_time_sum_s
                            : 0.0;
   std::printf(
       "collision-free: %s  contacts: %d robot-robot, %d wall  all reached: %s  T: %.2f s "
-      "(%.3f x straight line)  min clearance: %s m  planning CPU: %.4f s  physics CPU: %.4f s\n",
+      "(%.3f x straight line)  min clearance: %s m  planning CPU: %.4f s  physics CPU: %.4f s  "
+      "planner: %s, strategy %d\n",
       result.collision_free ? "yes" : "NO", result.robot_contacts, result.wall_contacts,
       result.all_reached ? "yes" : "NO", result.total_travel_time_s, ratio,
       std::isfinite(result.min_clearance_m) ? fixed(result.min_clearance_m, 3).c_str()
                                             : (">= " + fixed(params.d_min_m, 3)).c_str(),
-      result.planning_cpu_s, result.physics_cpu_s);
+      result.planning_cpu_s, result.physics_cpu_s, planner.c_str(), static_cast<int>(strategy));
 }
 
 /// Progress of a run on stderr: simulated time and robots arrived, redrawn in place on a terminal
@@ -185,7 +190,7 @@ int run_command(const RunArgs& args) {
   admit_run(loaded, params, request);
 
   RunOptions options;
-  options.strategy = args.strategy == 1 ? Strategy::one : Strategy::two;
+  options.strategy = run_strategy(args.strategy, *planner);
   options.box2d = !args.analytic;
   options.path_every_s = args.path_every_s;
   options.threads = args.threads;
@@ -230,10 +235,10 @@ int run_command(const RunArgs& args) {
     throw FileError(staged.translate(e.what()));  // name the file the user asked for
   }
   if (!args.quiet) {
-    print_header(loaded.scene, planner_name, planner->param_defaults(), args);
+    print_header(loaded.scene, planner_name, options.strategy, planner->param_defaults(), args);
     print_robot_table(result, args);
   }
-  print_summary(params, result);
+  print_summary(params, planner_name, options.strategy, result);
   return result.collision_free && result.all_reached ? 0 : 1;
 }
 
@@ -253,7 +258,8 @@ void register_run(CLI::App& app, int& exit_code) {
         for (const auto& n : planner_names()) s += (s.empty() ? "" : "|") + n;
         return s;
       }() + " (default: the best available)");
-  run->add_option("--strategy", args->strategy, "Coordination strategy: 1 or 2 (default 2)");
+  run->add_option("--strategy", args->strategy,
+                  "Coordination strategy: 1 or 2 (default: the planner's own, docs/planners.md)");
   run->add_option("--preset", args->preset, "Parameter preset: safe (default) or paper");
   run->add_option("--report", args->report_path, "Write the report JSON here")->check(file_name());
   run->add_option("--net", args->net_path,

@@ -74,14 +74,20 @@ Params resolve_run_params(const LoadedScene& loaded, Preset preset, const ParamO
   return params_in_force(loaded.scene, loaded.source, preset, planner, overrides);
 }
 
-void check_strategy_and_path_every(int strategy, double path_every_s) {
-  if (strategy != 1 && strategy != 2) {
-    throw UsageError("--strategy " + std::to_string(strategy) + ": allowed values are 1, 2");
+void check_strategy_and_path_every(std::optional<int> strategy, double path_every_s) {
+  if (strategy && *strategy != 1 && *strategy != 2) {
+    throw UsageError("--strategy " + std::to_string(*strategy) + ": allowed values are 1, 2");
   }
   if (!(path_every_s >= 0.0 && path_every_s <= RunOptions::kMaxPathEveryS)) {
     throw UsageError("--path-every: must be in " + range_text(0, RunOptions::kMaxPathEveryS) +
                      " s");
   }
+}
+
+Strategy run_strategy(std::optional<int> asked, const Planner& planner) {
+  std::optional<Strategy> strategy;
+  if (asked) strategy = *asked == 1 ? Strategy::one : Strategy::two;
+  return strategy_in_force(strategy, planner);
 }
 
 }  // namespace multinav::cli

@@ -2,6 +2,7 @@
 // and resolving the parameters in force (preset < scene params < command line).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,8 +41,12 @@ Params resolve_run_params(const LoadedScene& loaded, Preset preset, const ParamO
 
 Preset parse_preset_arg(const std::string& name);
 
-/// Throws UsageError unless the strategy is 1 or 2 and the path spacing is in
+/// Throws UsageError unless the strategy, when given, is 1 or 2 and the path spacing is in
 /// [0, RunOptions::kMaxPathEveryS] (run and the Python module take both).
-void check_strategy_and_path_every(int strategy, double path_every_s);
+void check_strategy_and_path_every(std::optional<int> strategy, double path_every_s);
+
+/// The strategy a run uses: `asked` (checked by check_strategy_and_path_every), else the
+/// planner's own default (strategy_in_force, planners/planner.hpp).
+Strategy run_strategy(std::optional<int> asked, const Planner& planner);
 
 }  // namespace multinav::cli

@@ -102,6 +102,19 @@ std::vector<std::unique_ptr<Planner>> make_experiment_planners(const ExperimentS
   return planners;
 }
 
+std::vector<std::vector<Strategy>> strategies_run(const ExperimentSpec& spec) {
+  std::vector<std::vector<Strategy>> ran;
+  for (const std::string& name : spec.planners) {
+    std::vector<Strategy>& row = ran.emplace_back();
+    std::unique_ptr<Planner> planner;  // made once, for the first entry that needs it
+    for (const std::optional<Strategy>& entry : spec.strategies) {
+      if (!entry && !planner) planner = make_planner(name, spec.planner_config);
+      row.push_back(entry ? *entry : strategy_in_force(entry, *planner));
+    }
+  }
+  return ran;
+}
+
 void check_experiment(const ExperimentSpec& spec) {
   if (spec.scenes.empty()) throw std::invalid_argument("no scenes given");
   check_list(spec.planners, "planners");
@@ -138,7 +151,7 @@ JobResult run_experiment_job(const ExperimentSpec& spec,
   const Params params =
       params_in_force(s.scene, s.source, spec.presets[job.preset], &planner, spec.overrides);
   RunOptions options;
-  options.strategy = spec.strategies[job.strategy];
+  options.strategy = strategy_in_force(spec.strategies[job.strategy], planner);
   options.box2d = spec.box2d;
   options.path_every_s = 0.0;  // summaries need no paths: memory stays small
   options.record_decisions = false;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -39,8 +40,9 @@ struct ExperimentSpec {
   std::vector<ExperimentScene> scenes;
   /// Planner names (make_planner); at least one, no duplicates.
   std::vector<std::string> planners;
-  /// At least one, no duplicates.
-  std::vector<Strategy> strategies;
+  /// At least one, no duplicates; an empty entry runs each planner with its own default
+  /// (Planner::default_strategy: ORCA Strategy 1, the others 2).
+  std::vector<std::optional<Strategy>> strategies;
   /// At least one, no duplicates.
   std::vector<Preset> presets;
   /// Parameter overrides applied over each preset and each scene's own params (`--param`).
@@ -51,6 +53,11 @@ struct ExperimentSpec {
   /// Budget of each run (no paths are recorded); check_experiment refuses a scene past it.
   RunBudget budget;
 };
+
+/// The strategy each planner of the spec runs under each entry of spec.strategies, as
+/// [planner][entry]: the entry's strategy, else the planner's own (strategy_in_force). Makes a
+/// planner only for an empty entry; throws std::invalid_argument for an unknown one.
+std::vector<std::vector<Strategy>> strategies_run(const ExperimentSpec& spec);
 
 /// Random scenes of the paper's setting at its density (8 robots on 19.95 x 19.95 m, arena side
 /// growing as sqrt(robots)): scene k (k = 0 .. count - 1) is random_scene with seed

@@ -29,9 +29,29 @@ std::string strategy_label(Strategy s) {
   return std::to_string(static_cast<int>(s));
 }
 
-std::string config_label(const ExperimentSpec& spec, int g, int r) {
-  return "strategy " + strategy_label(spec.strategies[g]) + ", preset " +
+/// What each planner ran under each strategy entry: strategies_run(spec), made once per text.
+using StrategiesRun = std::vector<std::vector<Strategy>>;
+
+/// A strategy entry as a heading names it: "strategy 2", or for each planner's own default
+/// "each planner's own strategy (nn 2, orca 1)".
+std::string strategy_entry_label(const ExperimentSpec& spec, const StrategiesRun& ran, int g) {
+  if (spec.strategies[g]) return "strategy " + strategy_label(*spec.strategies[g]);
+  std::string each;
+  for (std::size_t p = 0; p < spec.planners.size(); ++p) {
+    each += (each.empty() ? "" : ", ") + spec.planners[p] + " " + strategy_label(ran[p][g]);
+  }
+  return "each planner's own strategy (" + each + ")";
+}
+
+std::string config_label(const ExperimentSpec& spec, const StrategiesRun& ran, int g, int r) {
+  return strategy_entry_label(spec, ran, g) + ", preset " +
          std::string(preset_name(spec.presets[r]));
+}
+
+/// A strategy entry in json: the strategy, or "default" for each planner's own.
+nlohmann::json strategy_entry_json(const std::optional<Strategy>& entry) {
+  if (entry) return static_cast<int>(*entry);
+  return "default";
 }
 
 /// A table as rows of cells; the first row is the header.
@@ -184,13 +204,13 @@ nlohmann::json summary_json(const SummaryColumn& column, const SummaryRow& row, 
 }
 
 /// The planner, strategy and preset a row or job is about, as the tables show them.
-std::vector<std::string> config_cells(const ExperimentSpec& spec, int p, int g, int r) {
-  return {spec.planners[p], strategy_label(spec.strategies[g]),
-          std::string(preset_name(spec.presets[r]))};
+std::vector<std::string> config_cells(const ExperimentSpec& spec, const StrategiesRun& ran, int p,
+                                      int g, int r) {
+  return {spec.planners[p], strategy_label(ran[p][g]), std::string(preset_name(spec.presets[r]))};
 }
 
-Table summary_table(const ExperimentSpec& spec, const ExperimentSummary& sum,
-                    const CompareOutput& output) {
+Table summary_table(const ExperimentSpec& spec, const StrategiesRun& ran,
+                    const ExperimentSummary& sum, const CompareOutput& output) {
   auto shown = [&](const SummaryColumn& c) {
     return !c.md_head.empty() && (output.timings || !(c.flags & kTiming)) &&
            (c.in_md || output.for_scripts());
@@ -201,7 +221,7 @@ Table summary_table(const ExperimentSpec& spec, const ExperimentSummary& sum,
   }
   Table t = {head};
   for (const SummaryRow& row : sum.rows) {
-    std::vector<std::string> cells = config_cells(spec, row.planner, row.strategy, row.preset);
+    std::vector<std::string> cells = config_cells(spec, ran, row.planner, row.strategy, row.preset);
     for (const SummaryColumn& c : kSummaryColumns) {
       if (shown(c)) cells.push_back(summary_cell(c, row, output.for_scripts()));
     }
@@ -286,8 +306,8 @@ constexpr std::size_t kListedScenes = 10;
 
 /// For one (strategy, preset): the scenes whose run had a contact or a robot that did not arrive,
 /// per planner (the first kListedScenes, then a count); empty when every run completed.
-std::string incomplete_note(const ExperimentSpec& spec, const std::vector<JobResult>& results,
-                            int g, int r) {
+std::string incomplete_note(const ExperimentSpec& spec, const StrategiesRun& ran,
+                            const std::vector<JobResult>& results, int g, int r) {
   std::string note;
   for (int p = 0; p < static_cast<int>(spec.planners.size()); ++p) {
     std::string listed;
@@ -307,7 +327,7 @@ std::string incomplete_note(const ExperimentSpec& spec, const std::vector<JobRes
             std::to_string(spec.scenes.size()) + ": " + listed + "\n";
   }
   if (note.empty()) return note;
-  return "Did not complete (" + config_label(spec, g, r) +
+  return "Did not complete (" + config_label(spec, ran, g, r) +
          "; a contact, or a robot that did not arrive):\n\n" + note + "\n";
 }
 
@@ -356,7 +376,9 @@ void json_spec(const ExperimentSpec& spec, nlohmann::json& j) {
   j["executor"] = spec.box2d ? "box2d" : "analytic";
   j["planners"] = spec.planners;
   json strategies = json::array(), presets = json::array(), scenes = json::array();
-  for (Strategy s : spec.strategies) strategies.push_back(static_cast<int>(s));
+  for (const std::optional<Strategy>& s : spec.strategies) {
+    strategies.push_back(strategy_entry_json(s));
+  }
   for (Preset p : spec.presets) presets.push_back(std::string(preset_name(p)));
   for (const ExperimentScene& s : spec.scenes) {
     scenes.push_back(
@@ -378,12 +400,13 @@ void json_spec(const ExperimentSpec& spec, nlohmann::json& j) {
   if (!declared.empty()) j["planner_param_defaults"] = declared;
 }
 
-nlohmann::json json_job(const ExperimentSpec& spec, const JobResult& r, bool timings) {
+nlohmann::json json_job(const ExperimentSpec& spec, const StrategiesRun& ran, const JobResult& r,
+                        bool timings) {
   using nlohmann::json;
   json o;
   o["scene"] = r.job.scene;
   o["planner"] = spec.planners[r.job.planner];
-  o["strategy"] = static_cast<int>(spec.strategies[r.job.strategy]);
+  o["strategy"] = static_cast<int>(ran[r.job.planner][r.job.strategy]);
   o["preset"] = std::string(preset_name(spec.presets[r.job.preset]));
   for (const ResultField& field : result_fields()) {
     if (field.has(kInCompareJob))
@@ -399,18 +422,19 @@ nlohmann::json json_job(const ExperimentSpec& spec, const JobResult& r, bool tim
   return o;
 }
 
-std::string json_output(const ExperimentSpec& spec, const std::vector<JobResult>& results,
-                        const ExperimentSummary& sum, bool timings) {
+std::string json_output(const ExperimentSpec& spec, const StrategiesRun& ran,
+                        const std::vector<JobResult>& results, const ExperimentSummary& sum,
+                        bool timings) {
   using nlohmann::json;
   json j;
   json_spec(spec, j);
   json jobs = json::array();
-  for (const JobResult& r : results) jobs.push_back(json_job(spec, r, timings));
+  for (const JobResult& r : results) jobs.push_back(json_job(spec, ran, r, timings));
   j["jobs"] = jobs;
   json rows = json::array();
   for (const SummaryRow& row : sum.rows) {
     json o = {{"planner", spec.planners[row.planner]},
-              {"strategy", static_cast<int>(spec.strategies[row.strategy])},
+              {"strategy", static_cast<int>(ran[row.planner][row.strategy])},
               {"preset", std::string(preset_name(spec.presets[row.preset]))}};
     for (const SummaryColumn& c : kSummaryColumns) {
       if (!c.json_key.empty()) o[std::string(c.json_key)] = summary_json(c, row, timings);
@@ -420,7 +444,7 @@ std::string json_output(const ExperimentSpec& spec, const std::vector<JobResult>
   j["summary"] = rows;
   json wins = json::array();
   for (const WinMatrix& w : sum.wins) {
-    wins.push_back({{"strategy", static_cast<int>(spec.strategies[w.strategy])},
+    wins.push_back({{"strategy", strategy_entry_json(spec.strategies[w.strategy])},
                     {"preset", std::string(preset_name(spec.presets[w.preset]))},
                     {"wins", w.wins},
                     {"comparable", w.eligible}});
@@ -434,28 +458,29 @@ std::string json_output(const ExperimentSpec& spec, const std::vector<JobResult>
 
 // --- md and csv ---
 
-std::string paper_tables(const ExperimentSpec& spec, const std::vector<JobResult>& results,
-                         const CompareOutput& output) {
+std::string paper_tables(const ExperimentSpec& spec, const StrategiesRun& ran,
+                         const std::vector<JobResult>& results, const CompareOutput& output) {
   const char* executor = spec.box2d ? "Box2D" : "analytic model";
   std::string s;
   for (int g = 0; g < static_cast<int>(spec.strategies.size()); ++g) {
     for (int r = 0; r < static_cast<int>(spec.presets.size()); ++r) {
       const Table t = paper_table(spec, results, g, r, output);
       if (output.for_scripts()) {
-        s += "# " + config_label(spec, g, r) + "\n" + csv(t);
+        s += "# " + config_label(spec, ran, g, r) + "\n" + csv(t);
       } else {
-        s += "### Travel times [s], " + config_label(spec, g, r) + " (" + executor + ")\n\n";
-        s +=
-            markdown(t) + "\n" + incomplete_note(spec, results, g, r) + planner_defaults_note(spec);
+        s += "### Travel times [s], " + config_label(spec, ran, g, r) + " (" + executor + ")\n\n";
+        s += markdown(t) + "\n" + incomplete_note(spec, ran, results, g, r) +
+             planner_defaults_note(spec);
       }
     }
   }
   return s;
 }
 
-std::string summary_tables(const ExperimentSpec& spec, const std::vector<JobResult>& results,
-                           const ExperimentSummary& sum, const CompareOutput& output) {
-  const Table t = summary_table(spec, sum, output);
+std::string summary_tables(const ExperimentSpec& spec, const StrategiesRun& ran,
+                           const std::vector<JobResult>& results, const ExperimentSummary& sum,
+                           const CompareOutput& output) {
+  const Table t = summary_table(spec, ran, sum, output);
   if (output.for_scripts()) return csv(t);
   const char* executor = spec.box2d ? "Box2D" : "analytic model";
   std::string s = "### " + std::to_string(spec.scenes.size()) + " scenes (" + executor + ")\n\n";
@@ -469,7 +494,7 @@ std::string summary_tables(const ExperimentSpec& spec, const std::vector<JobResu
   if (!more.empty()) s += "More columns in --format csv or json: " + more + ".\n\n";
   for (int g = 0; g < static_cast<int>(spec.strategies.size()); ++g) {
     for (int r = 0; r < static_cast<int>(spec.presets.size()); ++r) {
-      s += incomplete_note(spec, results, g, r);
+      s += incomplete_note(spec, ran, results, g, r);
     }
   }
   s += "T/T_line: a scene's total travel time over its sum of straight-line times. Wins count "
@@ -478,7 +503,7 @@ std::string summary_tables(const ExperimentSpec& spec, const std::vector<JobResu
        "arrived.\n\n";
   s += planner_defaults_note(spec);
   for (const WinMatrix& w : sum.wins) {
-    s += "#### Wins on T, " + config_label(spec, w.strategy, w.preset) + "\n\n";
+    s += "#### Wins on T, " + config_label(spec, ran, w.strategy, w.preset) + "\n\n";
     s += markdown(win_table(spec, w)) + "\n";
   }
   return s;
@@ -489,9 +514,12 @@ std::string summary_tables(const ExperimentSpec& spec, const std::vector<JobResu
 std::string format_experiment(const ExperimentSpec& spec, const std::vector<JobResult>& results,
                               const CompareOutput& output) {
   const ExperimentSummary sum = summarize_experiment(spec, results);
-  if (output.format == CompareFormat::json) return json_output(spec, results, sum, output.timings);
-  if (output.layout == CompareLayout::paper_table) return paper_tables(spec, results, output);
-  return summary_tables(spec, results, sum, output);
+  const StrategiesRun ran = strategies_run(spec);
+  if (output.format == CompareFormat::json) {
+    return json_output(spec, ran, results, sum, output.timings);
+  }
+  if (output.layout == CompareLayout::paper_table) return paper_tables(spec, ran, results, output);
+  return summary_tables(spec, ran, results, sum, output);
 }
 
 }  // namespace multinav

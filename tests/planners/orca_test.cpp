@@ -164,6 +164,48 @@ TEST(OrcaDefaults, CompareRunsAndListsThem) {
   EXPECT_EQ(format_experiment(spec, alone.results, md).find("Planner defaults"), std::string::npos);
 }
 
+// Issue 25: ORCA is reciprocal by itself and runs Strategy 1 unless asked otherwise; every other
+// registered planner relies on coordination and runs Strategy 2.
+TEST(OrcaDefaults, StrategyOneUnlessAsked) {
+  for (const std::string& name : planner_names()) {
+    const std::unique_ptr<Planner> planner = make_planner(name);
+    EXPECT_EQ(planner->default_strategy(), name == "orca" ? Strategy::one : Strategy::two) << name;
+    EXPECT_EQ(strategy_in_force(std::nullopt, *planner), planner->default_strategy()) << name;
+    for (Strategy asked : {Strategy::one, Strategy::two}) {
+      EXPECT_EQ(strategy_in_force(asked, *planner), asked) << name;
+    }
+  }
+}
+
+// compare's default entry runs each planner with its own strategy: orca's jobs are its Strategy 1
+// runs, pfm's its Strategy 2 runs, result for result.
+TEST(OrcaDefaults, CompareRunsEachPlannersOwnStrategy) {
+  ExperimentSpec spec;
+  spec.scenes = random_experiment_scenes(2, 8, 3);
+  spec.planners = {"pfm", "orca"};
+  spec.strategies = {std::nullopt, Strategy::one, Strategy::two};
+  spec.presets = {Preset::safe};
+  const std::vector<std::vector<Strategy>> ran = strategies_run(spec);
+  EXPECT_EQ(ran,
+            (std::vector<std::vector<Strategy>>{{Strategy::two, Strategy::one, Strategy::two},
+                                                {Strategy::one, Strategy::one, Strategy::two}}));
+  const ExperimentRun run = run_experiment(spec, 1);
+  ASSERT_TRUE(run.complete);
+  for (int s = 0; s < 2; ++s) {
+    for (int p = 0; p < 2; ++p) {
+      const RunResult& own = run.results[job_index(spec, {s, p, 0, 0})].run;
+      const int same = p == 0 ? 2 : 1;  // the explicit entry the default must equal
+      const RunResult& explicit_run = run.results[job_index(spec, {s, p, same, 0})].run;
+      EXPECT_EQ(own.total_travel_time_s, explicit_run.total_travel_time_s) << s << " " << p;
+      EXPECT_EQ(own.planner_calls, explicit_run.planner_calls) << s << " " << p;
+      EXPECT_EQ(own.robot_contacts, explicit_run.robot_contacts) << s << " " << p;
+    }
+  }
+  // orca's two strategies differ on these scenes, so the equality above can fail.
+  EXPECT_NE(run.results[job_index(spec, {0, 1, 1, 0})].run.planner_calls,
+            run.results[job_index(spec, {0, 1, 2, 0})].run.planner_calls);
+}
+
 RunResult run_orca(const std::string& name, Strategy strategy) {
   const OrcaPlanner orca;
   const Scene scene = builtin_scene(name);

@@ -290,6 +290,68 @@ TEST_F(Cli, CompareSaysWhereItWroteAndWhatFailed) {
   EXPECT_EQ(md.find("- pfm:"), std::string::npos) << md;
 }
 
+// Issue 25: a planner's own strategy runs unless one is asked for (orca: Strategy 1, every other
+// planner Strategy 2), and the summary line, the report and compare's tables say which ran.
+TEST_F(Cli, EachPlannerRunsItsOwnStrategyUnlessAsked) {
+  auto run_report = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"run",          "head-on",  "--quiet",
+                                     "--no-timings", "--report", work(name)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ProcessResult r = run(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return std::make_pair(r.out, read_all(work(name)));
+  };
+  const auto [orca_out, orca_default] = run_report("orca.json", {"--planner", "orca"});
+  EXPECT_NE(orca_out.find("planner: orca, strategy 1\n"), std::string::npos) << orca_out;
+  EXPECT_EQ(nlohmann::json::parse(orca_default)["strategy"], 1);
+  // Not only labelled: the run is Strategy 1's, byte for byte, and differs from Strategy 2's.
+  EXPECT_EQ(run_report("orca1.json", {"--planner", "orca", "--strategy", "1"}).second,
+            orca_default);
+  const auto [two_out, orca_two] =
+      run_report("orca2.json", {"--planner", "orca", "--strategy", "2"});
+  EXPECT_NE(two_out.find("planner: orca, strategy 2\n"), std::string::npos) << two_out;
+  EXPECT_EQ(nlohmann::json::parse(orca_two)["strategy"], 2);
+  EXPECT_NE(nlohmann::json::parse(orca_two)["total_travel_time_s"],
+            nlohmann::json::parse(orca_default)["total_travel_time_s"]);
+  for (const char* planner : {"nn", "pfm", "straight"}) {
+    EXPECT_EQ(
+        nlohmann::json::parse(run_report("p.json", {"--planner", planner}).second)["strategy"], 2)
+        << planner;
+  }
+
+  // compare: each planner its own strategy by default, in the jobs, the summary and the headings.
+  const std::string out = work("c.json");
+  ASSERT_EQ(run({"compare", "head-on", "--planners", "nn,orca", "--threads", "1", "--quiet",
+                 "--no-timings", "--format", "json", "--out", out})
+                .status,
+            0);
+  const nlohmann::json j = nlohmann::json::parse(read_all(out));
+  EXPECT_EQ(j["strategies"], nlohmann::json::array({"default"}));
+  ASSERT_EQ(j["jobs"].size(), 2u);
+  EXPECT_EQ(j["jobs"][0]["planner"], "nn");
+  EXPECT_EQ(j["jobs"][0]["strategy"], 2);
+  EXPECT_EQ(j["jobs"][1]["planner"], "orca");
+  EXPECT_EQ(j["jobs"][1]["strategy"], 1);
+  EXPECT_EQ(j["jobs"][1]["total_travel_time_s"],
+            nlohmann::json::parse(orca_default)["total_travel_time_s"]);
+  EXPECT_EQ(j["summary"][1]["strategy"], 1);
+  const ProcessResult md = run({"compare", "head-on", "--planners", "nn,orca", "--threads", "1",
+                                "--quiet", "--table", "summary"});
+  ASSERT_EQ(md.status, 0) << md.err;
+  EXPECT_NE(md.out.find("| orca | 1 | safe |"), std::string::npos) << md.out;
+  EXPECT_NE(md.out.find("| nn | 2 | safe |"), std::string::npos) << md.out;
+  EXPECT_NE(md.out.find("Wins on T, each planner's own strategy (nn 2, orca 1), preset safe"),
+            std::string::npos)
+      << md.out;
+  // An explicit strategy still wins.
+  const ProcessResult csv =
+      run({"compare", "head-on", "--planners", "orca", "--strategies", "2", "--threads", "1",
+           "--quiet", "--format", "csv", "--table", "summary"});
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  EXPECT_NE(csv.out.find("\norca,2,safe,"), std::string::npos) << csv.out;
+  expect_rejected({"compare", "head-on", "--strategies", "3"}, {"--strategies 3", "default"});
+}
+
 TEST_F(Cli, MissingFilesAndFolders) {
   expect_rejected({"scene", "check", in("missing.json")}, {"missing.json", "cannot open"});
   expect_rejected({"run", "crossing", "--planner", "nn", "--net", in("missing.json")},

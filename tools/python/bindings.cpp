@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -257,6 +258,8 @@ struct PyResult {
   cli::LoadedScene scene;
   Params params;
   std::string planner;
+  /// The strategy that ran (the one asked for, else the planner's own).
+  Strategy strategy = Strategy::two;
   RunResult result;
   nlohmann::json report;
   /// The files the run read (the scene file, the network): no output may replace them.
@@ -265,7 +268,8 @@ struct PyResult {
 
 /// run()'s and Simulation()'s options, one value (multinav/__init__.py fills it by keyword).
 struct PyRunOptions {
-  int strategy = 2;
+  /// None: the planner's own default (Planner::default_strategy).
+  std::optional<int> strategy;
   std::string preset = "safe";
   py::object params = py::none();
   /// "box2d" (physics verification) or "analytic" (the planner-level model).
@@ -323,7 +327,7 @@ Prepared prepare(const py::object& scene_arg, const py::object& planner_arg,
   cli::admit_run(out.scene, out.params, request);
   if (!out.scene.path.empty()) out.inputs.push_back({"scene", out.scene.path});
   if (!o.net_path.empty()) out.inputs.push_back({"net", o.net_path});
-  out.options.strategy = o.strategy == 1 ? Strategy::one : Strategy::two;
+  out.options.strategy = cli::run_strategy(o.strategy, *out.planner);
   out.options.box2d = o.executor == "box2d";
   out.options.path_every_s = o.path_every_s;
   return out;
@@ -336,7 +340,8 @@ void drop_planner(std::unique_ptr<Planner>& planner) {
 }
 
 PyResult make_result(Prepared& p, RunResult result) {
-  PyResult out{p.scene, p.params, p.planner_name, std::move(result), {}, p.inputs};
+  PyResult out{p.scene,           p.params, p.planner_name, p.options.strategy,
+               std::move(result), {},       p.inputs};
   const ReportHeader header{p.planner_name, p.options.strategy, p.preset, /*timings=*/true};
   out.report = report_to_json(out.scene.scene, out.params, header, out.result);
   return out;
@@ -684,6 +689,8 @@ PYBIND11_MODULE(_multinav, m) {
 
   py::class_<PyResult>(m, "_Result")
       .def_property_readonly("planner", [](const PyResult& r) { return r.planner; })
+      .def_property_readonly("strategy",
+                             [](const PyResult& r) { return static_cast<int>(r.strategy); })
       .def_property_readonly("scene", [](const PyResult& r) { return r.scene; })
       .def_property_readonly(
           "summary",

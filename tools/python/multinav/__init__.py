@@ -82,7 +82,8 @@ class RobotResult:
 class Result:
     """A finished run.
 
-    Summary numbers are attributes, named as in the report (collision_free, all_reached,
+    ``planner`` and ``strategy`` say what ran (the strategy asked for, else the planner's own
+    default: run(..., strategy=None), as ``multinav run`` without ``--strategy``). Summary numbers are attributes, named as in the report (collision_free, all_reached,
     robot_contacts, wall_contacts, total_travel_time_s, straight_line_time_sum_s, min_clearance_m,
     max_tracking_error_m, end_time_s, intervals_run, planner_calls, violations, planning_cpu_s,
     physics_cpu_s: the C++ field table of coordination/result_fields.hpp). ``contacts`` and
@@ -93,6 +94,7 @@ class Result:
     def __init__(self, native):
         self._native = native
         self.planner = native.planner
+        self.strategy = native.strategy
         self.scene = native.scene
         self.robots = [RobotResult(**r) for r in native.robots]
         self.contacts = native.contacts
@@ -120,7 +122,7 @@ class Result:
 
 
 def _options(
-    strategy=2,
+    strategy=None,
     preset="safe",
     params=None,
     box2d=True,
@@ -133,7 +135,8 @@ def _options(
     from ._multinav import _RunOptions
 
     o = _RunOptions()
-    o.strategy = int(strategy)
+    # None: the planner's own default, as `multinav run` without --strategy.
+    o.strategy = None if strategy is None else int(strategy)
     o.preset = str(preset)
     o.params = params
     o.executor = "box2d" if box2d else "analytic"

@@ -72,6 +72,26 @@ def test_contacts_are_reported():
     assert len(res.contacts) > 0 and res.robot_contacts > 0
 
 
+def test_each_planner_runs_its_own_strategy_unless_asked():
+    """As `multinav run`: orca runs Strategy 1 by default, the others 2; an explicit one wins."""
+    orca = multinav.run("head-on", planner="orca", path_every=0)
+    assert orca.strategy == 1
+    assert json.loads(orca.report_json())["strategy"] == 1
+    one = multinav.run("head-on", planner="orca", strategy=1, path_every=0)
+    two = multinav.run("head-on", planner="orca", strategy=2, path_every=0)
+    assert two.strategy == 2
+    # Not only labelled: the default run is Strategy 1's, and Strategy 2's differs.
+    assert orca.total_travel_time_s == one.total_travel_time_s
+    assert orca.planner_calls == one.planner_calls
+    assert two.total_travel_time_s != one.total_travel_time_s
+    for planner in ("nn", "pfm", "straight"):
+        assert multinav.run("head-on", planner=planner, path_every=0).strategy == 2
+    sim = multinav.Simulation("head-on", planner="orca", path_every=0)
+    while not sim.done:
+        sim.step()
+    assert sim.finish().strategy == 1
+
+
 def test_params_override():
     res = multinav.run("crossing", planner="pfm", params={"dt_s": 4})
     assert json.loads(res.report_json())["params"]["dt_s"] == 4
