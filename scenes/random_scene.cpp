@@ -158,7 +158,7 @@ Scene random_scene(const RandomSceneDef& def, const Params& params) {
   const std::vector<double> radii(static_cast<std::size_t>(def.robots), radius_m);
 
   Spacing start_spacing{params.d_min_m, 0.0};
-  Spacing goal_spacing{0.0, std::max(0.0, clearance_margins(params).parked_m)};
+  Spacing goal_spacing{0.0, std::max(0.0, clearance_margins(params).parked_margin_m())};
   if (def.spacing_m) {
     const double spacing = *def.spacing_m;
     const double contact = 2.0 * radius_m;

@@ -81,6 +81,8 @@ struct ClearanceMargins {
   double squeeze(double r_a, double r_b) const { return squeeze_default_m + excess(r_a, r_b); }
   double parked(double r_a, double r_b) const { return parked_default_m + excess(r_a, r_b); }
   double route(double r_a, double r_b) const { return route_default_m + excess(r_a, r_b); }
+  /// The room parked rules keep between two disks [m] (parked_clearance_m - 2 radius_m).
+  double parked_margin_m() const { return parked_default_m - default_contact_m; }
 
  private:
   double excess(double r_a, double r_b) const { return (r_a + r_b) - default_contact_m; }
