@@ -103,6 +103,15 @@ PlanCommand orca_command(const RobotView& robot, const Vec2& target, const Param
   return {deviation, accel};
 }
 
+Vec2 end_game_velocity(const RobotView& robot) {
+  // Its final approach turns it onto the line to its goal at once and drives it there blindly
+  // (engine/trajectory.hpp, make_approach): that, not its present heading, is where it goes.
+  const Vec2 to_goal = robot.goal - robot.state.p;
+  const double d = to_goal.norm();
+  if (robot.phase == RobotPhase::parked || d < 1e-9) return robot.velocity();
+  return to_goal / d * robot.state.v;
+}
+
 OrcaLpResult OrcaPlanner::velocity(const PlanRequest& request) const {
   const Params& p = request.params;
   const RobotView& self = request.robots[request.self];
@@ -147,9 +156,11 @@ OrcaLpResult OrcaPlanner::velocity(const PlanRequest& request) const {
     const double combined = self.model.radius_m + other.model.radius_m + p.orca_radius_margin_m;
     // A robot parked, or braking along its committed final approach, does not react to us:
     // we take the whole avoidance [ours; the paper's agents all react].
-    const double share = in_end_game(other, p) ? 1.0 : 0.5;
-    planes.push_back(orca_half_plane(other.state.p - position, own, other.velocity(), combined,
-                                     p.orca_time_horizon_s, dt, share));
+    const bool end_game = in_end_game(other, p);
+    const double share = end_game ? 1.0 : 0.5;
+    planes.push_back(orca_half_plane(other.state.p - position, own,
+                                     end_game ? end_game_velocity(other) : other.velocity(),
+                                     combined, p.orca_time_horizon_s, dt, share));
   }
 
   const std::uint64_t seed = derive_seed(static_cast<std::uint64_t>(self.id),

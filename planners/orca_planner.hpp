@@ -37,6 +37,10 @@ HalfPlane wall_half_plane(const Vec2& position, const Vec2& normal, double offse
 /// The preferred velocity: towards the goal at v_max, slowing so that braking at b_max stops on it.
 Vec2 orca_preferred_velocity(const RobotView& robot);
 
+/// The velocity ORCA assumes for a robot in its end game, which does not react: parked, none;
+/// else its speed along the line to its goal, where its final approach takes it [ours].
+Vec2 end_game_velocity(const RobotView& robot);
+
 /// The command a non-holonomic robot can follow towards velocity `target` within one decision
 /// period: the heading turns by at most omega_max dt and stays within theta_max of the goal line;
 /// the speed aims at |target| times the cosine of the heading error still left (a robot facing away

@@ -241,5 +241,40 @@ TEST(OrcaBox2d, CircleOfEightIsCollisionFree) {
   EXPECT_TRUE(r.all_reached);
 }
 
+// A robot in its end game does not react, and its final approach turns it onto the line to its
+// goal at once: ORCA assumes that velocity for it, not its present heading's.
+TEST(OrcaEndGame, AssumesTheLineToTheGoal) {
+  RobotView r;
+  r.state = {Vec2(0.0, 0.0), 0.0, 0.3};  // heading +x at 0.3 m/s
+  r.goal = Vec2(0.0, -0.8);              // goal straight below
+  r.phase = RobotPhase::approach;
+  expect_vec(end_game_velocity(r), Vec2(0.0, -0.3));
+  r.phase = RobotPhase::parked;
+  expect_vec(end_game_velocity(r), Vec2::Zero());
+}
+
+// Issue 25: contact regressions under Box2D, on random 8-robot scenes (`multinav scene random
+// --seed K`) where a robot driving its blind final approach used to touch an ORCA robot that had
+// assumed its old heading (one or two robot-robot contacts each before end_game_velocity).
+TEST(OrcaBox2d, FinalApproachesDoNotTouchOnSeededScenes) {
+  const OrcaPlanner orca;
+  for (const std::uint64_t seed : {1005u, 1250u, 1402u, 1416u, 1496u, 1533u, 1599u}) {
+    RandomSceneDef def;
+    def.robots = 8;
+    def.seed = seed;
+    def.arena_w = def.arena_h = 0.0;  // the paper's density, as the command line's default
+    const Scene scene = random_scene(def, preset_params(Preset::safe));
+    const Params params = resolve_params(scene, planner_preset_params(Preset::safe, orca),
+                                         "preset safe, planner orca", "test");
+    RunOptions options;
+    options.strategy = orca.default_strategy();
+    options.path_every_s = 0.0;
+    const RunResult r = run_scene(scene, params, orca, options);
+    EXPECT_EQ(r.robot_contacts, 0) << "seed " << seed;
+    EXPECT_EQ(r.wall_contacts, 0) << "seed " << seed;
+    EXPECT_TRUE(r.all_reached) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace multinav
