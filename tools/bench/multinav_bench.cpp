@@ -275,8 +275,8 @@ std::pair<double, double> bare_box2d_seconds(const Scene& scene, const Params& p
 // planner, safe preset and Box2D, as `multinav run --param time_limit_s=60` does it; each
 // iteration also runs the bare-Box2D floor of the same N (untimed by the framework). Counters:
 // real-time factor (60 s / wall), planning and physics CPU per robot over the run, the wall-time
-// ratio to the floor, and the planning threads.
-void run_60s(benchmark::State& state, const std::string& planner_name, Strategy strategy) {
+// ratio to the floor, and the planning threads. The planner runs its own default strategy.
+void run_60s(benchmark::State& state, const std::string& planner_name) {
   const int n = static_cast<int>(state.range(0));
   RandomSceneDef def;
   def.robots = n;
@@ -289,7 +289,7 @@ void run_60s(benchmark::State& state, const std::string& planner_name, Strategy 
   params.time_limit_s = 60.0;
   RunOptions options;
   options.threads = 0;  // all cores, as `multinav run` does
-  options.strategy = strategy;
+  options.strategy = planner->default_strategy();
   int threads = 1;
   double wall = 0.0, bare = 0.0, bare_cpu = 0.0, planning = 0.0, physics = 0.0;
   for (auto _ : state) {
@@ -321,7 +321,7 @@ void run_60s(benchmark::State& state, const std::string& planner_name, Strategy 
   state.counters["threads"] = threads;
 }
 void BM_Run60s(benchmark::State& state) {
-  run_60s(state, default_planner_name(), Strategy::two);
+  run_60s(state, default_planner_name());
 }
 BENCHMARK(BM_Run60s)->Arg(100)->Arg(1000)->Arg(10000)->Iterations(1)->UseRealTime()->Unit(
     benchmark::kSecond);
@@ -329,7 +329,7 @@ BENCHMARK(BM_Run60s)->Arg(100)->Arg(1000)->Arg(10000)->Iterations(1)->UseRealTim
 // The same with multinav's orca planner alone (Strategy 1, its declared defaults: a decision for
 // every robot every 0.2 s), next to the default coordination.
 void BM_Run60sOrca(benchmark::State& state) {
-  run_60s(state, "orca", Strategy::one);
+  run_60s(state, "orca");
 }
 BENCHMARK(BM_Run60sOrca)
     ->Arg(100)
