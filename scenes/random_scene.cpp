@@ -1,5 +1,6 @@
 // Generated scenes: random scenes of the paper's setting and antipodal circles.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -107,6 +108,68 @@ std::vector<Vec2> place_points(Rng& rng, const std::vector<double>& radii, const
   return points;
 }
 
+/// One drawn field of a mixed fleet: the option that names it, where it lives, its rounding.
+struct DrawnField {
+  const char* option;
+  std::optional<ValueRange> RandomSceneDef::*range;
+  std::optional<double> RobotModelOverrides::*field;
+  double RobotModel::*model;
+  /// Values are rounded to 1 / scale (the nearest double to a decimal of that many places).
+  double scale;
+  /// Index of the field's own random stream (derive_seed), so that drawing one field leaves
+  /// the others, and the geometry, where they were.
+  std::uint64_t stream;
+};
+
+constexpr std::array<DrawnField, 3> kDrawnFields{{
+    {"radius-range", &RandomSceneDef::radius_range_m, &RobotModelOverrides::radius_m,
+     &RobotModel::radius_m, 1e3, 1},
+    {"speed-range", &RandomSceneDef::speed_range, &RobotModelOverrides::v_max, &RobotModel::v_max,
+     1e3, 2},
+    {"accel-range", &RandomSceneDef::accel_range, &RobotModelOverrides::a_max, &RobotModel::a_max,
+     1e4, 3},
+}};
+
+/// Sets one drawn value on a robot's overrides: the key only where it differs from the default,
+/// and a_min lowered to a_max where the default a_min would exceed it.
+void set_drawn(RobotModelOverrides& overrides, const DrawnField& f, double value,
+               const RobotModel& fleet) {
+  if (value != fleet.*f.model) overrides.*f.field = value;
+  if (f.field == &RobotModelOverrides::a_max && value < fleet.a_min) overrides.a_min = value;
+}
+
+/// Each robot's drawn model fields; empty overrides when no range is given. Both ends of every
+/// range are checked as a robot's model first, so a bad range is named by its option.
+std::vector<RobotModelOverrides> draw_models(const RandomSceneDef& def, const Params& params,
+                                             const Scene& scene) {
+  std::vector<RobotModelOverrides> out(static_cast<std::size_t>(def.robots));
+  const RobotModel fleet = default_robot_model(params);
+  for (const DrawnField& f : kDrawnFields) {
+    const std::optional<ValueRange>& range = def.*f.range;
+    if (!range) continue;
+    if (!(range->lo <= range->hi)) {
+      throw SceneError(scene.name, f.option,
+                       "the range [" + number_text(range->lo) + ", " + number_text(range->hi) +
+                           "] is empty: its first value must not exceed its second");
+    }
+    for (const double end : {range->lo, range->hi}) {
+      RobotModelOverrides probe;
+      set_drawn(probe, f, end, fleet);
+      std::string problem;
+      robot_model(params, probe, problem);
+      if (!problem.empty()) {
+        throw SceneError(scene.name, f.option, number_text(end) + ": " + problem);
+      }
+    }
+    Rng rng(derive_seed(def.seed, f.stream));
+    for (RobotModelOverrides& overrides : out) {
+      const double drawn = std::round(rng.uniform(range->lo, range->hi) * f.scale) / f.scale;
+      set_drawn(overrides, f, std::clamp(drawn, range->lo, range->hi), fleet);
+    }
+  }
+  return out;
+}
+
 /// The arena of a random scene: given, from the density, or at the paper's density.
 void set_random_arena(Scene& scene, const RandomSceneDef& def) {
   const bool arena_given = def.arena_w > 0.0 || def.arena_h > 0.0;
@@ -147,29 +210,39 @@ Scene random_scene(const RandomSceneDef& def, const Params& params) {
   check_count(def.robots, scene.name);
   check_params_or_throw(params, scene.name);
   set_random_arena(scene, def);
-  // Every robot of a generated scene has the fleet's default model.
-  const double radius_m = default_robot_model(params).radius_m;
-  const double lo = 2.0 * radius_m;
+  const std::vector<RobotModelOverrides> overrides = draw_models(def, params, scene);
+  std::vector<double> radii;
+  radii.reserve(overrides.size());
+  const double default_radius_m = default_robot_model(params).radius_m;
+  for (const RobotModelOverrides& o : overrides)
+    radii.push_back(o.radius_m.value_or(default_radius_m));
+  // The smallest robots the definition allows (not those one seed happened to draw), so that
+  // whether a spacing is accepted does not depend on the seed.
+  const double smallest_radius_m = def.radius_range_m ? def.radius_range_m->lo : default_radius_m;
+  const double largest_radius_m = *std::max_element(radii.begin(), radii.end());
+  const double lo = 2.0 * largest_radius_m;
   if (scene.arena_w - lo < lo || scene.arena_h - lo < lo) {
     throw SceneError(scene.name + ": arena: " + number_text(scene.arena_w) + " x " +
                      number_text(scene.arena_h) +
                      " m leaves no room 2 * radius_m = " + number_text(lo) + " m from the walls");
   }
-  const std::vector<double> radii(static_cast<std::size_t>(def.robots), radius_m);
 
   Spacing start_spacing{params.d_min_m, 0.0};
   Spacing goal_spacing{0.0, std::max(0.0, clearance_margins(params).parked_margin_m())};
   if (def.spacing_m) {
     const double spacing = *def.spacing_m;
-    const double contact = 2.0 * radius_m;
+    const double contact = 2.0 * smallest_radius_m;
     if (!std::isfinite(spacing) || spacing > kMaxArenaSideM) {
       throw SceneError(scene.name, "spacing", number_text(spacing) + " m: not a finite distance");
     }
     if (!(spacing >= contact)) {
       throw SceneError(scene.name, "spacing",
-                       number_text(spacing) + " m is less than 2 * radius_m = " +
-                           number_text(contact) + " m: robots that close would overlap");
+                       number_text(spacing) +
+                           " m is less than 2 * radius_m = " + number_text(contact) + " m" +
+                           (def.radius_range_m ? " of the smallest robots" : "") +
+                           ": robots that close would overlap");
     }
+    // Pairs of larger robots keep at least r_i + r_j (Spacing::pair_m).
     start_spacing = goal_spacing = Spacing{spacing, 0.0};
   }
 
@@ -185,6 +258,7 @@ Scene random_scene(const RandomSceneDef& def, const Params& params) {
     r.goal = goals[i];
     r.heading_deg = round_heading_deg(rng.uniform(-180.0, 180.0));
     r.speed = def.speed;
+    r.model = overrides[i];
   }
   // The construction should already guarantee this; checking is O(n) and catches a bad def.speed.
   validate_scene(scene, params, scene.name);
@@ -198,16 +272,12 @@ Scene circle_scene(int robots, double circle_radius_m, const Params& params, dou
   check_params_or_throw(params, scene.name);
   const int n = robots;
   double radius = circle_radius_m;
-  if (!(radius > 0.0)) {
-    // Neighbouring starts are a chord 2 R sin(pi / n) apart; keep it 10 % above d_min.
-    constexpr double kMinCircleRadiusM = 7.0;
-    radius = kMinCircleRadiusM;
-    if (n >= 2) radius = std::max(radius, 1.1 * params.d_min_m / (2.0 * std::sin(kPi / n)));
-    radius = std::ceil(radius * 100.0) / 100.0;
-  }
+  if (!(radius > 0.0)) radius = circle_radius_for(n, kCrowdSpacingPerDMin * params.d_min_m);
   double side = arena_side_m;
   if (!(side > 0.0)) {
-    side = std::ceil(2.0 * (radius + 2.0 * default_robot_model(params).radius_m + 1.0) * 100.0) /
+    side = std::ceil(2.0 *
+                     (radius + 2.0 * default_robot_model(params).radius_m + kCrowdWallClearanceM) *
+                     100.0) /
            100.0;
   }
   scene.arena_w = scene.arena_h = side;

@@ -3,8 +3,10 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include "scenes/foundation/file_io.hpp"
+#include "scenes/foundation/json_input.hpp"
 #include "scenes/scene.hpp"
 #include "tools/admission.hpp"
 #include "tools/cli_common.hpp"
@@ -30,11 +32,48 @@ Scene generate(Make make) {
   try {
     return make();
   } catch (const InputError& e) {
-    for (const char* option : {"density", "spacing"}) {
+    for (const std::string_view option : kGeneratorFields) {
       if (e.field() == option) throw UsageError("--" + e.field() + ": " + e.problem());
     }
     throw;
   }
+}
+
+/// --robots within [fewest, kMaxRobots], before anything is generated.
+void check_robots(int robots, int fewest) {
+  if (robots < fewest || static_cast<std::size_t>(robots) > kMaxRobots) {
+    throw UsageError("--robots " + std::to_string(robots) + ": must be in [" +
+                     std::to_string(fewest) + ", " + std::to_string(kMaxRobots) + "]");
+  }
+}
+
+using CrowdGenerator = Scene (*)(const CrowdSceneDef&, const Params&);
+
+/// `multinav scene NAME --robots N [--spacing S] [--out FILE]` for one crowd scene.
+void add_crowd_command(CLI::App* scene, const char* name, const char* help, const char* neighbours,
+                       CrowdGenerator make, int& exit_code) {
+  struct CrowdArgs {
+    int robots = 8;
+    std::optional<double> spacing;
+    std::string out;
+  };
+  auto args = std::make_shared<CrowdArgs>();
+  CLI::App* command = scene->add_subcommand(name, help);
+  command->add_option("--robots", args->robots, "Number of robots (default 8)");
+  command->add_option("--spacing", args->spacing,
+                      std::string("Distance between ") + neighbours + " [m] (default " +
+                          number_text(kCrowdSpacingPerDMin) + " d_min_m)");
+  command->add_option("--out", args->out, "Write to this file instead of stdout")
+      ->check(file_name());
+  command->callback([args, make, &exit_code] {
+    check_robots(args->robots, 2);
+    CrowdSceneDef def;
+    def.robots = args->robots;
+    def.spacing_m = args->spacing;
+    if (!args->out.empty()) admit_files({{{"--out", args->out}}, {}, ""});
+    emit(generate([&] { return make(def, preset_params(Preset::safe)); }), args->out);
+    exit_code = 0;
+  });
 }
 
 }  // namespace
@@ -49,6 +88,7 @@ void register_scene(CLI::App& app, int& exit_code) {
     std::vector<double> arena;
     std::optional<double> density;
     std::optional<double> spacing;
+    std::vector<double> radius_range, speed_range, accel_range;
     std::string out;
   };
   auto ra = std::make_shared<RandomArgs>();
@@ -66,17 +106,31 @@ void register_scene(CLI::App& app, int& exit_code) {
   random->add_option("--spacing", ra->spacing,
                      "Smallest distance between starts and between goals [m] (default: starts "
                      "d_min_m, goals max(parked_clearance_m, 2 radius_m) apart)");
+  random
+      ->add_option("--radius-range", ra->radius_range,
+                   "Each robot's radius_m uniform in [A, B] [m]")
+      ->expected(2);
+  random->add_option("--speed-range", ra->speed_range, "Each robot's v_max uniform in [A, B] [m/s]")
+      ->expected(2);
+  random
+      ->add_option(
+          "--accel-range", ra->accel_range,
+          "Each robot's a_max uniform in [A, B] [m/s^2] (a_min: the default, at most a_max)")
+      ->expected(2);
   random->add_option("--out", ra->out, "Write to this file instead of stdout")->check(file_name());
   random->callback([ra, &exit_code] {
-    if (ra->robots < 1 || static_cast<std::size_t>(ra->robots) > kMaxRobots) {
-      throw UsageError("--robots " + std::to_string(ra->robots) + ": must be in [1, " +
-                       std::to_string(kMaxRobots) + "]");
-    }
+    check_robots(ra->robots, 1);
     RandomSceneDef def;
     def.robots = ra->robots;
     def.seed = ra->seed;
     def.density_per_m2 = ra->density;
     def.spacing_m = ra->spacing;
+    const auto range = [](const std::vector<double>& v) {
+      return v.empty() ? std::optional<ValueRange>() : ValueRange{v[0], v[1]};
+    };
+    def.radius_range_m = range(ra->radius_range);
+    def.speed_range = range(ra->speed_range);
+    def.accel_range = range(ra->accel_range);
     if (ra->arena.empty()) {
       def.arena_w = def.arena_h = 0.0;  // the paper's density: 19.95 m square for 8 robots
     } else {
@@ -92,24 +146,15 @@ void register_scene(CLI::App& app, int& exit_code) {
     exit_code = 0;
   });
 
-  struct CircleArgs {
-    int robots = 8;
-    std::string out;
-  };
-  auto ca = std::make_shared<CircleArgs>();
-  CLI::App* circle =
-      scene->add_subcommand("circle", "Robots on a circle, each going to the antipode");
-  circle->add_option("--robots", ca->robots, "Number of robots (default 8)");
-  circle->add_option("--out", ca->out, "Write to this file instead of stdout")->check(file_name());
-  circle->callback([ca, &exit_code] {
-    if (ca->robots < 2 || static_cast<std::size_t>(ca->robots) > kMaxRobots) {
-      throw UsageError("--robots " + std::to_string(ca->robots) + ": must be in [2, " +
-                       std::to_string(kMaxRobots) + "]");
-    }
-    if (!ca->out.empty()) admit_files({{{"--out", ca->out}}, {}, ""});
-    emit(circle_scene(ca->robots, 0.0, preset_params(Preset::safe)), ca->out);
-    exit_code = 0;
-  });
+  add_crowd_command(scene, "circle", "Robots on a circle, each going to the antipode",
+                    "neighbours on the circle", circle_scene, exit_code);
+  add_crowd_command(scene, "swap", "Two rows facing each other exchange sides",
+                    "neighbours in a row", swap_scene, exit_code);
+  add_crowd_command(scene, "flows", "Two perpendicular streams cross the arena centre",
+                    "neighbours in a stream", flows_scene, exit_code);
+  add_crowd_command(scene, "antipodal",
+                    "Robots on the boundary of a square, each going to the opposite point",
+                    "neighbours on the square", antipodal_scene, exit_code);
 
   auto show_name = std::make_shared<std::string>();
   auto show_out = std::make_shared<std::string>();

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <utility>
@@ -269,6 +270,184 @@ TEST(RandomScene, TooDenseNamesWhatDoesNotFit) {
   def.spacing_m.reset();
   def.arena_w = def.arena_h = 19.95;
   EXPECT_SCENE_ERROR(random_scene(def, Params{}), "3.2 m apart");
+}
+
+/// Issue 23's mixed fleet: radius 0.3-0.8 m, v_max 0.2-0.5 m/s, a_max 0.03-0.08 m/s^2.
+RandomSceneDef mixed_fleet(int robots, std::uint64_t seed) {
+  RandomSceneDef def;
+  def.robots = robots;
+  def.seed = seed;
+  def.arena_w = def.arena_h = 0.0;
+  def.radius_range_m = ValueRange{0.3, 0.8};
+  def.speed_range = ValueRange{0.2, 0.5};
+  def.accel_range = ValueRange{0.03, 0.08};
+  return def;
+}
+
+/// Asserts the geometry of a (mixed) random scene against each robot's own radius: walls 2 r_i
+/// away, starts and goals pairwise at least `pair(r_i, r_j)` apart (all pairs: small scenes).
+using PairDistance = std::function<double(double, double)>;
+
+void expect_mixed_geometry(const Scene& s, const Params& params, const PairDistance& start_pair,
+                           const PairDistance& goal_pair) {
+  const std::vector<RobotModel> models = robot_models(s, params, s.name);
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const RobotSpec& a = s.robots[i];
+    const double r_i = models[i].radius_m;
+    for (const Vec2& p : {a.start, a.goal}) {
+      ASSERT_GE(s.arena().wall_distance_m(p), 2.0 * r_i) << "robot " << a.id;
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const RobotSpec& b = s.robots[j];
+      const double r_j = models[j].radius_m;
+      ASSERT_GE((a.start - b.start).norm(), start_pair(r_i, r_j)) << a.id << ", " << b.id;
+      ASSERT_GE((a.goal - b.goal).norm(), goal_pair(r_i, r_j)) << a.id << ", " << b.id;
+    }
+  }
+}
+
+TEST(RandomScene, MixedFleetDrawsEachRobotsModelWithinTheRanges) {
+  const Params params;
+  std::vector<double> radii, speeds, accels;
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    const Scene s = random_scene(mixed_fleet(10, seed), params);
+    EXPECT_EQ(s.arena_w, 22.3);  // the paper's density for 10 robots
+    const std::vector<RobotModel> models = robot_models(s, params, s.name);
+    for (std::size_t i = 0; i < models.size(); ++i) {
+      const RobotModel& m = models[i];
+      const RobotModelOverrides& o = s.robots[i].model;
+      EXPECT_GE(m.radius_m, 0.3);
+      EXPECT_LE(m.radius_m, 0.8);
+      EXPECT_GE(m.v_max, 0.2);
+      EXPECT_LE(m.v_max, 0.5);
+      EXPECT_GE(m.a_max, 0.03);
+      EXPECT_LE(m.a_max, 0.08);
+      EXPECT_TRUE(is_rounded(m.radius_m, 3) && is_rounded(m.v_max, 3) && is_rounded(m.a_max, 4));
+      // a_min and b_max keep the fleet's default; a key only where the value differs from it.
+      EXPECT_EQ(m.a_min, params.a_min);
+      EXPECT_EQ(m.b_max, params.b_max);
+      EXPECT_FALSE(o.a_min || o.b_max);
+      EXPECT_EQ(o.radius_m.has_value(), m.radius_m != params.radius_m);
+      EXPECT_EQ(o.v_max.has_value(), m.v_max != params.v_max);
+      radii.push_back(m.radius_m);
+      speeds.push_back(m.v_max);
+      accels.push_back(m.a_max);
+    }
+  }
+  // Uniform: the means near the middle of each range (500 draws: sd of the mean ~ 0.0065 m for
+  // the radius), and both halves of each range drawn.
+  const auto mean = [](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (const double x : v) sum += x;
+    return sum / static_cast<double>(v.size());
+  };
+  EXPECT_NEAR(mean(radii), 0.55, 0.03);
+  EXPECT_NEAR(mean(speeds), 0.35, 0.02);
+  EXPECT_NEAR(mean(accels), 0.055, 0.003);
+  EXPECT_LT(*std::min_element(radii.begin(), radii.end()), 0.35);
+  EXPECT_GT(*std::max_element(radii.begin(), radii.end()), 0.75);
+}
+
+TEST(RandomScene, MixedFleetPlacesEachRobotWithItsOwnRadius) {
+  const Params params;
+  const ClearanceMargins margins = clearance_margins(params);
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Scene s = random_scene(mixed_fleet(10, seed), params);
+    expect_mixed_geometry(
+        s, params, [&](double, double) { return params.d_min_m; },
+        [&](double r_i, double r_j) { return margins.parked(r_i, r_j); });
+  }
+  // With a spacing: at least the spacing, and r_i + r_j for pairs of larger robots.
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    RandomSceneDef def = mixed_fleet(40, seed);
+    def.arena_w = def.arena_h = 19.95;
+    def.spacing_m = 1.0;
+    const Scene s = random_scene(def, params);
+    const auto pair = [](double r_i, double r_j) { return std::max(1.0, r_i + r_j); };
+    expect_mixed_geometry(s, params, pair, pair);
+  }
+}
+
+TEST(RandomScene, SpeedAndAccelRangesLeaveTheGeometryAlone) {
+  RandomSceneDef def;
+  def.robots = 12;
+  def.seed = 4;
+  const Scene plain = random_scene(def, Params{});
+  def.speed_range = ValueRange{0.2, 0.5};
+  def.accel_range = ValueRange{0.03, 0.08};
+  const Scene mixed = random_scene(def, Params{});
+  for (std::size_t i = 0; i < plain.robots.size(); ++i) {
+    EXPECT_EQ(plain.robots[i].start, mixed.robots[i].start);
+    EXPECT_EQ(plain.robots[i].goal, mixed.robots[i].goal);
+    EXPECT_EQ(plain.robots[i].heading_deg, mixed.robots[i].heading_deg);
+  }
+  // The same seed gives the same fleet.
+  EXPECT_EQ(format_scene(mixed), format_scene(random_scene(def, Params{})));
+}
+
+TEST(RandomScene, SmallAccelerationsLowerAMin) {
+  RandomSceneDef def;
+  def.robots = 20;
+  def.accel_range = ValueRange{0.002, 0.004};  // below the default a_min 0.005
+  const Scene s = random_scene(def, Params{});
+  for (const RobotSpec& r : s.robots) {
+    ASSERT_TRUE(r.model.a_max && r.model.a_min);
+    EXPECT_EQ(*r.model.a_min, *r.model.a_max);
+  }
+  EXPECT_NO_THROW(validate_scene(s, Params{}, s.name));
+}
+
+TEST(RandomScene, AllDefaultValuesWriteNoKeys) {
+  RandomSceneDef def;
+  def.radius_range_m = ValueRange{0.5, 0.5};
+  def.speed_range = ValueRange{0.3, 0.3};
+  const Scene s = random_scene(def, Params{});
+  for (const RobotSpec& r : s.robots) EXPECT_EQ(r.model, RobotModelOverrides{});
+  EXPECT_EQ(format_scene(s), format_scene(random_scene(RandomSceneDef{}, Params{})));
+}
+
+TEST(RandomScene, BadRangesNameTheOption) {
+  RandomSceneDef def;
+  def.radius_range_m = ValueRange{0.8, 0.3};
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "radius-range", "[0.8, 0.3] is empty");
+  def.radius_range_m = ValueRange{0.3, 1.7};  // d_min_m 3.2 must exceed 2 radius_m
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "radius-range", "1.7", "d_min_m");
+  def.radius_range_m = ValueRange{0.0, 0.5};
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "radius-range", "radius_m", "range");
+  def = RandomSceneDef{};
+  def.speed_range = ValueRange{0.05, 0.3};  // below approach_min_speed 0.1
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "speed-range", "0.05", "approach_min_speed");
+  def = RandomSceneDef{};
+  def.accel_range = ValueRange{0.03, 20.0};
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "accel-range", "20", "a_max");
+  def = RandomSceneDef{};
+  def.spacing_m = 0.5;
+  def.radius_range_m = ValueRange{0.3, 0.8};
+  EXPECT_SCENE_ERROR(random_scene(def, Params{}), "spacing", "0.6 m of the smallest robots");
+}
+
+// Issue 23 counted 37 of 60 mixed scenes made by hand as invalid; every generated one must load.
+TEST(RandomScene, EveryGeneratedMixedSceneLoadsAndValidates) {
+  const Params params;
+  int scenes = 0;
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    for (RandomSceneDef def :
+         {mixed_fleet(10, seed), mixed_fleet(16, seed), mixed_fleet(32, seed)}) {
+      if (def.robots == 32) {
+        def.arena_w = def.arena_h = 19.95;
+        def.spacing_m = 1.6;
+        def.speed = 0.2;  // within every drawn v_max
+      }
+      SCOPED_TRACE(std::to_string(def.robots) + " robots, seed " + std::to_string(seed));
+      const Scene s = random_scene(def, params);
+      const Scene loaded = parse_scene(format_scene(s), s.name);
+      ASSERT_NO_THROW(validate_scene(loaded, resolve_params(loaded, Preset::safe, s.name), s.name));
+      ASSERT_EQ(format_scene(loaded), format_scene(s));
+      ++scenes;
+    }
+  }
+  EXPECT_EQ(scenes, 900);
 }
 
 TEST(CircleScene, AutomaticRadiusAndArena) {

@@ -126,6 +126,15 @@ TEST_F(Cli, CommandLineValues) {
   expect_rejected({"scene", "random", "--robots", "200", "--density", "0.3", "--spacing", "1.6"},
                   {"200 starts at least 1.6 m apart", "too dense"});
   expect_usage_error({"scene", "random", "--density", "0.1", "--arena", "20", "20"}, "--arena");
+  expect_rejected({"scene", "random", "--radius-range", "0.8", "0.3"},
+                  {"--radius-range: the range [0.8, 0.3] is empty"});
+  expect_rejected({"scene", "random", "--speed-range", "0.05", "0.3"},
+                  {"--speed-range: 0.05", "approach_min_speed"});
+  expect_rejected({"scene", "random", "--accel-range", "0.01", "11"}, {"--accel-range: 11"});
+  expect_rejected({"scene", "swap", "--robots", "1"}, {"--robots 1", "[2, 200000]"});
+  expect_rejected({"scene", "flows", "--spacing", "0.5", "--out", work("s.json")},
+                  {"--spacing: 0.5 m is less than 2 * radius_m"});
+  expect_rejected({"scene", "antipodal", "--spacing", "6e5"}, {"arena", "(0, 1e6]"});
   expect_rejected({"scene", "circle", "--robots", "1"}, {"--robots 1", "[2, 200000]"});
   expect_rejected({"scene", "show", "nosuch"}, {"nosuch"});
   expect_rejected({"train", "--population", "-1"}, {"population", "[2, 100000]"});
@@ -227,6 +236,30 @@ TEST_F(Cli, InstalledProgramRunsFromThePrefix) {
   EXPECT_NE(read_all(prefix / "r.json").find("\"format\": \"multinav-report/1\""),
             std::string::npos);
   EXPECT_NE(read_all(prefix / "p.svg").find("<svg"), std::string::npos);
+}
+
+// Issues 23 and 25: what `scene` generates, `scene check` accepts as it is written.
+TEST_F(Cli, GeneratedScenesPassTheCheck) {
+  const std::vector<std::vector<std::string>> commands{
+      {"random", "--robots", "32", "--arena", "19.95", "19.95", "--spacing", "2.0"},
+      {"random", "--robots", "64", "--density", "0.16", "--spacing", "1.6", "--seed", "3"},
+      {"random", "--robots", "10", "--radius-range", "0.3", "0.8", "--speed-range", "0.2", "0.5",
+       "--accel-range", "0.03", "0.08"},
+      {"swap", "--robots", "12"},
+      {"flows", "--robots", "10", "--spacing", "1.6"},
+      {"antipodal", "--robots", "8"},
+      {"circle", "--robots", "48", "--spacing", "2"}};
+  for (const std::vector<std::string>& command : commands) {
+    std::vector<std::string> args{"scene"};
+    args.insert(args.end(), command.begin(), command.end());
+    const std::string file = work(command[0] + ".json");
+    args.insert(args.end(), {"--out", file});
+    const ProcessResult made = run(args);
+    ASSERT_EQ(made.status, 0) << made.err;
+    const ProcessResult check = run({"scene", "check", file});
+    EXPECT_EQ(check.status, 0) << command[0] << ": " << check.err;
+    EXPECT_NE(check.out.find(": ok ("), std::string::npos) << check.out;
+  }
 }
 
 // Issue 28: run's per-robot table is bounded (the report has every robot), --quiet keeps the
