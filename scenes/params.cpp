@@ -53,9 +53,11 @@ constexpr std::array kRows{
     ParamRow{{"horizon_s", "s",
               "Look-ahead of the critical test and of path checks. safe: 8, paper: = dT."},
              Real<Params>{&Params::horizon_s, 0.1, 240}},
-    ParamRow{
-        {"time_limit_s", "s", "Simulated time after which robots not yet arrived have failed."},
-        Real<Params>{&Params::time_limit_s, 1, 1e6}},
+    ParamRow{{"time_limit_s", "s",
+              "Simulated time after which robots not yet arrived have failed. Unless the scene or "
+              "--param sets it, a run's limit is max(this, 3 x the scene's longest straight-line "
+              "time)."},
+             Real<Params>{&Params::time_limit_s, 1, kMaxTimeLimitS}},
     ParamRow{{"physics_hz", "Hz", "Box2D sub-step rate."},
              Real<Params>{&Params::physics_hz, 10, 1000}},
     ParamRow{{"velocity_iterations", "", "Box2D velocity iterations per sub-step."},

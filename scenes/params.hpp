@@ -27,13 +27,22 @@ enum class OnViolation { stop, turn_in_place };
 enum class ApproachProfile { uniform, fastest };
 enum class RestTurn { in_place, arc };
 
+/// A run's automatic time limit, in multiples of its scene's longest straight-line time (the
+/// fastest time of its farthest robot alone): room for detours and waiting, so that no valid scene
+/// is unfinishable by its time limit alone [ours].
+inline constexpr double kTimeLimitPerStraightTime = 3.0;
+/// Largest time_limit_s [s].
+inline constexpr double kMaxTimeLimitS = 1e6;
+
 struct Params {
   // --- time (SPEC 2) ---
   /// Planning interval dT [s]. safe: 2, paper: 16.
   double dt_s = 2.0;
   /// Look-ahead of the critical test and of path checks [s]. safe: 8, paper: = dT.
   double horizon_s = 8.0;
-  /// Simulated time after which robots not yet arrived have failed [s].
+  /// Simulated time after which robots not yet arrived have failed [s]. Unless a scene or the
+  /// command line sets it, a run's limit follows its scene: max(this, kTimeLimitPerStraightTime
+  /// times the scene's longest straight-line time) (params_in_force, issue 25) [ours].
   double time_limit_s = 640.0;
   /// Box2D sub-step rate [Hz].
   double physics_hz = 60.0;

@@ -1,5 +1,6 @@
 #include "coordination/studies/experiment.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <exception>
 #include <memory>
@@ -8,6 +9,7 @@
 #include <stdexcept>
 
 #include "coordination/run.hpp"
+#include "engine/trajectory.hpp"
 #include "scenes/foundation/parallel.hpp"
 #include "scenes/foundation/rng.hpp"
 
@@ -43,7 +45,23 @@ Params params_in_force(const Scene& scene, const std::string& source, Preset pre
     throw InputError(source, "parameters in force (" + given + ")", problem);
   }
   validate_scene(scene, params, source);
+  const bool limit_given = (scene.params.is_object() && scene.params.contains("time_limit_s")) ||
+                           std::any_of(overrides.begin(), overrides.end(),
+                                       [](const auto& o) { return o.first == "time_limit_s"; });
+  if (!limit_given) params.time_limit_s = scene_time_limit_s(scene, params);
   return params;
+}
+
+double scene_time_limit_s(const Scene& scene, const Params& params) {
+  const std::vector<RobotModel> models = robot_models(scene, params, scene.name);
+  double longest_s = 0.0;
+  for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    const RobotSpec& r = scene.robots[i];
+    longest_s =
+        std::max(longest_s, straight_line_time((r.goal - r.start).norm(), r.speed, models[i]));
+  }
+  return std::min(std::max(params.time_limit_s, kTimeLimitPerStraightTime * longest_s),
+                  kMaxTimeLimitS);
 }
 
 std::vector<ExperimentScene> random_experiment_scenes(int count, int robots, std::uint64_t seed) {

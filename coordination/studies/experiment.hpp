@@ -84,9 +84,17 @@ struct JobResult {
 
 /// The parameters one run uses: the preset, then the planner's declared defaults (when given),
 /// then the scene's params, then `overrides` (`--param`); checks them and validates the scene
-/// against them. Throws InputError naming the override ("--param dt_s: ...") or `source`.
+/// against them. Unless the scene's params or `overrides` set time_limit_s, the limit follows the
+/// scene (scene_time_limit_s). Throws InputError naming the override ("--param dt_s: ...") or
+/// `source`.
 Params params_in_force(const Scene& scene, const std::string& source, Preset preset,
                        const Planner* planner, const ParamOverrides& overrides);
+
+/// The time limit that follows a scene [s]: max(params.time_limit_s, kTimeLimitPerStraightTime
+/// times the longest straight-line time of its robots, each with its own model), at most the
+/// parameter's upper limit. The paper's density (19.95 m, 8 robots: at most about 100 s each)
+/// keeps params.time_limit_s (640 s).
+double scene_time_limit_s(const Scene& scene, const Params& params);
 
 /// Checks the spec before anything runs: non-empty, duplicate-free lists, known planners, every
 /// scene valid under every preset with the overrides and within the run budget (estimate_run_cost;

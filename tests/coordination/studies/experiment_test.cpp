@@ -9,6 +9,8 @@
 #include "coordination/result_fields.hpp"
 #include "coordination/studies/experiment_format.hpp"
 #include "coordination/studies/experiment_summary.hpp"
+#include "engine/trajectory.hpp"
+#include "scenes/robot_model.hpp"
 
 namespace multinav {
 namespace {
@@ -276,6 +278,51 @@ TEST(Experiment, BadInputIsRejectedBeforeAnythingRuns) {
   spec.scenes.push_back({bad, "broken.json"});
   expect_invalid(spec, "broken.json");
   EXPECT_THROW(run_experiment(small_spec(false), 0), std::invalid_argument);
+}
+
+// Issue 25: a valid scene is never unfinishable by its time limit alone. The limit follows the
+// scene, 3 times its longest straight-line time, with the preset's 640 s as the floor, unless
+// the scene or --param sets it.
+TEST(ParamsInForce, TheTimeLimitFollowsTheScene) {
+  // The paper's density keeps 640 s (its longest straight line is far below 640 / 3 s).
+  const Scene paper = builtin_scene("paper-3");
+  EXPECT_EQ(params_in_force(paper, "p.json", Preset::safe, nullptr, {}).time_limit_s, 640.0);
+  // Two robots 400 m apart: 400 / 0.3 plus the time to accelerate and brake, times 3.
+  Scene far;
+  far.name = "far";
+  far.arena_w = 420.0;
+  far.arena_h = 10.0;
+  RobotSpec a;
+  a.id = 1;
+  a.start = Vec2(5.0, 5.0);
+  a.goal = Vec2(405.0, 5.0);
+  RobotSpec b = a;
+  b.id = 2;
+  b.start = Vec2(5.0, 2.0);
+  b.goal = Vec2(55.0, 2.0);
+  far.robots = {a, b};
+  const RobotModel model = default_robot_model(preset_params(Preset::safe));
+  const double longest = straight_line_time(400.0, 0.0, model);
+  EXPECT_GT(longest, 400.0 / 0.3);
+  const Params auto_limit = params_in_force(far, "far.json", Preset::safe, nullptr, {});
+  EXPECT_DOUBLE_EQ(auto_limit.time_limit_s, 3.0 * longest);
+  EXPECT_DOUBLE_EQ(scene_time_limit_s(far, preset_params(Preset::safe)), 3.0 * longest);
+  // A robot's own model counts: at half the speed it takes about twice as long.
+  far.robots[0].model.v_max = 0.15;
+  EXPECT_GT(params_in_force(far, "far.json", Preset::safe, nullptr, {}).time_limit_s,
+            1.9 * auto_limit.time_limit_s);
+  // Set by --param or by the scene: used as given, even below the floor or the straight line.
+  EXPECT_EQ(
+      params_in_force(far, "far.json", Preset::safe, nullptr, {{"time_limit_s", 100}}).time_limit_s,
+      100.0);
+  far.params = {{"time_limit_s", 50}};
+  EXPECT_EQ(params_in_force(far, "far.json", Preset::safe, nullptr, {}).time_limit_s, 50.0);
+  // Never beyond the parameter's limit.
+  Params slow = preset_params(Preset::safe);
+  slow.v_max = 1e-4;
+  slow.approach_min_speed = 0.0;
+  far.params = nlohmann::json::object();
+  EXPECT_EQ(scene_time_limit_s(far, slow), kMaxTimeLimitS);
 }
 
 // run, compare and the Python bindings resolve parameters through params_in_force, so an
