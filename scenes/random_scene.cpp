@@ -56,10 +56,14 @@ void check_params_or_throw(const Params& params, const std::string& name) {
 struct Spacing {
   /// The distance for every pair [m], or 0.
   double floor_m = 0.0;
-  /// The distance kept over r_i + r_j [m]: the parked margin for goals by default, else 0.
-  double margin_m = 0.0;
+  /// Whether the pair also keeps its parked clearance (goals by default).
+  bool parked = false;
+  ClearanceMargins margins;
 
-  double pair_m(double r_i, double r_j) const { return std::max(floor_m, r_i + r_j + margin_m); }
+  double pair_m(double r_i, double r_j) const {
+    const double d = std::max(floor_m, r_i + r_j);
+    return parked ? std::max(d, margins.parked(r_i, r_j)) : d;
+  }
 };
 
 /// `radii.size()` points, point i uniform in [2 r_i, W - 2 r_i] x [2 r_i, H - 2 r_i], rounded to
@@ -227,8 +231,9 @@ Scene random_scene(const RandomSceneDef& def, const Params& params) {
                      " m leaves no room 2 * radius_m = " + number_text(lo) + " m from the walls");
   }
 
-  Spacing start_spacing{params.d_min_m, 0.0};
-  Spacing goal_spacing{0.0, std::max(0.0, clearance_margins(params).parked_margin_m())};
+  const ClearanceMargins margins = clearance_margins(params);
+  Spacing start_spacing{params.d_min_m, false, margins};
+  Spacing goal_spacing{0.0, true, margins};
   if (def.spacing_m) {
     const double spacing = *def.spacing_m;
     const double contact = 2.0 * smallest_radius_m;
@@ -243,7 +248,7 @@ Scene random_scene(const RandomSceneDef& def, const Params& params) {
                            ": robots that close would overlap");
     }
     // Pairs of larger robots keep at least r_i + r_j (Spacing::pair_m).
-    start_spacing = goal_spacing = Spacing{spacing, 0.0};
+    start_spacing = goal_spacing = Spacing{spacing, false, margins};
   }
 
   Rng rng(def.seed);

@@ -356,7 +356,7 @@ TEST(RandomScene, MixedFleetPlacesEachRobotWithItsOwnRadius) {
     const Scene s = random_scene(mixed_fleet(10, seed), params);
     expect_mixed_geometry(
         s, params, [&](double, double) { return params.d_min_m; },
-        [&](double r_i, double r_j) { return margins.parked(r_i, r_j); });
+        [&](double r_i, double r_j) { return std::max(r_i + r_j, margins.parked(r_i, r_j)); });
   }
   // With a spacing: at least the spacing, and r_i + r_j for pairs of larger robots.
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
