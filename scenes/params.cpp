@@ -55,7 +55,7 @@ constexpr std::array kRows{
              Real<Params>{&Params::horizon_s, 0.1, 240}},
     ParamRow{{"time_limit_s", "s",
               "Simulated time after which robots not yet arrived have failed. Unless the scene or "
-              "--param sets it, a run's limit is max(this, 3 x the scene's longest straight-line "
+              "--param sets it, a run's limit is max(this, 2 x the scene's longest straight-line "
               "time)."},
              Real<Params>{&Params::time_limit_s, 1, kMaxTimeLimitS}},
     ParamRow{{"physics_hz", "Hz", "Box2D sub-step rate."},

@@ -29,8 +29,11 @@ enum class RestTurn { in_place, arc };
 
 /// A run's automatic time limit, in multiples of its scene's longest straight-line time (the
 /// fastest time of its farthest robot alone): room for detours and waiting, so that no valid scene
-/// is unfinishable by its time limit alone [ours].
-inline constexpr double kTimeLimitPerStraightTime = 3.0;
+/// is unfinishable by its time limit alone. Measured: in the 1000-robot scene at the paper's
+/// density, every robot that arrives does so within 1.5 times; the 640 s floor covers small
+/// crowded scenes; 3 times would raise the run's memory bound there past the default budget
+/// (coordination/cost.hpp) [ours].
+inline constexpr double kTimeLimitPerStraightTime = 2.0;
 /// Largest time_limit_s [s].
 inline constexpr double kMaxTimeLimitS = 1e6;
 

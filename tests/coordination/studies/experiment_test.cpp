@@ -281,13 +281,13 @@ TEST(Experiment, BadInputIsRejectedBeforeAnythingRuns) {
 }
 
 // Issue 25: a valid scene is never unfinishable by its time limit alone. The limit follows the
-// scene, 3 times its longest straight-line time, with the preset's 640 s as the floor, unless
+// scene, twice its longest straight-line time, with the preset's 640 s as the floor, unless
 // the scene or --param sets it.
 TEST(ParamsInForce, TheTimeLimitFollowsTheScene) {
   // The paper's density keeps 640 s (its longest straight line is far below 640 / 3 s).
   const Scene paper = builtin_scene("paper-3");
   EXPECT_EQ(params_in_force(paper, "p.json", Preset::safe, nullptr, {}).time_limit_s, 640.0);
-  // Two robots 400 m apart: 400 / 0.3 plus the time to accelerate and brake, times 3.
+  // Two robots 400 m apart: 400 / 0.3 plus the time to accelerate and brake, times 2.
   Scene far;
   far.name = "far";
   far.arena_w = 420.0;
@@ -305,8 +305,9 @@ TEST(ParamsInForce, TheTimeLimitFollowsTheScene) {
   const double longest = straight_line_time(400.0, 0.0, model);
   EXPECT_GT(longest, 400.0 / 0.3);
   const Params auto_limit = params_in_force(far, "far.json", Preset::safe, nullptr, {});
-  EXPECT_DOUBLE_EQ(auto_limit.time_limit_s, 3.0 * longest);
-  EXPECT_DOUBLE_EQ(scene_time_limit_s(far, preset_params(Preset::safe)), 3.0 * longest);
+  EXPECT_EQ(kTimeLimitPerStraightTime, 2.0);
+  EXPECT_DOUBLE_EQ(auto_limit.time_limit_s, 2.0 * longest);
+  EXPECT_DOUBLE_EQ(scene_time_limit_s(far, preset_params(Preset::safe)), 2.0 * longest);
   // A robot's own model counts: at half the speed it takes about twice as long.
   far.robots[0].model.v_max = 0.15;
   EXPECT_GT(params_in_force(far, "far.json", Preset::safe, nullptr, {}).time_limit_s,
