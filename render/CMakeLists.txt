@@ -19,6 +19,7 @@ target_link_libraries(multinav_stb INTERFACE ${STB_LIBRARY})
 # The report reader on its own, without OSMesa, so the HTML viewer (render/viewer) can use it.
 multinav_add_library(multinav_report
   SOURCES report_view.cpp
+          report_csv.cpp
   PUBLIC multinav_scenes nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:multinav_options>)
 

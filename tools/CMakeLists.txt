@@ -16,6 +16,8 @@ target_sources(multinav_cli PRIVATE cmd_train.cpp)
 target_sources(multinav_cli PRIVATE cmd_compare.cpp)
 # multinav view and run --view (issue 11): the HTML viewer, which needs no OSMesa.
 target_sources(multinav_cli PRIVATE cmd_view.cpp)
+# multinav export (issue 28): CSV tables of a report.
+target_sources(multinav_cli PRIVATE cmd_export.cpp)
 target_link_libraries(multinav_cli PUBLIC multinav_viewer)
 # Python bindings (issue 12), when pybind11 is installed (Debian: pybind11-dev).
 if(MULTINAV_WITH_PYTHON)

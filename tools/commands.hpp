@@ -13,5 +13,6 @@ void register_render(CLI::App& app, int& exit_code);
 void register_train(CLI::App& app, int& exit_code);
 void register_compare(CLI::App& app, int& exit_code);
 void register_view(CLI::App& app, int& exit_code);
+void register_export(CLI::App& app, int& exit_code);
 
 }  // namespace multinav::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   multinav::cli::register_train(app, exit_code);
   multinav::cli::register_compare(app, exit_code);
   multinav::cli::register_view(app, exit_code);
+  multinav::cli::register_export(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

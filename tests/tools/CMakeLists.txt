@@ -22,3 +22,5 @@ endif()
 multinav_add_test(cost_bound_test cost_bound_test.cpp LIBS multinav_studies nlohmann_json::nlohmann_json)
 target_compile_definitions(cost_bound_test PRIVATE MULTINAV_EXE="$<TARGET_FILE:multinav>")
 add_dependencies(cost_bound_test multinav)
+# cli_test checks `multinav export`'s headers against the column tables (render/report_csv.hpp).
+target_link_libraries(cli_test PRIVATE multinav_report)

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "process_util.hpp"
+#include "render/report_csv.hpp"
 #include "scenes/foundation/version.hpp"
 
 namespace multinav::test {
@@ -211,6 +213,114 @@ TEST_F(Cli, ImageFormatsFollowTheExtension) {
   EXPECT_NE(read_all(work_ / "a.Svg").find("<svg"), std::string::npos);
   ASSERT_EQ(run({"render", report, "--plot", work("a.pdf")}).status, 0);
   EXPECT_EQ(read_all(work_ / "a.pdf").substr(0, 5), "%PDF-");
+}
+
+// Issue 28: `multinav export` writes a report's paths, decisions and contacts as CSV: one row per
+// path sample, decision and contact of the report, the header of the column table, speeds that
+// follow from the positions, and the same bytes for the same report.
+TEST_F(Cli, ExportWritesTheReportAsCsv) {
+  const std::string report = in("r.json");
+  // Straight driving head-on without coordination (Strategy 1) ends in a contact, so the run has
+  // contacts to export as well as paths and decisions.
+  ASSERT_EQ(run({"run", "head-on", "--planner", "straight", "--strategy", "1", "--quiet",
+                 "--no-timings", "--report", report})
+                .status,
+            1);
+  const nlohmann::json doc = nlohmann::json::parse(read_all(report));
+  const ProcessResult r = run({"export", report, "--csv", work("p.csv"), "--decisions-csv",
+                               work("d.csv"), "--contacts-csv", work("c.csv")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote " + work("c.csv")), std::string::npos) << r.out;
+
+  const auto rows = [](const std::string& text) {
+    std::vector<std::vector<std::string>> table;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      std::vector<std::string> cells;
+      std::size_t from = 0;
+      for (std::size_t comma; (comma = line.find(',', from)) != std::string::npos;) {
+        cells.push_back(line.substr(from, comma - from));
+        from = comma + 1;
+      }
+      cells.push_back(line.substr(from));
+      table.push_back(cells);
+    }
+    return table;
+  };
+  const auto header = [](auto columns) {
+    std::vector<std::string> names;
+    for (const auto& c : columns) names.emplace_back(c.name);
+    return names;
+  };
+  const auto paths = rows(read_all(work_ / "p.csv"));
+  const auto decisions = rows(read_all(work_ / "d.csv"));
+  const auto contacts = rows(read_all(work_ / "c.csv"));
+  ASSERT_FALSE(paths.empty());
+  ASSERT_FALSE(decisions.empty());
+  ASSERT_FALSE(contacts.empty());
+  EXPECT_EQ(paths[0], header(render::path_columns()));
+  EXPECT_EQ(decisions[0], header(render::decision_columns()));
+  EXPECT_EQ(contacts[0], header(render::contact_columns()));
+  EXPECT_EQ(paths[0],
+            (std::vector<std::string>{"robot", "t_s", "x_m", "y_m", "heading_deg", "speed_m_s"}));
+
+  std::size_t samples = 0;
+  for (const auto& robot : doc["robots"]) samples += robot["path"].size();
+  EXPECT_EQ(paths.size() - 1, samples);
+  EXPECT_EQ(decisions.size() - 1, doc["decisions"].size());
+  ASSERT_GT(doc["contacts"].size(), 0u);
+  EXPECT_EQ(contacts.size() - 1, doc["contacts"].size());
+  for (std::size_t i = 1; i < contacts.size(); ++i) {
+    const auto& c = doc["contacts"][i - 1];
+    EXPECT_EQ(std::stoi(contacts[i][1]), c["a"].get<int>());
+    EXPECT_EQ(contacts[i][2], c["b"].is_string() ? "wall" : std::to_string(c["b"].get<int>()));
+  }
+
+  // Rows follow the report's samples; each speed is the central difference of the CSV's own
+  // positions (one-sided at the ends), and before the first contact no robot beats v_max by more
+  // than Box2D's tracking.
+  const double first_contact_s = doc["contacts"][0]["t"].get<double>();
+  const double v_max = doc["params"]["v_max"].get<double>();
+  std::size_t row = 1;
+  for (const auto& robot : doc["robots"]) {
+    const auto& path = robot["path"];
+    const std::size_t n = path.size(), first = row;
+    const auto at = [&](std::size_t i, int column) { return std::stod(paths[first + i][column]); };
+    for (std::size_t i = 0; i < n; ++i, ++row) {
+      ASSERT_EQ(paths[row].size(), 6u);
+      EXPECT_EQ(std::stoi(paths[row][0]), robot["id"].get<int>());
+      for (int k = 0; k < 4; ++k) EXPECT_EQ(at(i, k + 1), path[i][k].get<double>());
+      const std::size_t lo = i == 0 ? 0 : i - 1, hi = i + 1 == n ? i : i + 1;
+      const double speed = n < 2 ? 0.0
+                                 : std::hypot(at(hi, 2) - at(lo, 2), at(hi, 3) - at(lo, 3)) /
+                                       (at(hi, 1) - at(lo, 1));
+      EXPECT_NEAR(at(i, 5), speed, 1e-12 * (1.0 + speed));
+      if (at(hi, 1) < first_contact_s) {
+        EXPECT_LE(at(i, 5), v_max * 1.05) << "row " << row;
+      }
+    }
+  }
+
+  // The same report gives the same bytes.
+  ASSERT_EQ(run({"export", report, "--csv", work("p2.csv")}).status, 0);
+  EXPECT_EQ(read_all(work_ / "p2.csv"), read_all(work_ / "p.csv"));
+}
+
+TEST_F(Cli, ExportRefusesBadRequestsWithoutWriting) {
+  expect_rejected(
+      {"export", in("missing.json"), "--csv", work("p.csv"), "--contacts-csv", work("c.csv")},
+      {"missing.json"});
+  expect_rejected({"export", input("empty.json", "{}"), "--csv", work("p.csv")},
+                  {"empty.json: format: missing"});
+  expect_rejected({"export", input("junk.json", "{\"format\""), "--decisions-csv", work("d.csv")},
+                  {"junk.json", "invalid JSON"});
+  expect_rejected({"export", in("empty.json")}, {"export: nothing to do", "--csv"});
+  expect_rejected(
+      {"export", in("empty.json"), "--csv", work("p.csv"), "--contacts-csv", work("p.csv")},
+      {"every output needs its own file"});
+  expect_rejected({"export", in("empty.json"), "--csv", in("empty.json")}, {"empty.json"});
+  expect_rejected({"export", in("empty.json"), "--csv", work("nofolder/p.csv")},
+                  {"nofolder", "does not exist"});
 }
 
 // Issue 28: `cmake --install` installs the program; it runs from the prefix, outside the build
