@@ -75,11 +75,19 @@ RobotPlan free_plan(const RobotView& robot, const Params& params, const Arena& a
   return plan;
 }
 
-// Right of way in decision rounds: robots in their end game first (they are about to park), then
-// the lower id (the SPEC's tie rule: the higher id yields).
+// Right of way in decision rounds: robots in their end game first (they are about to park); then,
+// when either robot is blocked (coordination/step_aside.hpp), the one nearer its goal: by the id
+// alone, two robots that each stand in the other's way in front of their goals held each other
+// until the time limit, and the one nearer its goal frees the way by parking [ours]; then the
+// lower id (the SPEC's tie rule: the higher id yields).
 bool gives_way(const RobotView& self, const RobotView& other, const Params& params) {
   const bool mine = in_end_game(self, params), theirs = in_end_game(other, params);
   if (mine != theirs) return theirs;
+  const double blocked = params.blocked_after_s;
+  if (blocked > 0.0 && (self.stalled_s >= blocked - 1e-9 || other.stalled_s >= blocked - 1e-9)) {
+    const double d_self = self.goal_distance(), d_other = other.goal_distance();
+    if (d_self != d_other) return d_other < d_self;
+  }
   return other.id < self.id;
 }
 

@@ -107,8 +107,13 @@ double required_clearance(const RobotView& self, const RobotView& other, const P
     // smaller squeeze clearance is kept from it.
     double wanted = margins.path(r_self, r_other);
     if (other.phase == RobotPhase::parked) {
-      wanted =
-          std::min({wanted, margins.squeeze(r_self, r_other), (self.goal - other.state.p).norm()});
+      // Never more than it is from this robot's goal (goals may be r_i + r_j apart), unless
+      // either goal is only a point its robot steps aside to (coordination/step_aside.hpp): a
+      // robot parked there steps further aside instead [ours].
+      const double squeeze = margins.squeeze(r_self, r_other);
+      wanted = std::min(wanted, self.stepping_aside || other.stepping_aside
+                                    ? squeeze
+                                    : std::min(squeeze, (self.goal - other.state.p).norm()));
     }
     return std::min(wanted, now - 1e-6);
   }

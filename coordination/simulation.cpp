@@ -6,6 +6,7 @@
 
 #include "coordination/robot_lifecycle.hpp"
 #include "coordination/route.hpp"
+#include "coordination/step_aside.hpp"
 #include "scenes/foundation/cpu_time.hpp"
 #include "scenes/foundation/parallel.hpp"
 
@@ -56,6 +57,7 @@ struct Simulation::Impl {
                    ? make_box2d_executor(scene.arena(), starts, models, params, pool.get())
                    : make_analytic_executor(scene.arena(), starts, models, params);
     memory.resize(n);
+    crowd = StepAside(robots);
     arrival.assign(n, -1.0);
     paths.resize(n);
     recording.assign(n, 1);
@@ -75,6 +77,19 @@ struct Simulation::Impl {
     context.interval = k;
     const double cpu0 = thread_cpu_seconds();
     const double workers0 = pool ? pool->worker_cpu_seconds() : 0.0;
+    crowd.update(robots, k == 0 ? 0.0 : params.dt_s, params, context.arena);
+    // A robot that stepped aside from its home has not arrived (yet); one that stands on it at
+    // rest has (it parks now).
+    for (int i = 0; i < n; ++i) {
+      const bool home = crowd.at_home(i, robots[i]);
+      if (arrival[i] >= 0.0 && !home) {
+        arrival[i] = -1.0;
+        --parked;
+      } else if (arrival[i] < 0.0 && home) {
+        arrival[i] = t;
+        ++parked;
+      }
+    }
     routes.update(robots, params, context.arena);
     const std::span<const RobotPlan> plans = plan_interval(
         context, robots, memory, options.record_decisions ? &result.decisions : nullptr, workspace);
@@ -109,7 +124,8 @@ struct Simulation::Impl {
                         first_sample = false;
                       });
     for (int i = 0; i < n; ++i) {
-      if (finish_interval(robots[i], memory[i], plans[i], executor->position(i), duration)) {
+      if (finish_interval(robots[i], memory[i], plans[i], executor->position(i), duration) &&
+          crowd.at_home(i, robots[i])) {
         arrival[i] = t0 + plans[i].path.duration();
         ++parked;
       }
@@ -164,6 +180,8 @@ struct Simulation::Impl {
   // Kept between intervals so planning reuses its buffers' capacity.
   IntervalWorkspace workspace;
   RoutePlanner routes;
+  // Homes, progress and stepping aside in crowds.
+  StepAside crowd;
   double t = 0.0;
   int parked = 0;
   bool finished = false;

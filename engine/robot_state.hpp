@@ -40,6 +40,11 @@ struct RobotView {
   Vec2 waypoint = Vec2::Zero();
   /// Length of that route from the waypoint on to the goal [m]; 0 without a waypoint.
   double route_rest_m = 0.0;
+  /// Time since the robot last came closer to its goal [s] (coordination/step_aside.hpp) [ours].
+  double stalled_s = 0.0;
+  /// Whether `goal` is not the robot's home but a point beside a blocked robot's way that it steps
+  /// aside to (coordination/step_aside.hpp) [ours].
+  bool stepping_aside = false;
 
   /// The velocity others assume this robot keeps (zero when parked).
   Vec2 velocity() const { return phase == RobotPhase::parked ? Vec2::Zero() : state.velocity(); }

@@ -118,6 +118,11 @@ constexpr std::array kRows{
               "heads for the next waypoint of the shortest route around them; 0: none. "
               "safe: 1.4, paper: 0."},
              Real<Params>{&Params::route_clearance_m, 0, 10}},
+    ParamRow{{"blocked_after_s", "s",
+              "A robot no closer to its goal for this long is blocked: right of way goes to the "
+              "robot nearer its goal, and parked robots in its way step aside; 0: never. "
+              "safe: 30, paper: 0."},
+             Real<Params>{&Params::blocked_after_s, 0, 1e6}},
     ParamRow{{"approach_sees_others", "",
               "Whether robots in final approach keep watching for critical robots (safe) "
               "or drive in blindly (paper)."},
@@ -228,6 +233,7 @@ Params preset_params(Preset preset) {
     params.rest_turn = RestTurn::in_place;
     params.path_clearance_m = 3.2;
     params.route_clearance_m = 0.0;
+    params.blocked_after_s = 0.0;
   }
   return params;
 }

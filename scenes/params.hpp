@@ -108,6 +108,11 @@ struct Params {
   /// (coordination/route.hpp); 0: none. safe: 1.4 (squeeze_clearance_m, kept from parked robots,
   /// plus 0.2 for the route grid), paper: 0 [m]. [ours]
   double route_clearance_m = 1.4;
+  /// A robot that has come no closer to its goal for this long is blocked [s]: in a conflict with
+  /// it, right of way goes to the robot nearer its goal, and parked robots in its way step aside
+  /// and come back once it has passed (coordination/step_aside.hpp); 0: never. safe: 30,
+  /// paper: 0. [ours]
+  double blocked_after_s = 30.0;
   /// Whether robots in final approach keep watching for critical robots (safe) or drive in
   /// blindly (paper).
   bool approach_sees_others = true;

@@ -16,3 +16,5 @@ multinav_add_test(result_fields_test result_fields_test.cpp LIBS multinav_coordi
 add_subdirectory(studies)
 # Mixed fleets (issue 23): each robot its own size and limits.
 multinav_add_test(fleet_test fleet_test.cpp LIBS multinav_coordination)
+# Crowds (issue 25): progress, stepping aside, runs that need it.
+multinav_add_test(step_aside_test step_aside_test.cpp LIBS multinav_coordination)

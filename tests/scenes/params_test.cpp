@@ -54,6 +54,7 @@ TEST(Presets, PaperChangesExactlyTheDocumentedFields) {
   EXPECT_EQ(paper.rest_turn, RestTurn::in_place);
   EXPECT_EQ(paper.path_clearance_m, paper.d_min_m);
   EXPECT_EQ(paper.route_clearance_m, 0.0);
+  EXPECT_EQ(paper.blocked_after_s, 0.0);
 
   const json safe_json = params_to_json(preset_params(Preset::safe));
   const json paper_json = params_to_json(paper);
@@ -67,7 +68,8 @@ TEST(Presets, PaperChangesExactlyTheDocumentedFields) {
                                                "approach_profile",
                                                "rest_turn",
                                                "path_clearance_m",
-                                               "route_clearance_m"};
+                                               "route_clearance_m",
+                                               "blocked_after_s"};
   std::set<std::string> changes;
   for (const auto& [key, value] : safe_json.items()) {
     if (paper_json.at(key) != value) changes.insert(key);
@@ -118,6 +120,7 @@ TEST(ParamTable, ListsEveryFieldInOrder) {
                                           "path_clearance_m",
                                           "squeeze_clearance_m",
                                           "route_clearance_m",
+                                          "blocked_after_s",
                                           "approach_sees_others",
                                           "yield_to_parked",
                                           "hysteresis_s",
