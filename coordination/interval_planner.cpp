@@ -110,6 +110,8 @@ struct RobotWork {
   /// The plan changed since the book last sampled it (the rounds and the braking passes
   /// re-sample only those).
   bool stale = true;
+  /// The robot it gave way to last (RobotPlan::gave_way_to).
+  int gave_way_to = -1;
 };
 
 // The decision rounds' own per-robot flags, scanned in full every round: compact arrays, not
@@ -191,6 +193,10 @@ class IntervalPhases {
     record_strategy_decisions();
     run_decision_rounds();
     if (scored_ && context_.strategy == Strategy::two) brake_where_unsafe();
+    for (int i = 0; i < n_; ++i) {
+      plans_[i].critical = work_[i].critical.critical;
+      plans_[i].gave_way_to = work_[i].gave_way_to;
+    }
   }
 
  private:
@@ -283,6 +289,7 @@ class IntervalPhases {
         const bool yields = mine > theirs || (mine == theirs && robots_[i].id > robots_[j].id);
         w.role = yields ? Role::partial : Role::zero;
       }
+      if (w.role == Role::partial) w.gave_way_to = j;
     }
   }
 
@@ -450,6 +457,7 @@ class IntervalPhases {
         flags.touched[i] = repicked || next_stuck != w.stuck;
         w.stuck = next_stuck;
         if (!repicked) continue;
+        w.gave_way_to = flags.repick[i].critical;
         changed = true;
         if (decisions_) decisions_->push_back(flags.repick[i]);
       }
@@ -523,6 +531,7 @@ class IntervalPhases {
         flags.just_changed[i] = flags.threat[i] >= 0 || flags.changed[i];
         if (flags.changed[i]) {
           flags.repicked[i] = 1;
+          work_[i].gave_way_to = flags.repick[i].critical;
           book_.set(i, plans_[i].path);
           if (decisions_) decisions_->push_back(flags.repick[i]);
           continue;
@@ -530,6 +539,7 @@ class IntervalPhases {
         if (flags.threat[i] < 0) continue;
         const RobotView& robot = robots_[i];
         flags.braked[i] = 1;
+        work_[i].gave_way_to = flags.threat[i];
         plans_[i].path = stop_path(i);
         plans_[i].approach = false;
         plans_[i].choice = {};

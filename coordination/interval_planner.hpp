@@ -53,7 +53,20 @@ struct RobotPlan {
   int violations = 0;
   /// The choice, for the next interval's hysteresis (scored coordination).
   PreviousChoice choice;
+  /// Whom the robot met in this interval's decisions (robot indices, -1: none), recorded for the
+  /// progress monitor (coordination/progress.hpp); they change no decision. `critical`: its most
+  /// critical robot (phase 1); `gave_way_to`: the robot it gave way to last (the one it yielded
+  /// to by its role, re-picked against in a decision round, or braked or re-picked for in the
+  /// last line of defence).
+  int critical = -1;
+  int gave_way_to = -1;
 };
+
+/// The robot that blocked a robot in an interval: the one it gave way to, else its most critical
+/// robot (-1: neither).
+inline int blocker_of(const RobotPlan& plan) {
+  return plan.gave_way_to >= 0 ? plan.gave_way_to : plan.critical;
+}
 
 /// Per-robot memory the run keeps between intervals.
 struct RobotMemory {

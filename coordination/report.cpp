@@ -31,7 +31,7 @@ nlohmann::json report_to_json(const Scene& scene, const Params& params, const Re
   report["preset"] = std::string(preset_name(header.preset));
   report["params"] = params_to_json(params, header.planner);
   for (const ResultField& field : result_fields()) {
-    if (field.has(kInReport)) {
+    if (field.has(kInReport) && result_written(field, result)) {
       report[std::string(field.name)] = result_json(field, result, header.timings);
     }
   }

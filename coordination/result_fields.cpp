@@ -16,12 +16,16 @@ ResultValue ratio_value(const RunResult& r) {
   return travel_time_ratio(r);
 }
 
+ResultValue stuck_value(const RunResult& r) {
+  return stuck_json(r);
+}
+
 constexpr std::uint8_t kEverywhere = kInReport | kInCompareJob | kInPaperTable;
 constexpr std::uint8_t kReportAndJobs = kInReport | kInCompareJob;
 
 // The names are those the outputs have always had: compare's json calls intervals_run
 // "intervals", and its tables say "all arrived" for all_reached (docs/report-format.md).
-constexpr std::array<ResultField, 15> kResultFields{{
+constexpr std::array<ResultField, 16> kResultFields{{
     {"collision_free", &RunResult::collision_free, kReportAndJobs},
     {"total_travel_time_s",
      &RunResult::total_travel_time_s,
@@ -49,6 +53,7 @@ constexpr std::array<ResultField, 15> kResultFields{{
     {"max_tracking_error_m", &RunResult::max_tracking_error_m},
     {"end_time_s", &RunResult::end_time_s},
     {"intervals_run", &RunResult::intervals_run, kReportAndJobs, {}, "intervals"},
+    {"stuck", &stuck_value, kInReport | kOmitWhenEmpty},
 }};
 
 }  // namespace
@@ -76,6 +81,13 @@ nlohmann::json result_json(const ResultField& field, const RunResult& result, bo
   return std::visit([](auto v) { return nlohmann::json(v); }, value);
 }
 
+bool result_written(const ResultField& field, const RunResult& result) {
+  if (!field.has(kOmitWhenEmpty)) return true;
+  const ResultValue value = result_value(field, result);
+  const nlohmann::json* list = std::get_if<nlohmann::json>(&value);
+  return list == nullptr || !list->empty();
+}
+
 int total_violations(const RunResult& result) {
   int violations = 0;
   for (const RobotResult& r : result.robots) violations += r.violations;
@@ -86,6 +98,27 @@ double travel_time_ratio(const RunResult& result) {
   return result.straight_line_time_sum_s > 0.0
              ? result.total_travel_time_s / result.straight_line_time_sum_s
              : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace multinav
+
+namespace multinav {
+
+nlohmann::json stuck_json(const RunResult& result) {
+  nlohmann::json out = nlohmann::json::array();
+  const auto id_of = [&](int index) { return result.robots[index].id; };
+  for (const StuckRobot& s : result.stuck) {
+    nlohmann::json behind = nlohmann::json::array();
+    for (const int b : s.behind) behind.push_back(id_of(b));
+    out.push_back(
+        {{"id", id_of(s.robot)},
+         // Rounded as the report's path samples are (0.1 mm).
+         {"position",
+          {std::round(s.position.x() * 1e4) / 1e4, std::round(s.position.y() * 1e4) / 1e4}},
+         {"since_s", s.since_s},
+         {"behind", std::move(behind)}});
+  }
+  return out;
 }
 
 }  // namespace multinav

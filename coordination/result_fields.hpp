@@ -15,8 +15,9 @@
 
 namespace multinav {
 
-/// One summary value of a run.
-using ResultValue = std::variant<bool, int, double>;
+/// One summary value of a run: a flag, a count, a number, or a list (a JSON array of objects,
+/// robots named by their ids, as the report writes it).
+using ResultValue = std::variant<bool, int, double, nlohmann::json>;
 
 /// Where a field is written and how (a bit set).
 enum ResultFlag : std::uint8_t {
@@ -30,6 +31,9 @@ enum ResultFlag : std::uint8_t {
   kTiming = 1u << 3,
   /// A non-finite value is null in the report and compare's json.
   kFiniteOrNull = 1u << 4,
+  /// A list written only when it is not empty, so that a report without one reads as before
+  /// (the Python Result has it always).
+  kOmitWhenEmpty = 1u << 5,
 };
 
 /// How a field shows as a row of compare's paper table: its labels (md for people, csv for
@@ -64,6 +68,9 @@ ResultValue result_value(const ResultField& field, const RunResult& result);
 /// The value as the report and compare's json write it (`timings` false: CPU times are null).
 nlohmann::json result_json(const ResultField& field, const RunResult& result, bool timings);
 
+/// Whether the report and compare's json write the field for this result (kOmitWhenEmpty).
+bool result_written(const ResultField& field, const RunResult& result);
+
 /// The key compare's json gives the field.
 inline std::string_view job_key(const ResultField& field) {
   return field.job_key.empty() ? field.name : field.job_key;
@@ -74,5 +81,9 @@ int total_violations(const RunResult& result);
 
 /// T / sum of straight-line times (NaN when that sum is 0).
 double travel_time_ratio(const RunResult& result);
+
+/// RunResult::stuck as the report's `stuck` list: {id, position, since_s, behind: [ids]} per
+/// robot (docs/report-format.md).
+nlohmann::json stuck_json(const RunResult& result);
 
 }  // namespace multinav

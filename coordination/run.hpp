@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "coordination/interval_planner.hpp"
+#include "coordination/progress.hpp"
 #include "engine/world.hpp"
 #include "scenes/scene.hpp"
 
@@ -82,6 +83,9 @@ struct RunResult {
   int threads = 1;
   /// RunOptions::stop asked the run to end early.
   bool stopped = false;
+  /// The robots stuck when the run ended (coordination/progress.hpp, ProgressRule::of(params)),
+  /// ascending; empty when none (every robot that did not arrive was still getting closer).
+  std::vector<StuckRobot> stuck;
 };
 
 /// Runs a validated scene with the parameters in force. Deterministic.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "coordination/robot_lifecycle.hpp"
 #include "coordination/route.hpp"
@@ -61,6 +62,8 @@ struct Simulation::Impl {
     arrival.assign(n, -1.0);
     paths.resize(n);
     recording.assign(n, 1);
+    blockers.assign(n, -1);
+    progress.emplace(robots, 0.0, ProgressRule::of(params));
   }
 
   bool done() const {
@@ -132,6 +135,8 @@ struct Simulation::Impl {
     }
     t = t0 + duration;
     result.intervals_run = k + 1;
+    for (int i = 0; i < n; ++i) blockers[i] = blocker_of(plans[i]);
+    progress->observe(t, robots, blockers);
   }
 
   RunResult finish() {
@@ -161,6 +166,7 @@ struct Simulation::Impl {
     result.closest = executor->closest_pair();
     result.min_clearance_m = result.closest.distance;
     result.physics_cpu_s = executor->cpu_seconds();
+    result.stuck = progress->stuck_robots();
     return std::move(result);
   }
 
@@ -176,6 +182,8 @@ struct Simulation::Impl {
   std::vector<double> arrival;
   std::vector<Trajectory> paths;
   std::vector<char> recording;
+  std::vector<int> blockers;
+  std::optional<ProgressMonitor> progress;
   IntervalContext context;
   // Kept between intervals so planning reuses its buffers' capacity.
   IntervalWorkspace workspace;
@@ -214,6 +222,9 @@ const std::vector<Decision>& Simulation::decisions() const {
 }
 const std::vector<ContactEvent>& Simulation::contacts() const {
   return impl_->executor->contacts();
+}
+const ProgressMonitor& Simulation::progress() const {
+  return *impl_->progress;
 }
 RunResult Simulation::finish() {
   return impl_->finish();

@@ -36,6 +36,9 @@ class Simulation {
   const std::vector<Decision>& decisions() const;
   /// Every contact so far (robot indices; b = ContactEvent::kWall for walls).
   const std::vector<ContactEvent>& contacts() const;
+  /// Which robots are stuck, since when and behind whom, as of time_s() (fed after every
+  /// interval; the rule is ProgressRule::of(params)).
+  const ProgressMonitor& progress() const;
 
   /// Ends the run: the result exactly as run_scene returns it (travel times of robots that have
   /// not arrived count up to time_s()). The Simulation is done() afterwards.

@@ -97,6 +97,16 @@ struct DecisionView {
   std::optional<double> distance_m, angle_deg, deviation_deg, accel;
 };
 
+/// A robot stuck when the run ended (the report's `stuck` list, docs/report-format.md).
+struct StuckView {
+  int id = 0;
+  Vec2 position = Vec2::Zero();
+  /// Its last progress [s], within [0, end_time_s].
+  double since_s = 0.0;
+  /// The robots it was behind (ids of other robots in the report), each once.
+  std::vector<int> behind;
+};
+
 struct ReportView {
   /// Where the report came from (file name), used in messages.
   std::string source;
@@ -117,6 +127,9 @@ struct ReportView {
   /// Where and when two robots came closest (`b` always set); absent in older reports or when no
   /// two robots came within range.
   std::optional<ContactView> closest_approach;
+  /// The robots stuck when the run ended, in the report's order (the scene's), each once; empty
+  /// when the report has none.
+  std::vector<StuckView> stuck;
 
   /// Index into `robots` of the robot with this id, or -1.
   int index_of(int id) const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 
 #include <nlohmann/json.hpp>
 
@@ -236,6 +237,44 @@ ReportView parse_report(const json& r, const std::string& source) {
   if (const auto it = r.find("closest_approach"); it != r.end() && !it->is_null()) {
     const std::string w = "closest_approach";
     v.closest_approach = read_event(c.object(*it, w), w, robot_ref);
+  }
+
+  // Stuck robots: each a robot of the report that did not arrive, listed once; behind it other
+  // robots of the report, each once.
+  if (const auto it = r.find("stuck"); it != r.end()) {
+    const json& stuck = c.array(*it, "stuck");
+    std::unordered_set<int> listed;
+    for (std::size_t i = 0; i < stuck.size(); ++i) {
+      const std::string w = Checker::idx("stuck", i);
+      const json& js = c.object(stuck[i], w);
+      StuckView s;
+      s.id = robot_ref(c.key(js, w, "id"), w + ".id");
+      if (!listed.insert(s.id).second) {
+        c.fail(w + ".id", "robot " + std::to_string(s.id) + " is listed twice");
+      }
+      if (v.robots[v.index_of(s.id)].reached) {
+        c.fail(w + ".id", "robot " + std::to_string(s.id) + " reached its goal");
+      }
+      s.position = c.position(c.key(js, w, "position"), w + ".position");
+      s.since_s = c.time(c.key(js, w, "since_s"), w + ".since_s");
+      if (s.since_s > v.end_time_s) {
+        c.fail(w + ".since_s",
+               out_of_range_problem(number_text(s.since_s) + " s",
+                                    "[0, end_time_s = " + number_text(v.end_time_s) + "] s"));
+      }
+      const std::string bw = w + ".behind";
+      const json& behind = c.array(c.key(js, w, "behind"), bw);
+      for (std::size_t k = 0; k < behind.size(); ++k) {
+        const std::string kw = Checker::idx(bw, k);
+        const int id = robot_ref(behind[k], kw);
+        if (id == s.id) c.fail(kw, "a robot is not behind itself");
+        if (std::find(s.behind.begin(), s.behind.end(), id) != s.behind.end()) {
+          c.fail(kw, "robot " + std::to_string(id) + " is listed twice");
+        }
+        s.behind.push_back(id);
+      }
+      v.stuck.push_back(std::move(s));
+    }
   }
 
   const json& decisions = c.array(c.key(r, "", "decisions"), "decisions");

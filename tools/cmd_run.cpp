@@ -50,6 +50,10 @@ struct RunArgs {
 constexpr std::size_t kTableRobots = 20;
 /// Ids of robots that did not arrive listed below a cut table, at most.
 constexpr std::size_t kListedNotArrived = 20;
+/// Stuck robots the summary line describes, at most, and the robots named behind each: the line
+/// stays short however many robots are stuck (the report lists them all).
+constexpr std::size_t kListedStuck = 4;
+constexpr std::size_t kListedBehind = 3;
 
 void print_header(const Scene& scene, const std::string& planner, Strategy strategy,
                   std::span<const ParamDefault> defaults, const RunArgs& args) {
@@ -92,6 +96,31 @@ void print_robot_table(const RunResult& result, const RunArgs& args) {
               args.report_path.empty() ? "the report (--report FILE)" : args.report_path.c_str());
 }
 
+/// "  stuck: N (ID behind IDS since T s at (X, Y); ...)", or nothing when no robot was stuck.
+std::string stuck_summary(const RunResult& result) {
+  if (result.stuck.empty()) return {};
+  const auto id_of = [&](int index) { return std::to_string(result.robots[index].id); };
+  std::string text = "  stuck: " + std::to_string(result.stuck.size()) + " (";
+  for (std::size_t k = 0; k < std::min(result.stuck.size(), kListedStuck); ++k) {
+    const StuckRobot& s = result.stuck[k];
+    if (k > 0) text += "; ";
+    text += id_of(s.robot);
+    if (!s.behind.empty()) {
+      text += " behind ";
+      for (std::size_t b = 0; b < std::min(s.behind.size(), kListedBehind); ++b) {
+        text += (b > 0 ? "," : "") + id_of(s.behind[b]);
+      }
+      if (s.behind.size() > kListedBehind) text += ",...";
+    }
+    text += " since " + fixed(s.since_s, 0) + " s at (" + fixed(s.position.x(), 1) + ", " +
+            fixed(s.position.y(), 1) + ")";
+  }
+  if (result.stuck.size() > kListedStuck) {
+    text += "; " + std::to_string(result.stuck.size() - kListedStuck) + " more in the report";
+  }
+  return text + ")";
+}
+
 void print_summary(const Params& params, const std::string& planner, Strategy strategy,
                    const RunResult& result) {
   const double ratio = result.straight_line_time_sum_s > 0.0
@@ -100,12 +129,13 @@ void print_summary(const Params& params, const std::string& planner, Strategy st
   std::printf(
       "collision-free: %s  contacts: %d robot-robot, %d wall  all reached: %s  T: %.2f s "
       "(%.3f x straight line)  min clearance: %s m  planning CPU: %.4f s  physics CPU: %.4f s  "
-      "planner: %s, strategy %d\n",
+      "planner: %s, strategy %d%s\n",
       result.collision_free ? "yes" : "NO", result.robot_contacts, result.wall_contacts,
       result.all_reached ? "yes" : "NO", result.total_travel_time_s, ratio,
       std::isfinite(result.min_clearance_m) ? fixed(result.min_clearance_m, 3).c_str()
                                             : (">= " + fixed(params.d_min_m, 3)).c_str(),
-      result.planning_cpu_s, result.physics_cpu_s, planner.c_str(), static_cast<int>(strategy));
+      result.planning_cpu_s, result.physics_cpu_s, planner.c_str(), static_cast<int>(strategy),
+      stuck_summary(result).c_str());
 }
 
 /// Progress of a run on stderr: simulated time and robots arrived, redrawn in place on a terminal

@@ -18,3 +18,5 @@ add_subdirectory(studies)
 multinav_add_test(fleet_test fleet_test.cpp LIBS multinav_coordination)
 # Crowds (issue 25): progress, stepping aside, runs that need it.
 multinav_add_test(step_aside_test step_aside_test.cpp LIBS multinav_coordination)
+# Lack of progress (issue 25): stuck robots, since when, behind whom.
+multinav_add_test(progress_test progress_test.cpp LIBS multinav_coordination)

@@ -63,6 +63,10 @@ TEST(ResultFields, ReportWritesEveryReportFieldWithItsValue) {
       continue;
     }
     ++report_fields;
+    if (!result_written(f, ran.result)) {
+      EXPECT_FALSE(report.contains(std::string(f.name))) << f.name << " is written when not empty";
+      continue;
+    }
     ASSERT_TRUE(report.contains(std::string(f.name))) << f.name;
     EXPECT_EQ(report[std::string(f.name)], result_json(f, ran.result, false)) << f.name;
   }
@@ -74,6 +78,29 @@ TEST(ResultFields, ReportWritesEveryReportFieldWithItsValue) {
   for (const ResultField& f : result_fields()) cpu = f.name == "planning_cpu_s" ? &f : cpu;
   ASSERT_NE(cpu, nullptr);
   EXPECT_EQ(result_json(*cpu, ran.result, true), ran.result.planning_cpu_s);
+}
+
+TEST(ResultFields, ListsAreWrittenOnlyWhenNotEmptyAndAreNoTableRows) {
+  RunResult r;
+  r.robots.resize(2);
+  r.robots[0].id = 7;
+  r.robots[1].id = 3;
+  const ResultField* stuck = nullptr;
+  for (const ResultField& f : result_fields()) {
+    if (std::holds_alternative<nlohmann::json>(result_value(f, r))) {
+      EXPECT_TRUE(f.has(kOmitWhenEmpty)) << f.name;
+      EXPECT_FALSE(f.has(kInPaperTable)) << f.name << ": a list is no table cell";
+    }
+    if (f.name == "stuck") stuck = &f;
+  }
+  ASSERT_NE(stuck, nullptr);
+  EXPECT_FALSE(result_written(*stuck, r));
+  r.stuck.push_back({1, Vec2(2.5, 3.0), 24.0, {0}});
+  ASSERT_TRUE(result_written(*stuck, r));
+  EXPECT_EQ(result_json(*stuck, r, false),
+            nlohmann::json::parse(
+                R"([{"id": 3, "position": [2.5, 3.0], "since_s": 24.0, "behind": [7]}])"))
+      << "robots by their ids";
 }
 
 TEST(ResultFields, DerivedFieldsFollowTheRobots) {

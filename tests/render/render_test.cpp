@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -248,6 +249,49 @@ TEST(ReportTest, RejectsBadReportsNamingTheField) {
 
   EXPECT_NE(expect_report_error(json::array()).find("top level: expected an object, got an array"),
             std::string::npos);
+}
+
+/// base_report() with robot 1 not arrived and stuck behind robot 2 since 4 s.
+json stuck_report() {
+  json j = base_report();
+  j["all_reached"] = false;
+  j["robots"][0]["reached"] = false;
+  j["stuck"] = json::array(
+      {{{"id", 1}, {"position", {5.0, 5.0}}, {"since_s", 4.0}, {"behind", json::array({2})}}});
+  return j;
+}
+
+TEST(ReportTest, ReadsTheStuckRobots) {
+  EXPECT_TRUE(parse_report(base_report(), "ok.json").stuck.empty());
+  const ReportView v = parse_report(stuck_report(), "stuck.json");
+  ASSERT_EQ(v.stuck.size(), 1u);
+  EXPECT_EQ(v.stuck[0].id, 1);
+  EXPECT_EQ(v.stuck[0].position, Vec2(5.0, 5.0));
+  EXPECT_DOUBLE_EQ(v.stuck[0].since_s, 4.0);
+  EXPECT_EQ(v.stuck[0].behind, std::vector<int>{2});
+}
+
+TEST(ReportTest, RefusesBadStuckRobotsNamingTheField) {
+  const auto refused = [](const std::function<void(json&)>& spoil, const std::string& expected) {
+    json j = stuck_report();
+    spoil(j);
+    const std::string message = expect_report_error(j);
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
+  };
+  refused([](json& j) { j["stuck"] = json::object(); }, "stuck: expected an array");
+  refused([](json& j) { j["stuck"][0]["id"] = 9; }, "stuck[0].id: robot 9 is not in the report");
+  refused([](json& j) { j["stuck"][0]["id"] = 2; }, "stuck[0].id: robot 2 reached its goal");
+  refused([](json& j) { j["stuck"].push_back(j["stuck"][0]); }, "stuck[1].id: robot 1 is listed");
+  refused([](json& j) { j["stuck"][0].erase("since_s"); }, "stuck[0].since_s: missing");
+  refused([](json& j) { j["stuck"][0]["since_s"] = -1.0; }, "stuck[0].since_s");
+  refused([](json& j) { j["stuck"][0]["since_s"] = 11.0; }, "end_time_s = 10");
+  refused([](json& j) { j["stuck"][0]["position"] = {5.0}; }, "stuck[0].position: expected");
+  refused([](json& j) { j["stuck"][0]["position"][1] = 1e300; }, "stuck[0].position[1]");
+  refused([](json& j) { j["stuck"][0]["behind"] = 2; }, "stuck[0].behind: expected an array");
+  refused([](json& j) { j["stuck"][0]["behind"] = {1}; }, "not behind itself");
+  refused([](json& j) { j["stuck"][0]["behind"] = {7}; }, "stuck[0].behind[0]: robot 7");
+  refused([](json& j) { j["stuck"][0]["behind"] = {2, 2}; }, "stuck[0].behind[1]: robot 2 is");
+  refused([](json& j) { j["stuck"][0]["behind"] = {"2"}; }, "stuck[0].behind[0]");
 }
 
 TEST(ReportTest, LoadReportErrors) {

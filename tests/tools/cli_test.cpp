@@ -412,6 +412,37 @@ TEST_F(Cli, RunOutputIsBounded) {
   EXPECT_TRUE(run({"run", "crossing", "--analytic"}).err.empty());
 }
 
+// Issue 25: a run that ends with stuck robots names them on the summary line, briefly however
+// many there are; a complete run's line says nothing of it.
+TEST_F(Cli, SummaryLineNamesTheStuckRobots) {
+  // Six robots in a corridor two diameters wide, three from each end to the other: none can
+  // pass, so all of them end stuck.
+  std::string robots;
+  for (int k = 0; k < 3; ++k) {
+    const std::string right = std::to_string(1.5 + 3 * k), left = std::to_string(38.5 - 3 * k);
+    robots += (k ? ", " : "") + std::string("{\"id\": ") + std::to_string(k + 1) +
+              ", \"start\": [" + right + ", 1], \"goal\": [" + std::to_string(31.5 + 3 * k) +
+              ", 1]}, {\"id\": " + std::to_string(k + 4) + ", \"start\": [" + left +
+              ", 1], \"goal\": [" + std::to_string(8.5 - 3 * k) + ", 1], \"heading_deg\": 180}";
+  }
+  const std::string scene =
+      input("corridor.json", "{\"name\": \"corridor-6\", \"arena\": [40, 2], " +
+                                 std::string("\"params\": {\"time_limit_s\": 120}, ") +
+                                 "\"robots\": [" + robots + "]}");
+  const ProcessResult r = run({"run", scene, "--quiet", "--report", work("r.json")});
+  ASSERT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_NE(r.out.find("all reached: NO"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  stuck: 6 (1 behind 2 since "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; 2 more in the report)"), std::string::npos) << r.out;
+  EXPECT_LT(r.out.size(), 400u) << "four robots described at most: " << r.out;
+  EXPECT_EQ(nlohmann::json::parse(read_all(work("r.json")))["stuck"].size(), 6u);
+
+  const ProcessResult complete = run({"run", "crossing", "--quiet"});
+  ASSERT_EQ(complete.status, 0) << complete.err;
+  EXPECT_EQ(complete.out.find("stuck"), std::string::npos) << complete.out;
+}
+
 // Issue 28: compare --out says where it wrote; its markdown fits 120 characters and names the
 // scenes that did not complete.
 TEST_F(Cli, CompareSaysWhereItWroteAndWhatFailed) {

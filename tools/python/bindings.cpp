@@ -13,6 +13,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -698,8 +699,16 @@ PYBIND11_MODULE(_multinav, m) {
             py::dict d;
             for (const ResultField& field : result_fields()) {
               if (!field.has(kInReport)) continue;
-              std::visit([&](auto v) { d[py::str(field.name.data(), field.name.size())] = v; },
-                         result_value(field, r.result));
+              const py::str name(field.name.data(), field.name.size());
+              std::visit(
+                  [&](const auto& v) {
+                    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, nlohmann::json>) {
+                      d[name] = from_json(v);  // a list of dicts, as in the report
+                    } else {
+                      d[name] = v;
+                    }
+                  },
+                  result_value(field, r.result));
             }
             return d;
           })

@@ -86,7 +86,9 @@ class Result:
     default: run(..., strategy=None), as ``multinav run`` without ``--strategy``). Summary numbers are attributes, named as in the report (collision_free, all_reached,
     robot_contacts, wall_contacts, total_travel_time_s, straight_line_time_sum_s, min_clearance_m,
     max_tracking_error_m, end_time_s, intervals_run, planner_calls, violations, planning_cpu_s,
-    physics_cpu_s: the C++ field table of coordination/result_fields.hpp). ``contacts`` and
+    physics_cpu_s, and ``stuck``, the robots stuck at the end as a list of dicts {id, position,
+    since_s, behind}, empty when none: the C++ field table of coordination/result_fields.hpp,
+    docs/report-format.md). ``contacts`` and
     ``decisions`` are numpy structured arrays (robots as indices into the scene; contact b = -1 is
     the wall).
     """

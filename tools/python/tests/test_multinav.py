@@ -54,6 +54,34 @@ def test_run_result_arrays():
     assert report["format"] == "multinav-report/1"
 
 
+CORRIDOR_SWAP = json.dumps(
+    {
+        "name": "corridor-swap",
+        "arena": [12, 2],
+        "params": {"time_limit_s": 120},
+        "robots": [
+            {"id": 1, "start": [1, 1], "goal": [11, 1]},
+            {"id": 2, "start": [11, 1], "goal": [1, 1], "heading_deg": 180},
+        ],
+    }
+)
+
+
+def test_stuck_robots_are_listed_with_whom_and_since_when():
+    # Two robots swapping the ends of a corridor too narrow to pass (issue 25).
+    res = multinav.run(multinav.parse_scene(CORRIDOR_SWAP))
+    assert not res.all_reached
+    assert [(s["id"], s["behind"], s["since_s"]) for s in res.stuck] == [
+        (1, [2], 24.0),
+        (2, [1], 52.0),
+    ]
+    assert res.stuck[0]["position"][0] < res.stuck[1]["position"][0]
+    assert json.loads(res.report_json())["stuck"] == res.stuck
+    complete = multinav.run("crossing")
+    assert complete.all_reached and complete.stuck == []
+    assert "stuck" not in json.loads(complete.report_json())
+
+
 def test_role_codes_index_roles_and_the_palette_is_the_plots():
     res = multinav.run("crossing", planner="pfm", strategy=2, preset="safe")
     report = json.loads(res.report_json())
