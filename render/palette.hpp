@@ -45,4 +45,7 @@ inline constexpr std::size_t kLineStyleCount = 3;
 inline constexpr std::uint32_t kContactRedHex = 0xdc0000;
 inline constexpr Rgba kContactRed = rgb_hex(kContactRedHex);
 
+/// Stuck robots and the robots they are behind (the viewer): a purple no robot has.
+inline constexpr std::uint32_t kStuckPurpleHex = 0xb000e0;
+
 }  // namespace multinav::render

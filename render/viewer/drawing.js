@@ -376,6 +376,46 @@ function drawContacts(p) {
   ctx.globalAlpha = 1;
 }
 
+/** From its last progress on, a robot stuck at the end wears a thick purple ring, and a dashed
+ * purple line joins it to each robot it is behind, which wears a thin one. */
+function drawStuck(p) {
+  const { ctx, view, model, state } = p;
+  const colour = model.tables.stuck;
+  const robotOf = (id) => model.robots[model.indexById.get(id)];
+  const gap = 13;
+  const blockers = new Set();
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = 1.5;
+  ctx.setLineDash([4, 3]);
+  ctx.beginPath();
+  for (const s of model.stuck) {
+    if (state.t < s.since - model.eps) continue;
+    const r = robotOf(s.id);
+    for (const id of s.behind) {
+      const b = robotOf(id);
+      blockers.add(b);
+      const ax = view.sx(r.px);
+      const ay = view.sy(r.py);
+      const bx = view.sx(b.px);
+      const by = view.sy(b.py);
+      const len = Math.hypot(bx - ax, by - ay);
+      const from = view.robotRadiusPx(r) + gap;
+      const to = view.robotRadiusPx(b) + gap;
+      if (len <= from + to) continue;
+      const ux = (bx - ax) / len;
+      const uy = (by - ay) / len;
+      ctx.moveTo(ax + ux * from, ay + uy * from);
+      ctx.lineTo(bx - ux * to, by - uy * to);
+    }
+  }
+  ctx.stroke();
+  ctx.setLineDash([]);
+  for (const b of blockers) ringAround(p, b, gap, colour, 1.5);
+  for (const s of model.stuck) {
+    if (state.t >= s.since - model.eps) ringAround(p, robotOf(s.id), gap, colour, 3);
+  }
+}
+
 function drawHighlight(p) {
   const { ctx, view, model, state } = p;
   const h = state.highlight;
@@ -445,6 +485,7 @@ function createDrawing(canvas, model, state, onDrawn) {
     drawRoles(p, inForce);
     drawRobots(p);
     drawSelectionRing(p);
+    drawStuck(p);
     drawContacts(p);
     drawHighlight(p);
     stats.draws += 1;

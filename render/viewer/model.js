@@ -116,6 +116,8 @@ function buildModel(data, tables) {
     decisionsByRobot: decisions.byRobot,
     decisionsInForce,
     contacts: data.contacts.map(eventOf),
+    // Robots stuck at the end (report's `stuck`), in the report's order.
+    stuck: data.stuck.map(([id, x, y, since, behind]) => ({ id, x, y, since, behind })),
     closest: data.closest_approach ? eventOf(data.closest_approach) : null,
     endTime: Math.max(data.end_time_s, 0),
     dt,

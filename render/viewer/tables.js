@@ -23,6 +23,13 @@ function describeNow(model, index, k) {
   return `interval ${k}, round ${d.round}: ${roles[d.role]}: ${meanings[d.role]}; ${towards}`;
 }
 
+/** A stuck robot (model.stuck) in words; undefined: not stuck. */
+function describeStuck(s) {
+  if (!s) return 'no (still getting closer)';
+  const behind = s.behind.length ? `behind ${s.behind.join(', ')}` : 'behind no robot';
+  return `since ${s.since.toFixed(1)} s, ${behind}, at (${s.x.toFixed(2)}, ${s.y.toFixed(2)})`;
+}
+
 /** Robot r's facts: reached, travel time against its straight-line time, violations, yields, and
  * its model (radius and limits). */
 function factsTable(model, r, own) {
@@ -36,6 +43,7 @@ function factsTable(model, r, own) {
     ? ` (${(travel / straight).toFixed(2)} ×, +${(travel - straight).toFixed(1)} s)` : '';
   const rows = [
     ['reached its goal', info.reached ? 'yes' : 'NO'],
+    ...(info.reached ? [] : [['stuck at the end', describeStuck(model.stuck.find((s) => s.id === r.id))]]),
     ['travel time', `${fmt(travel, 2)} s${extra}`],
     ['straight-line time', `${fmt(straight, 2)} s`],
     ['violations', info.violations === null ? '–' : String(info.violations)],
@@ -114,6 +122,24 @@ function buildEvents(model, state, actions) {
   if (!closest && contacts.length === 0) setText(list, 'li', 'none', 'hint');
 }
 
+/** The list of the robots stuck at the end; a click goes to its last progress and selects it. */
+function buildStuck(model, state, actions) {
+  const list = document.getElementById('stuck');
+  for (const s of model.stuck) {
+    const item = document.createElement('li');
+    const button = setText(item, 'button', `robot ${s.id}: ${describeStuck(s)}`);
+    button.type = 'button';
+    button.addEventListener('click', () => {
+      actions.pause();
+      state.highlight = null;
+      actions.seek(s.since);
+      actions.select(model.indexById.get(s.id));
+    });
+    list.appendChild(item);
+  }
+  if (model.stuck.length === 0) setText(list, 'li', 'none', 'hint');
+}
+
 function buildHeader(model) {
   const { data, robots, contacts, dt } = model;
   const strategy = data.strategy ? `strategy ${data.strategy}` : '';
@@ -127,7 +153,8 @@ function buildHeader(model) {
     [data.collision_free ? 'collision-free' : `NOT collision-free (${robotContacts} robot-robot contacts)`,
       !data.collision_free],
     [`${contacts.length - robotContacts} wall contacts`, contacts.length > robotContacts],
-    [data.all_reached ? 'all reached' : 'NOT all reached', !data.all_reached],
+    [data.all_reached ? 'all reached'
+      : `NOT all reached${model.stuck.length ? ` (${model.stuck.length} stuck)` : ''}`, !data.all_reached],
     [`T = ${fmt(data.total_travel_time_s, 1)} s`],
     [data.min_clearance_m === null ? `no two robots within ${data.d_min_m} m`
       : `min clearance ${fmt(data.min_clearance_m, 3)} m`],
@@ -194,6 +221,7 @@ function createTables(model, state, actions) {
     updateClock,
     showRobotPanel,
     buildEvents: () => buildEvents(model, state, actions),
+    buildStuck: () => buildStuck(model, state, actions),
     buildHeader: () => {
       buildHeader(model);
       fillRoleLegend(model);

@@ -197,6 +197,14 @@ std::string viewer_data_json(const render::ReportView& report) {
   }
   data["robots"] = std::move(robots);
 
+  // The robots stuck at the end: [id, x, y, since_s, [ids behind]] each.
+  json stuck = json::array();
+  for (const render::StuckView& st : report.stuck) {
+    stuck.push_back({st.id, round_to(st.position.x(), 4), round_to(st.position.y(), 4),
+                     round_to(st.since_s, 4), st.behind});
+  }
+  data["stuck"] = std::move(stuck);
+
   json contacts = json::array();
   for (const render::ContactView& c : report.contacts) {
     contacts.push_back({round_to(c.t_s, 4), c.a, c.b ? json(*c.b) : json(nullptr),
@@ -266,6 +274,7 @@ std::string viewer_tables_json() {
               {"model_fields", std::move(model_fields)},
               {"line_styles", render::kLineStyleCount},
               {"contact", render::css_hex(render::kContactRedHex)},
+              {"stuck", render::css_hex(render::kStuckPurpleHex)},
               {"roles", std::move(roles)},
               {"role_meanings", std::move(meanings)}}
       .dump();

@@ -110,6 +110,7 @@ function viewer(data) {
   const canvas = document.getElementById('arena');
   const el = (id) => document.getElementById(id);
   document.documentElement.style.setProperty('--contact', tables.contact);
+  document.documentElement.style.setProperty('--stuck', tables.stuck);
 
   const state = createState(model);
   const hash = createUrlHash(model, state);
@@ -148,6 +149,7 @@ function viewer(data) {
   panel.buildHeader();
   buildControls(app);
   panel.buildEvents();
+  panel.buildStuck();
   listenToPointer(app, canvas);
   listenToKeys(app);
   window.addEventListener('resize', () => {

@@ -1,8 +1,8 @@
 // Browser test of the HTML viewer: writes pages with `multinav run --view`, opens them in headless
 // Chromium (the system's, driven by playwright-core) and checks from screenshots and the DOM that
 // robots are drawn where the report says, that selecting a robot shows its decisions, that clicking
-// a contact jumps there, that robots of a mixed fleet are drawn at their own sizes, that no console
-// error is logged and that the page makes no request.
+// a contact jumps there, that robots of a mixed fleet are drawn at their own sizes, that stuck
+// robots are listed and marked, that no console error is logged and that the page makes no request.
 //
 //   node browser_test.mjs MULTINAV_BINARY WORK_DIR [--screenshot FILE.png]
 //   node browser_test.mjs --measure PAGE.html [--seconds S] [--at T] [--no-trails]
@@ -149,6 +149,16 @@ function runMultinav(binary, args) {
   if (result.status !== 0 && result.status !== 1) {
     throw new Error(`multinav ${args.join(' ')} failed (${result.status}): ${result.stderr}`);
   }
+}
+
+/** Writes `scene` as NAME.json (its name) in `dir` and runs it with a report and a page: the
+ * report, read back, and the page's file. */
+function runWrittenScene(dir, binary, scene) {
+  const [sceneFile, reportFile, pageFile] = ['.json', '-report.json', '.html']
+    .map((end) => path.join(dir, scene.name + end));
+  fs.writeFileSync(sceneFile, JSON.stringify(scene));
+  runMultinav(binary, ['run', sceneFile, '--report', reportFile, '--view', pageFile, '--no-timings', '--quiet']);
+  return { report: JSON.parse(fs.readFileSync(reportFile, 'utf8')), pageFile };
 }
 
 // --- The browser. ---
@@ -375,6 +385,67 @@ async function testContacts(browser, dir, binary, problems) {
   await page.close();
 }
 
+/** Two robots swapping the ends of a corridor too narrow to pass (issue 25): the run ends with
+ * both stuck, each behind the other. The list names them; a click goes to the robot's last
+ * progress and selects it; from then on it wears a purple ring, and so does the robot it is
+ * behind. */
+async function testStuck(browser, dir, binary, problems) {
+  const { report, pageFile } = runWrittenScene(dir, binary, {
+    name: 'corridor-swap',
+    arena: [12, 2],
+    params: { time_limit_s: 120 },
+    robots: [{ id: 1, start: [1, 1], goal: [11, 1] }, { id: 2, start: [11, 1], goal: [1, 1], heading_deg: 180 }],
+  });
+  check(Array.isArray(report.stuck) && report.stuck.length === 2, 'the corridor swap ends with two robots stuck');
+  if (!Array.isArray(report.stuck) || report.stuck.length === 0) return;
+  const page = await newPage(browser, problems);
+  await open(page, pageFile, '#t=0');
+  check((await page.locator('#summary').textContent()).includes(`NOT all reached (${report.stuck.length} stuck)`),
+    'the summary counts the stuck robots');
+  const items = page.locator('#stuck button');
+  check(await items.count() === report.stuck.length, `${await items.count()} stuck robots listed`);
+  const stuck = report.stuck[0];
+  const text = await items.first().textContent();
+  check(text.includes(`robot ${stuck.id}: since ${stuck.since_s.toFixed(1)} s, behind ${stuck.behind.join(', ')}`),
+    `the list says robot ${stuck.id} is stuck since ${stuck.since_s} s behind ${stuck.behind} ("${text}")`);
+  const ringColourAt = async (id, t, awayFrom) => {
+    const [, x, y] = positionAt(report.robots.find((r) => r.id === id), t);
+    const [, ox, oy] = positionAt(report.robots.find((r) => r.id === awayFrom), t);
+    const [px, py] = await screenOf(page, x, y);
+    const [qx, qy] = await screenOf(page, ox, oy);
+    const ringPx = Math.max(3, report.params.radius_m * (await scaleOf(page))) + 13;
+    const len = Math.hypot(px - qx, py - qy) || 1;
+    const { image, box } = await canvasShot(page);
+    return image.at(box.x + px + ((px - qx) / len) * ringPx, box.y + py + ((py - qy) / len) * ringPx);
+  };
+  const purple = (c) => c[0] > 120 && c[1] < 90 && c[2] > 170;
+  const before = await ringColourAt(stuck.id, 0, stuck.behind[0]);
+  check(!purple(before), `no purple ring at t = 0 (rgb(${before}))`);
+  await items.first().click();
+  await page.waitForTimeout(50);
+  const t = Number(await page.locator('#clock').getAttribute('data-t'));
+  check(Math.abs(t - stuck.since_s) < 1e-3, `clicking it goes to its last progress, t = ${t} s`);
+  check((await page.locator('#robot-panel h2').first().textContent()).includes(`Robot ${stuck.id}`),
+    `robot ${stuck.id} is selected`);
+  check((await page.locator('#robot-panel .facts').textContent()).includes('stuck at the end'),
+    'its panel says it is stuck');
+  // After both robots' last progress, both rings show.
+  await page.evaluate((at) => window.multinavViewer.seek(at), report.end_time_s);
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  for (const s of report.stuck) {
+    const ring = await ringColourAt(s.id, report.end_time_s, s.behind[0]);
+    check(purple(ring), `a purple ring marks stuck robot ${s.id} at the end (rgb(${ring}))`);
+  }
+  await page.close();
+
+  // A complete run lists none.
+  const complete = path.join(dir, 'crossing.html');
+  const page2 = await newPage(browser, problems);
+  await open(page2, complete, '#t=0');
+  check((await page2.locator('#stuck li').textContent()) === 'none', 'a complete run lists no stuck robot');
+  await page2.close();
+}
+
 /** A robot's own model in a report (docs/report-format.md): its keys over the report's params. */
 const MODEL_FIELDS = ['radius_m', 'v_max', 'a_min', 'a_max', 'b_max'];
 const modelOf = (report, robot) => Object.fromEntries(MODEL_FIELDS.map((k) => [k, robot[k] ?? report.params[k]]));
@@ -392,19 +463,14 @@ function colourExtent(image, x, y, ux, uy, colour, limit) {
 /** A mixed fleet (a scene written here, two radii): each robot is drawn at its own radius, and
  * its panel shows its own radius and limits. */
 async function testMixedFleetSizes(browser, dir, binary, problems) {
-  const sceneFile = path.join(dir, 'mixed.json');
-  const reportFile = path.join(dir, 'mixed-report.json');
-  const pageFile = path.join(dir, 'mixed.html');
-  fs.writeFileSync(sceneFile, JSON.stringify({
+  const { report, pageFile } = runWrittenScene(dir, binary, {
     name: 'mixed',
     arena: [19.95, 19.95],
     robots: [
       { id: 1, start: [3, 4], goal: [16, 4] },
       { id: 2, start: [3, 14], goal: [16, 14], radius_m: 1.2, v_max: 0.2, a_max: 0.03 },
     ],
-  }));
-  runMultinav(binary, ['run', sceneFile, '--report', reportFile, '--view', pageFile, '--no-timings', '--quiet']);
-  const report = JSON.parse(fs.readFileSync(reportFile, 'utf8'));
+  });
   const models = report.robots.map((r) => modelOf(report, r));
   check(models[1].radius_m > 2 * models[0].radius_m,
     `the report gives robot 2 its own radius (${models[1].radius_m} m; fleet ${models[0].radius_m} m)`);
@@ -501,6 +567,7 @@ async function main() {
     await testPaletteBeyondSeven(browser, dir, binary, problems);
     await testContacts(browser, dir, binary, problems);
     await testMixedFleetSizes(browser, dir, binary, problems);
+    await testStuck(browser, dir, binary, problems);
   } finally {
     await browser.close();
   }
