@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "scenes/robot_model.hpp"
+
 namespace multinav {
 namespace {
 
@@ -22,7 +24,7 @@ void check_in(double value, double hi, const char* name) {
 }  // namespace
 
 ProgressRule ProgressRule::of(const Params& params) {
-  return {params.radius_m, std::max(30.0, 4.0 * params.dt_s)};
+  return {default_robot_model(params).radius_m, std::max(30.0, 4.0 * params.dt_s)};
 }
 
 void ProgressRule::check() const {

@@ -22,8 +22,8 @@ struct ProgressRule {
   double window_s = 30.0;
 
   /// The rule runs use, derived from the parameters (no parameter of its own): progress_m is the
-  /// fleet's radius_m, window_s the larger of 30 s and 4 dt_s (the paper's 16 s intervals give
-  /// a robot 64 s, four decisions, to get going again).
+  /// radius of the fleet's default model, window_s the larger of 30 s and 4 dt_s (the paper's 16 s
+  /// intervals give a robot 64 s, four decisions, to get going again).
   static ProgressRule of(const Params& params);
   /// Throws std::invalid_argument naming the field when a value is outside its limits.
   void check() const;
