@@ -5,6 +5,7 @@
 
 #include "coordination/partial_coordination.hpp"
 #include "coordination/robot_lifecycle.hpp"
+#include "coordination/step_aside.hpp"
 #include "scenes/foundation/parallel.hpp"
 
 namespace multinav {
@@ -83,8 +84,7 @@ RobotPlan free_plan(const RobotView& robot, const Params& params, const Arena& a
 bool gives_way(const RobotView& self, const RobotView& other, const Params& params) {
   const bool mine = in_end_game(self, params), theirs = in_end_game(other, params);
   if (mine != theirs) return theirs;
-  const double blocked = params.blocked_after_s;
-  if (blocked > 0.0 && (self.stalled_s >= blocked - 1e-9 || other.stalled_s >= blocked - 1e-9)) {
+  if (is_blocked(self, params) || is_blocked(other, params)) {
     const double d_self = self.goal_distance(), d_other = other.goal_distance();
     if (d_self != d_other) return d_other < d_self;
   }

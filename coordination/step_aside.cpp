@@ -116,7 +116,7 @@ void StepAside::update(Snapshot& robots, double elapsed_s, const Params& params,
     if (r.phase == RobotPhase::parked || r.goal != homes_[i]) continue;
     movers_.push_back(i);
     mover_points_.push_back(r.state.p);
-    const bool blocked = r.stalled_s >= params.blocked_after_s - 1e-9;
+    const bool blocked = is_blocked(r, params);
     blocked_.push_back(blocked);
     any_blocked = any_blocked || blocked;
   }
@@ -140,14 +140,22 @@ void StepAside::update(Snapshot& robots, double elapsed_s, const Params& params,
     int nearest = -1;
     double nearest_d2 = 0.0, nearest_offset = 0.0, nearest_clearance = 0.0;
     bool home_wanted = false;
+    // Around its home, not where it stands: a robot away from home stands a clearance or more
+    // off it, so a robot reach from its home can be farther than reach from it.
+    if (away) {
+      grid_.for_each_within(homes_[i], reach, [&](int k) {
+        const int m = movers_[k];
+        if (m == i) return;
+        const RobotView& mover = robots[m];
+        const double clearance = margins.route(mover.model.radius_m, h.model.radius_m);
+        if (blocks(mover, homes_[m], homes_[i], clearance, params, nullptr)) home_wanted = true;
+      });
+    }
     grid_.for_each_within(h.state.p, reach, [&](int k) {
       const int m = movers_[k];
       if (m == i) return;
       const RobotView& mover = robots[m];
       const double clearance = margins.route(mover.model.radius_m, h.model.radius_m);
-      if (away && blocks(mover, homes_[m], homes_[i], clearance, params, nullptr)) {
-        home_wanted = true;
-      }
       if (h.phase != RobotPhase::parked || !blocked_[k]) return;
       double offset = 0.0;
       if (!blocks(mover, homes_[m], h.state.p, clearance, params, &offset)) return;

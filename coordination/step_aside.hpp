@@ -27,6 +27,14 @@ inline constexpr int kStepAsideTries = 8;
 /// A robot at rest this close to its goal has parked [m] (Box2D's tracking error is below 1e-5 m).
 inline constexpr double kParkedOnGoalM = 0.01;
 
+/// Blocked, the one rule for it: moving, bound for its home (not stepping aside), and stalled
+/// for blocked_after_s; never when blocked_after_s is 0 (off). Right of way (decision rounds) and
+/// stepping aside both ask this.
+inline bool is_blocked(const RobotView& robot, const Params& params) {
+  return params.blocked_after_s > 0.0 && robot.phase != RobotPhase::parked &&
+         !robot.stepping_aside && robot.stalled_s >= params.blocked_after_s - 1e-9;
+}
+
 /// The robots' homes (the scene's goals), their progress, and who steps aside, interval after
 /// interval. Every decision reads the same snapshot, so the order of robots never matters.
 class StepAside {
