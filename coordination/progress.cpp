@@ -37,9 +37,10 @@ ProgressMonitor::ProgressMonitor(const Snapshot& start, double start_s, const Pr
   rule_.check();
   for (std::size_t i = 0; i < start.size(); ++i) {
     Track& r = robots_[i];
+    r.home = start[i].goal;
     r.arrived = start[i].phase == RobotPhase::parked;
     r.position = start[i].state.p;
-    r.reference_m = start[i].goal_distance();
+    r.reference_m = (r.home - r.position).norm();
     r.progress_s = start_s;
   }
 }
@@ -56,12 +57,18 @@ void ProgressMonitor::observe(double t_s, const Snapshot& robots, std::span<cons
     Track& r = robots_[i];
     const RobotView& robot = robots[i];
     r.position = robot.state.p;
-    if (r.arrived || robot.phase == RobotPhase::parked) {
+    const double distance = (r.home - robot.state.p).norm();
+    if (robot.phase == RobotPhase::parked && robot.goal == r.home) {
       r.arrived = true;
       r.blockers.clear();
       continue;
     }
-    const double distance = robot.goal_distance();
+    if (r.arrived) {
+      // It left its home to make way: its progress counts afresh from here.
+      r.arrived = false;
+      r.reference_m = distance;
+      r.progress_s = t_s;
+    }
     if (distance <= r.reference_m - rule_.progress_m) {
       r.reference_m = distance;
       r.progress_s = t_s;

@@ -81,9 +81,12 @@ class ProgressMonitor {
     double t_s;
   };
   struct Track {
+    /// The robot's home, its goal in the start snapshot: a robot stepping aside (step_aside.hpp)
+    /// has another goal for a while, and has arrived only when parked at home again.
+    Vec2 home = Vec2::Zero();
     bool arrived = false;
     Vec2 position = Vec2::Zero();
-    /// Goal distance at the last progress [m], and when that was [s].
+    /// Distance to its home at the last progress [m], and when that was [s].
     double reference_m = 0.0;
     double progress_s = 0.0;
     /// Blockers seen since the last progress, each with the last time it was seen.

@@ -116,6 +116,31 @@ TEST(ProgressMonitor, ArrivedRobotsAreNeverStuckButCanBeWhatOthersAreBehind) {
   EXPECT_TRUE(monitor.stuck_groups().empty());
 }
 
+TEST(ProgressMonitor, ARobotThatLeftItsHomeToMakeWayCountsAgainFromWhenItLeft) {
+  // Robot 1 is parked at home (x = 100), steps aside to a side point and stays parked there:
+  // it has not arrived, so it becomes stuck one window after it left (at 4 s), not before.
+  Snapshot robots = line_of({0.0, 100.0});
+  robots[1].phase = RobotPhase::parked;
+  ProgressMonitor monitor(robots, 0.0, kRule);
+  monitor.observe(2.0, robots, {});
+  EXPECT_FALSE(monitor.stuck(1));
+  robots[1].phase = RobotPhase::moving;
+  robots[1].goal = Vec2(100.0, 2.0);
+  monitor.observe(4.0, robots, {});
+  robots[1].state.p = Vec2(100.0, 2.0);
+  robots[1].phase = RobotPhase::parked;
+  for (int k = 3; k <= 8; ++k) {
+    monitor.observe(2.0 * k, robots, {});
+    EXPECT_EQ(monitor.stuck(1), 2.0 * k >= 14.0) << 2.0 * k;
+  }
+  EXPECT_DOUBLE_EQ(monitor.since_s(1), 4.0);
+  // Back home and parked there: arrived again.
+  robots[1].state.p = Vec2(100.0, 0.0);
+  robots[1].goal = Vec2(100.0, 0.0);
+  monitor.observe(18.0, robots, {});
+  EXPECT_FALSE(monitor.stuck(1));
+}
+
 TEST(ProgressMonitor, MutuallyBlockingStuckRobotsFormGroups) {
   // 0 -> 1 -> 2 -> 0: a ring; 3 <-> 4: a pair; 5 -> 0: behind the ring, not in it; 6 <-> 7, but 7
   // still progresses: no group.
