@@ -21,8 +21,9 @@ cmp one-compare.md three-compare.md || fail "compare: md differs under mpirun -n
 # Progress comes from rank 0 alone: one final line.
 mpi 3 "$multinav" $compare --format csv --no-timings --out three.csv 2>progress.txt
 [ "$(grep -c 'compare: 72/72 runs' progress.txt)" -eq 1 ] || fail "compare: progress not from rank 0 alone"
-# A signal: every rank stops, nothing is written.
-"$mpiexec" --allow-run-as-root --oversubscribe -n 3 "$multinav" compare --random 400 --robots 8 \
+# A signal: every rank stops, nothing is written. The compare is far longer than the wait (some
+# minutes of work; 800 runs of 8 robots took under 2 s on an idle machine and finished first).
+"$mpiexec" --allow-run-as-root --oversubscribe -n 3 "$multinav" compare --random 1000 --robots 32 \
   --planners pfm,orca --threads 1 --quiet --out stopped.md &
 pid=$!
 sleep 2
